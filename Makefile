@@ -1,0 +1,61 @@
+# braidsim: the user's entry point.  See README.md.
+#   make          set up, build, run the quick reproduction sweep (results/quick/)
+#   make paper    the full-resolution paper sweep (results/paper/)
+#   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
+#   make bench    the benchmarks (results/bench/)
+# Python always runs under Debian's interpreter (/usr/bin/python3), never `python3` on PATH.
+
+PY      ?= /usr/bin/python3
+JOBS    ?= $(shell nproc)
+CORES   ?= $(JOBS)
+BUILD   ?= build
+ASAN    ?= build-asan
+SNAKE   := $(PY) -m snakemake
+
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench clean
+
+all: quick
+
+setup:
+	@scripts/setup.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: setup $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+build-asan: setup
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DBRAID_SANITIZE=ON -DBRAID_BUILD_BENCH=OFF
+	cmake --build $(ASAN) -j $(JOBS) --target test_core test_io
+
+quick: build
+	@if [ -f workflow/Snakefile ]; then \
+	  $(SNAKE) -s workflow/Snakefile --configfile configs/quick.yaml -c $(CORES) --keep-going; \
+	else echo "workflow not implemented yet: built the executables in $(BUILD)/bin"; fi
+
+paper: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/paper.yaml -c $(CORES)
+
+test: test-cpp test-asan test-python test-workflow
+
+test-cpp: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+test-asan: build-asan
+	cd $(ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -L 'core|io' --timeout 900
+
+test-python: setup
+	$(PY) -m pytest -q analysis/tests
+
+test-workflow: build
+	@if [ -x tests/workflow/run.sh ]; then tests/workflow/run.sh; \
+	else echo "workflow tests: workflow not implemented yet"; fi
+
+bench: build
+	@mkdir -p results/bench
+	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && "$$b" --benchmark_out=results/bench/$$(basename $$b).json --benchmark_out_format=json; done; true
+
+clean:
+	rm -rf $(BUILD) $(ASAN)
