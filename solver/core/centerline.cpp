@@ -1,0 +1,84 @@
+#include "core/centerline.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/errors.h"
+
+namespace braid {
+
+Centerline::Centerline(std::vector<Vec3> points, Real s0) : p_(std::move(points)) {
+  if (p_.size() < 2) throw InputError("a centerline needs at least 2 points");
+  s_.resize(p_.size());
+  s_[0] = s0;
+  for (size_t i = 1; i < p_.size(); ++i) {
+    const Real d = (p_[i] - p_[i - 1]).norm();
+    if (!(d > 0)) throw InputError("centerline points " + std::to_string(i - 1) + " and " +
+                                   std::to_string(i) + " coincide");
+    s_[i] = s_[i - 1] + d;
+  }
+}
+
+Centerline::Centerline(std::vector<Vec3> points, std::vector<Real> s)
+    : p_(std::move(points)), s_(std::move(s)) {
+  if (p_.size() < 2 || p_.size() != s_.size())
+    throw InputError("a centerline needs at least 2 points, each with a coordinate");
+  for (size_t i = 1; i < s_.size(); ++i)
+    if (!(s_[i] > s_[i - 1])) throw InputError("centerline coordinates must increase strictly");
+}
+
+int Centerline::segment_of(Real s) const {
+  const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+  const int i = static_cast<int>(it - s_.begin()) - 1;
+  return std::clamp(i, 0, static_cast<int>(p_.size()) - 2);
+}
+
+Vec3 Centerline::point(Real s) const {
+  const int i = segment_of(s);
+  const Real t = (s - s_[i]) / (s_[i + 1] - s_[i]);
+  return p_[i] + t * (p_[i + 1] - p_[i]);
+}
+
+Vec3 Centerline::tangent(Real s) const {
+  const int n = static_cast<int>(p_.size()) - 1;
+  const int i = segment_of(s);
+  auto seg_t = [&](int k) { return Vec3((p_[k + 1] - p_[k]).normalized()); };
+  const Real mid = 0.5 * (s_[i] + s_[i + 1]);
+  Vec3 t;
+  if (s < mid && i > 0) {
+    const Real w = std::clamp((s - 0.5 * (s_[i - 1] + s_[i])) / (mid - 0.5 * (s_[i - 1] + s_[i])), Real(0), Real(1));
+    t = (1 - w) * seg_t(i - 1) + w * seg_t(i);
+  } else if (s >= mid && i < n - 1) {
+    const Real mid1 = 0.5 * (s_[i + 1] + s_[i + 2]);
+    const Real w = std::clamp((s - mid) / (mid1 - mid), Real(0), Real(1));
+    t = (1 - w) * seg_t(i) + w * seg_t(i + 1);
+  } else {
+    t = seg_t(i);
+  }
+  return t.normalized();
+}
+
+Centerline::Projection Centerline::project(const Vec3& x, bool extend) const {
+  Projection best;
+  best.distance = std::numeric_limits<Real>::infinity();
+  const int n = static_cast<int>(p_.size()) - 1;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = p_[i + 1] - p_[i];
+    const Real L2 = d.squaredNorm();
+    Real t = (x - p_[i]).dot(d) / L2;
+    const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
+    const Real hi = (extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : 1;
+    t = std::clamp(t, lo, hi);
+    const Vec3 c = p_[i] + t * d;
+    const Real dist = (x - c).norm();
+    if (dist < best.distance) {
+      best.distance = dist;
+      best.point = c;
+      best.segment = i;
+      best.s = s_[i] + t * (s_[i + 1] - s_[i]);
+    }
+  }
+  return best;
+}
+
+}  // namespace braid

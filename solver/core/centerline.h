@@ -1,0 +1,49 @@
+// A centerline polyline with an arc-length coordinate s (SPEC.md: s = 0 at the arc
+// midpoint, negative on the proximal side).  Used for the catheter path, for the artery
+// SDF tube and for projecting wire points onto the vessel axis in postprocessing.
+//
+//   points  #M by 3 (proximal -> distal), s  #M increasing.
+#pragma once
+
+#include <vector>
+
+#include "core/types.h"
+
+namespace braid {
+
+class Centerline {
+ public:
+  Centerline() = default;
+  /// `s0` is the coordinate of the first point; s grows by segment length.
+  Centerline(std::vector<Vec3> points, Real s0);
+  /// Given explicit coordinates (must increase strictly).
+  Centerline(std::vector<Vec3> points, std::vector<Real> s);
+
+  Real s_begin() const { return s_.front(); }
+  Real s_end() const { return s_.back(); }
+  Real length() const { return s_.back() - s_.front(); }
+  const std::vector<Vec3>& points() const { return p_; }
+  const std::vector<Real>& s() const { return s_; }
+
+  /// Point at coordinate s; beyond the ends the end segments are extended linearly.
+  Vec3 point(Real s) const;
+  /// Unit tangent (distal direction) at s: piecewise constant per segment, blended
+  /// linearly over half a segment on either side of each vertex so it is continuous.
+  Vec3 tangent(Real s) const;
+
+  struct Projection {
+    Real s = 0;                   ///< coordinate of the closest point
+    Vec3 point = Vec3::Zero();    ///< closest point on the polyline
+    Real distance = 0;            ///< distance from the query to it [m]
+    int segment = 0;              ///< segment index
+  };
+  /// Closest point on the polyline (ends extended linearly if `extend`).
+  Projection project(const Vec3& x, bool extend = true) const;
+
+ private:
+  int segment_of(Real s) const;
+  std::vector<Vec3> p_;
+  std::vector<Real> s_;
+};
+
+}  // namespace braid
