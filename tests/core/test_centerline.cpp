@@ -16,8 +16,10 @@ TEST(Centerline, ArcLengthProjectionTangent) {
     p.emplace_back(R * (1 - std::cos(phi)), 0, R * std::sin(phi));
   }
   Centerline c(p, -0.5 * 2 * R * n * std::sin(0.5 / n));  // s = 0 at the midpoint
-  EXPECT_NEAR(c.length(), R * 1.0, 1e-9);
-  const auto pr = c.project(Vec3(R * (1 - std::cos(0.2)), 0, R * std::sin(0.2)) * 1.0 + Vec3(1e-4, 0, 0));
+  EXPECT_NEAR(c.length(), R * 1.0, 1e-8);  // chord polygon: R(1 - 1/(24 n^2))
+  const Vec3 inward(std::cos(0.2), 0, -std::sin(0.2));
+  const auto pr = c.project(Vec3(R * (1 - std::cos(0.2)), 0, R * std::sin(0.2)) + 1e-4 * inward);
+  EXPECT_NEAR(pr.distance, 1e-4, 1e-8);
   EXPECT_NEAR(pr.s, R * 0.2, 2e-7);
   EXPECT_NEAR(c.point(0).norm(), 0, 1e-12);
   // tangent continuity: tiny change of s gives a tiny change of tangent
