@@ -1,0 +1,200 @@
+// Corotational beam element, see beam_element.h for the formulation.
+//
+// Derivation of the fast kernel (equivalent to -B f_l):
+//   dE = N du + m_a.dth_a + m_b.dth_b
+//      = N r1.d + mu_a.dw_a + mu_b.dw_b - (mu_a + mu_b).dw_r,   d = dx_b - dx_a,
+//   mu = R_r T_s^{-T}(th) m  (spatial).  With M = R_r^T (mu_a + mu_b) and the element spin
+//   (Battini & Pacoste 2002, the G matrix; qb1, qb2 the local components of q):
+//     wr1 = [½ dw_a.(q_a x r3) + ½ dw_b.(q_b x r3) - (qb1/l) r3.d] / qb2
+//     wr2 = -r3.d / l,   wr3 = r2.d / l
+//   one gets dE/dx_b = -dE/dx_a = h = N r1 + (M1 qb1/(qb2 l) + M2/l) r3 - (M3/l) r2,
+//   dE/dw_a = mu_a - M1/(2 qb2) (q_a x r3), and the same for b.
+#include "core/beam_element.h"
+
+#include <cmath>
+
+#include "core/rotation.h"
+
+namespace braid {
+namespace {
+
+// Rotation vector of a local rotation Rl and the coefficients of T_s^{-1}:
+// c = (t/2) cot(t/2), d = (1 - c)/t^2.  Skew-part formula (one atan2) away from pi.
+inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
+  const Vec3 v = Real(0.5) * Vec3(Rl(2, 1) - Rl(1, 2), Rl(0, 2) - Rl(2, 0), Rl(1, 0) - Rl(0, 1));
+  const Real cs = Real(0.5) * (Rl(0, 0) + Rl(1, 1) + Rl(2, 2) - 1);
+  const Real s2 = v.squaredNorm();
+  if (cs > 0 && s2 < 1e-6) {
+    const Real f = 1 + s2 / 6 + s2 * s2 * Real(3.0 / 40);  // asin(s)/s
+    th = f * v;
+    const Real t2 = f * f * s2;
+    c = 1 - t2 / 12 - t2 * t2 / 720;
+    d = Real(1) / 12 + t2 / 720;
+    return;
+  }
+  Real t;
+  if (cs > Real(-0.99)) {
+    const Real s = std::sqrt(s2);
+    t = std::atan2(s, cs);
+    th = (t / s) * v;
+    c = Real(0.5) * t * (1 + cs) / s;
+  } else {
+    th = rotation_log(Rl);
+    t = th.norm();
+    c = Real(0.5) * t / std::tan(Real(0.5) * t);
+  }
+  d = (1 - c) / (t * t);
+}
+
+inline Vec3 tangent_inverse_transpose_times(const Vec3& th, Real c, Real d, const Vec3& m) {
+  return c * m + d * th.dot(m) * th + Real(0.5) * th.cross(m);
+}
+
+using Vec7 = Eigen::Matrix<Real, 7, 1>;
+
+inline void local_energy(const Section& s, Real l0, const Vec7& loc, Real& stretch, Real& bend,
+                         Real& twist) {
+  stretch = Real(0.5) * s.EA * loc(0) * loc(0) / l0;
+  const Real tw = loc(4) - loc(1);
+  twist = Real(0.5) * s.GJ * tw * tw / l0;
+  bend = 2 * s.EI / l0 *
+         (loc(2) * loc(2) + loc(2) * loc(5) + loc(5) * loc(5) + loc(3) * loc(3) + loc(3) * loc(6) +
+          loc(6) * loc(6));
+}
+
+}  // namespace
+
+Mat3 element_frame(const Vec3& xa, const Vec3& xb, const Mat3& Ra, const Mat3& Rb) {
+  const Vec3 r1 = (xb - xa).normalized();
+  const Vec3 q = Real(0.5) * (Ra.col(1) + Rb.col(1));
+  const Vec3 r3 = r1.cross(q).normalized();
+  Mat3 Rr;
+  Rr.col(0) = r1;
+  Rr.col(1) = r3.cross(r1);
+  Rr.col(2) = r3;
+  return Rr;
+}
+
+void reference_rotations(const Vec3& xa, const Vec3& xb, const Mat3& Ra, const Mat3& Rb,
+                         Vec3& theta0_a, Vec3& theta0_b) {
+  const Mat3 Rr = element_frame(xa, xb, Ra, Rb);
+  Real c, d;
+  log_tangent(Rr.transpose() * Ra, theta0_a, c, d);
+  log_tangent(Rr.transpose() * Rb, theta0_b, c, d);
+}
+
+Vec3 element_kappa0(const Element& e) { return (e.theta0_b - e.theta0_a) / e.rest_length; }
+
+Vec7 local_deformations(const Element& e, const Vec3& xa, const Vec3& xb, const Mat3& Ra,
+                        const Mat3& Rb) {
+  const Mat3 Rr = element_frame(xa, xb, Ra, Rb);
+  Vec3 tha, thb;
+  Real c, d;
+  log_tangent(Rr.transpose() * Ra, tha, c, d);
+  log_tangent(Rr.transpose() * Rb, thb, c, d);
+  Vec7 loc;
+  loc(0) = (xb - xa).norm() - e.rest_length;
+  loc.segment<3>(1) = tha - e.theta0_a;
+  loc.segment<3>(4) = thb - e.theta0_b;
+  return loc;
+}
+
+Vec7 local_forces(const Section& s, Real l0, const Vec7& loc) {
+  Vec7 f;
+  f(0) = s.EA * loc(0) / l0;
+  const Real T = s.GJ * (loc(4) - loc(1)) / l0;
+  const Real k = 2 * s.EI / l0;
+  f(1) = -T;
+  f(4) = T;
+  f(2) = k * (2 * loc(2) + loc(5));
+  f(5) = k * (loc(2) + 2 * loc(5));
+  f(3) = k * (2 * loc(3) + loc(6));
+  f(6) = k * (loc(3) + 2 * loc(6));
+  return f;
+}
+
+Eigen::Matrix<Real, 12, 7> transformation_matrix(const Element& e, const Vec3& xa, const Vec3& xb,
+                                                 const Mat3& Ra, const Mat3& Rb) {
+  (void)e;
+  const Mat3 Rr = element_frame(xa, xb, Ra, Rb);
+  const Vec3 r1 = Rr.col(0), r2 = Rr.col(1), r3 = Rr.col(2);
+  const Real l = (xb - xa).norm();
+  const Vec3 q = Real(0.5) * (Ra.col(1) + Rb.col(1));
+  const Real qb1 = q.dot(r1), qb2 = q.dot(r2);
+  // Omega (3x12): local components of the element spin, wr_local = Omega dp.
+  Eigen::Matrix<Real, 3, 12> Om = Eigen::Matrix<Real, 3, 12>::Zero();
+  Om.block<1, 3>(0, 0) = (qb1 / (qb2 * l)) * r3.transpose();
+  Om.block<1, 3>(0, 3) = (Real(0.5) / qb2) * Ra.col(1).cross(r3).transpose();
+  Om.block<1, 3>(0, 6) = -(qb1 / (qb2 * l)) * r3.transpose();
+  Om.block<1, 3>(0, 9) = (Real(0.5) / qb2) * Rb.col(1).cross(r3).transpose();
+  Om.block<1, 3>(1, 0) = r3.transpose() / l;
+  Om.block<1, 3>(1, 6) = -r3.transpose() / l;
+  Om.block<1, 3>(2, 0) = -r2.transpose() / l;
+  Om.block<1, 3>(2, 6) = r2.transpose() / l;
+  Eigen::Matrix<Real, 7, 12> Bt = Eigen::Matrix<Real, 7, 12>::Zero();
+  Bt.block<1, 3>(0, 0) = -r1.transpose();
+  Bt.block<1, 3>(0, 6) = r1.transpose();
+  for (int end = 0; end < 2; ++end) {
+    Vec3 th;
+    Real c, d;
+    const Mat3& R = end == 0 ? Ra : Rb;
+    log_tangent(Rr.transpose() * R, th, c, d);
+    Eigen::Matrix<Real, 3, 12> W = -Om;
+    W.block<3, 3>(0, end == 0 ? 3 : 9) += Rr.transpose();
+    Bt.block<3, 12>(1 + 3 * end, 0) = tangent_inverse(th) * W;
+  }
+  return Bt.transpose();
+}
+
+void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
+                 const Quat& qa, const Quat& qb, ElementForces& out) {
+  const Mat3 Ra = qa.toRotationMatrix();
+  const Mat3 Rb = qb.toRotationMatrix();
+  const Vec3 dx = xb - xa;
+  const Real l = dx.norm();
+  const Vec3 r1 = dx / l;
+  const Vec3 qa2 = Ra.col(1), qb2v = Rb.col(1);
+  const Vec3 q = Real(0.5) * (qa2 + qb2v);
+  const Vec3 s3 = r1.cross(q);
+  const Real qbar2 = s3.norm();
+  const Vec3 r3 = s3 / qbar2;
+  const Vec3 r2 = r3.cross(r1);
+  const Real qbar1 = q.dot(r1);
+  Mat3 Rr;
+  Rr.col(0) = r1;
+  Rr.col(1) = r2;
+  Rr.col(2) = r3;
+
+  Vec3 tha, thb;
+  Real ca, da, cb, db;
+  log_tangent(Rr.transpose() * Ra, tha, ca, da);
+  log_tangent(Rr.transpose() * Rb, thb, cb, db);
+
+  Vec7 loc;
+  loc(0) = l - e.rest_length;
+  loc.segment<3>(1) = tha - e.theta0_a;
+  loc.segment<3>(4) = thb - e.theta0_b;
+  local_energy(s, e.rest_length, loc, out.stretch, out.bend, out.twist);
+  const Vec7 fl = local_forces(s, e.rest_length, loc);
+
+  const Vec3 mua = tangent_inverse_transpose_times(tha, ca, da, fl.segment<3>(1));
+  const Vec3 mub = tangent_inverse_transpose_times(thb, cb, db, fl.segment<3>(4));
+  const Vec3 M = mua + mub;  // local components
+  const Vec3 h = fl(0) * r1 + (M(0) * qbar1 / (qbar2 * l) + M(1) / l) * r3 - (M(2) / l) * r2;
+  const Real k = M(0) / (2 * qbar2);
+  out.f_a = h;
+  out.f_b = -h;
+  out.m_a = k * qa2.cross(r3) - Rr * mua;
+  out.m_b = k * qb2v.cross(r3) - Rr * mub;
+}
+
+Real beam_energy(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
+                 const Quat& qa, const Quat& qb) {
+  const Vec7 loc =
+      local_deformations(e, xa, xb, qa.toRotationMatrix(), qb.toRotationMatrix());
+  Real st, be, tw;
+  local_energy(s, e.rest_length, loc, st, be, tw);
+  return st + be + tw;
+}
+
+}  // namespace braid

@@ -1,0 +1,161 @@
+// Corotational beam element: forces = -grad(energy) by finite differences with spin
+// perturbations, B matrix = fast kernel, rigid-motion invariance, analytic energies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/beam_element.h"
+#include "core/rotation.h"
+
+using namespace braid;
+
+namespace {
+
+struct Config {
+  Vec3 xa, xb;
+  Quat qa, qb;
+};
+
+// A curved, twisted reference element (a piece of a helix, scale L) and a random
+// large-ish deformation of it.
+void random_element(std::mt19937& rng, Real L, Element& e, Config& ref, Config& cur) {
+  std::normal_distribution<Real> n01;
+  auto rvec = [&] { return Vec3(n01(rng), n01(rng), n01(rng)); };
+  ref.xa = L * rvec();
+  ref.xb = ref.xa + L * Vec3(1, 0.1 * n01(rng), 0.1 * n01(rng));
+  const Vec3 t = (ref.xb - ref.xa).normalized();
+  // triads roughly aligned with the chord, tilted and twisted a little
+  Quat base = Quat::FromTwoVectors(Vec3::UnitX(), t);
+  ref.qa = (quat_exp(0.2 * rvec()) * base).normalized();
+  ref.qb = (quat_exp(0.2 * rvec()) * base).normalized();
+  e.nodes = {0, 1};
+  e.rest_length = (ref.xb - ref.xa).norm();
+  reference_rotations(ref.xa, ref.xb, ref.qa.toRotationMatrix(), ref.qb.toRotationMatrix(),
+                      e.theta0_a, e.theta0_b);
+  // deformed: big rigid rotation + stretch + local rotations
+  const Quat Q = quat_exp(2.5 * rvec().normalized());
+  cur.xa = Q * ref.xa + L * 0.05 * rvec();
+  cur.xb = Q * ref.xb + L * 0.05 * rvec();
+  cur.qa = (quat_exp(0.4 * rvec()) * Q * ref.qa).normalized();
+  cur.qb = (quat_exp(0.4 * rvec()) * Q * ref.qb).normalized();
+}
+
+Section test_section(Real L) {
+  Section s;
+  s.EA = 3.0;
+  s.GJ = 0.7 * L * L;
+  s.EI = 1.1 * L * L;
+  return s;
+}
+
+}  // namespace
+
+class BeamElementScale : public ::testing::TestWithParam<Real> {};
+
+// Forces on the nodes equal minus the energy gradient (central differences, spin
+// perturbations R <- exp(h e_i) R), relative error < 1e-6, at scales 1e-4 m (the stent
+// element), 1 m and 1e3 m.
+TEST_P(BeamElementScale, ForcesAreMinusEnergyGradient) {
+  const Real L = GetParam();
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 50; ++trial) {
+    Element e;
+    Config ref, c;
+    random_element(rng, L, e, ref, c);
+    const Section s = test_section(L);
+    ElementForces f;
+    beam_forces(s, e, c.xa, c.xb, c.qa, c.qb, f);
+    Eigen::Matrix<Real, 12, 1> grad, force;
+    force << f.f_a, f.m_a, f.f_b, f.m_b;
+    for (int i = 0; i < 12; ++i) {
+      const int blk = i / 3, k = i % 3;
+      const Real h = (blk % 2 == 0) ? 1e-6 * L : 1e-6;
+      Real E[2];
+      for (int sgn = 0; sgn < 2; ++sgn) {
+        Config p = c;
+        const Real d = sgn == 0 ? h : -h;
+        if (blk == 0) p.xa(k) += d;
+        if (blk == 2) p.xb(k) += d;
+        if (blk == 1) p.qa = rotate_spatial(p.qa, d * Vec3::Unit(k));
+        if (blk == 3) p.qb = rotate_spatial(p.qb, d * Vec3::Unit(k));
+        E[sgn] = beam_energy(s, e, p.xa, p.xb, p.qa, p.qb);
+      }
+      grad(i) = (E[0] - E[1]) / (2 * h);
+    }
+    // scale forces and moments to comparable units
+    Eigen::Matrix<Real, 12, 1> w;
+    for (int i = 0; i < 12; ++i) w(i) = ((i / 3) % 2 == 0) ? L : 1.0;
+    const Real err = ((force + grad).cwiseProduct(w)).norm();
+    const Real ref_norm = (grad.cwiseProduct(w)).norm();
+    EXPECT_LT(err, 1e-6 * ref_norm) << "trial " << trial;
+    EXPECT_NEAR(f.stretch + f.bend + f.twist, beam_energy(s, e, c.xa, c.xb, c.qa, c.qb),
+                1e-14 * ref_norm + 1e-300);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, BeamElementScale, ::testing::Values(1.5e-4, 1.0, 1e3));
+
+TEST(BeamElement, TransformationMatrixMatchesKernel) {
+  std::mt19937 rng(2);
+  for (int trial = 0; trial < 20; ++trial) {
+    Element e;
+    Config ref, c;
+    random_element(rng, 1.0, e, ref, c);
+    const Section s = test_section(1.0);
+    const Mat3 Ra = c.qa.toRotationMatrix(), Rb = c.qb.toRotationMatrix();
+    const auto loc = local_deformations(e, c.xa, c.xb, Ra, Rb);
+    const auto fg = transformation_matrix(e, c.xa, c.xb, Ra, Rb) * local_forces(s, e.rest_length, loc);
+    ElementForces f;
+    beam_forces(s, e, c.xa, c.xb, c.qa, c.qb, f);
+    Eigen::Matrix<Real, 12, 1> force;
+    force << f.f_a, f.m_a, f.f_b, f.m_b;
+    EXPECT_LT((fg + force).norm(), 1e-12 * fg.norm());
+  }
+}
+
+// Rigid translation and a 170 degree rotation about a skew axis of a curved element leave
+// zero local deformation, force and energy.
+TEST(BeamElement, RigidMotionIsStressFree) {
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    Element e;
+    Config ref, c;
+    random_element(rng, 1e-4, e, ref, c);
+    const Quat Q = quat_exp((170.0 * M_PI / 180) * Vec3(1, -2, 0.5).normalized());
+    const Vec3 T(3e-3, -1e-3, 2e-3);
+    Section s = test_section(1e-4);
+    ElementForces f;
+    beam_forces(s, e, Q * ref.xa + T, Q * ref.xb + T, Q * ref.qa, Q * ref.qb, f);
+    EXPECT_LT(f.stretch + f.bend + f.twist, 1e-25);
+    EXPECT_LT(f.f_a.norm() + f.f_b.norm(), 1e-9);
+    EXPECT_LT((f.m_a.norm() + f.m_b.norm()) / 1e-4, 1e-9);
+  }
+}
+
+// A circular arc element (radius rho, subtended angle phi): tangent triads at both ends.
+// From a straight reference, energy = ½ EI kappa^2 l0 with kappa = 2 sin(phi/2)... exactly
+// the Hermite value (2EI/l0) alpha^2, alpha = phi/2; twist about the chord gives ½GJ tau^2 l0.
+TEST(BeamElement, ArcAndTwistEnergies) {
+  Section s;
+  s.EA = 1;
+  s.EI = 2;
+  s.GJ = 3;
+  Element e;
+  e.rest_length = 0.1;
+  const Real phi = 0.3;
+  const Real chord = e.rest_length;  // inextensible chord
+  const Vec3 xa(0, 0, 0), xb(chord, 0, 0);
+  const Quat qa = quat_exp(Vec3(0, 0, -phi / 2)), qb = quat_exp(Vec3(0, 0, phi / 2));
+  ElementForces f;
+  beam_forces(s, e, xa, xb, qa, qb, f);
+  EXPECT_NEAR(f.bend, 2 * s.EI / e.rest_length * (phi * phi / 4), 1e-12);
+  EXPECT_NEAR(f.twist, 0, 1e-15);
+  const Real tau = 0.7;  // twist per length
+  beam_forces(s, e, xa, xb, Quat::Identity(), quat_exp(Vec3(tau * e.rest_length, 0, 0)), f);
+  EXPECT_NEAR(f.twist, 0.5 * s.GJ * tau * tau * e.rest_length, 1e-12);
+  EXPECT_NEAR(f.bend, 0, 1e-15);
+  // kappa0 of an element whose reference is the arc: (0, 0, phi / l0)
+  reference_rotations(xa, xb, qa.toRotationMatrix(), qb.toRotationMatrix(), e.theta0_a, e.theta0_b);
+  EXPECT_LT((element_kappa0(e) - Vec3(0, 0, phi / e.rest_length)).norm(), 1e-12);
+}

@@ -1,0 +1,56 @@
+// Rotations: exp/log round trips near 0, generic and near pi; the tangent operator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/rotation.h"
+
+using namespace braid;
+
+TEST(Rotation, ExpLogRoundTripAllAngles) {
+  std::mt19937 rng(3);
+  std::normal_distribution<Real> n01;
+  const Real angles[] = {0.0, 1e-12, 1e-7, 1e-3, 0.5, 2.0, 3.0, M_PI - 1e-6, M_PI - 1e-9};
+  for (Real a : angles) {
+    for (int k = 0; k < 20; ++k) {
+      const Vec3 axis = Vec3(n01(rng), n01(rng), n01(rng)).normalized();
+      const Vec3 th = a * axis;
+      const Mat3 R = rotation_exp(th);
+      EXPECT_LT((R.transpose() * R - Mat3::Identity()).norm(), 1e-14);
+      EXPECT_LT((rotation_log(R) - th).norm(), 1e-9 + 1e-12 * a) << "angle " << a;
+      EXPECT_LT((quat_log(quat_exp(th)) - th).norm(), 1e-12 * (1 + a)) << "angle " << a;
+      EXPECT_LT((quat_exp(th).toRotationMatrix() - R).norm(), 1e-14);
+    }
+  }
+}
+
+TEST(Rotation, LogAtExactlyPi) {
+  const Vec3 th = M_PI * Vec3(1, 2, 2) / 3;
+  const Vec3 l = rotation_log(rotation_exp(th));
+  EXPECT_NEAR(l.norm(), M_PI, 1e-12);
+  EXPECT_LT(std::min((l - th).norm(), (l + th).norm()), 1e-7);
+}
+
+TEST(Rotation, TangentInverseMatchesLeftPerturbation) {
+  // log(exp(h w) exp(th)) - th = h T^{-1}(th) w + O(h^2); central difference.
+  std::mt19937 rng(5);
+  std::normal_distribution<Real> n01;
+  for (Real a : {1e-5, 0.3, 1.5, 2.8}) {
+    const Vec3 th = a * Vec3(n01(rng), n01(rng), n01(rng)).normalized();
+    const Mat3 R = rotation_exp(th);
+    const Mat3 T = tangent_inverse(th);
+    const Real h = 1e-6;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 w = Vec3::Unit(i);
+      const Vec3 fd = (rotation_log(rotation_exp(h * w) * R) - rotation_log(rotation_exp(-h * w) * R)) / (2 * h);
+      EXPECT_LT((fd - T.col(i)).norm(), 1e-7) << "angle " << a;
+    }
+  }
+}
+
+TEST(Rotation, SkewVee) {
+  const Vec3 a(1, -2, 3), b(0.5, 4, -1);
+  EXPECT_LT((skew(a) * b - a.cross(b)).norm(), 1e-15);
+  EXPECT_LT((vee(skew(a)) - a).norm(), 1e-15);
+}
