@@ -2,24 +2,41 @@
 // for the rod model: lumped translational mass, isotropic (sphere) rotational inertia,
 // Rayleigh mass damping, rotations updated on SO(3).
 //
-// CONTRACT (implemented by integrator.cpp; see the essay there):
-//  - Adaptive mode: explicit predictor-corrector with a local error estimate
-//    (Zienkiewicz & Xie 1991 style), accept/reject, growth limits, and a hard cap from
-//    the element stability bound.
-//  - Fixed mode: the same scheme at a constant dt (still capped by stability unless
-//    `allow_unstable`).
-//  - relax(): damped dynamics to equilibrium under a residual-force tolerance
-//    (the quasi-static mode).
-// Force terms (contact, loads) are called through ForceTerm; driven/clamped nodes through
-// Kinematics.  A scene that adds no term pays nothing for it.
+// One step of size h from (x, q, v, w, a, alpha) (predictor-corrector = velocity Verlet,
+// Newmark beta = 0, gamma = 1/2, with the damping term treated implicitly):
+//
+//   predictor   x' = x + h v + h^2/2 a          q' = exp(h w + h^2/2 alpha) q
+//               v* = v + h a                    w* = w + h alpha    (seen by force terms)
+//   forces      F' = F_int(x', q') + sum_terms F(x', q', v*, w*)     (kinematics applied)
+//   corrector   v' = (v + h/2 (a + F'/m)) / (1 + psi h / 2),   a' = F'/m - psi v'
+//               (same for w', alpha' with J and the moments)
+//   error       e = h^2/6 |a' - a|  per node  (Zienkiewicz & Xie 1991 for beta = 0),
+//               eta = max_i max(e_x,i / l_i, e_theta,i) / tolerance,  l_i = node's element length
+//   adaptive    eta <= 1: accept, h <- min(h * min(growth_max, safety eta^(-1/3)), cap)
+//               eta  > 1: reject (terms not committed), h <- h * max(0.2, safety eta^(-1/3))
+//   cap         stability_factor * 2 / omega_max, omega_max^2 from a Gershgorin bound of the
+//               lumped-mass-normalised linear element stiffness (axial, bending, torsion).
+//
+// The inertia is isotropic (J I), so the gyroscopic term w x (J w) of Euler's equations
+// vanishes identically and spatial angular momentum J w obeys J w' = m exactly: the
+// rotational update above needs no correction term.
+//
+// Prescribed (clamped/driven) DOFs are set by Kinematics at every trial state and are
+// excluded from the dynamics, from the kinetic energy and from the damping; the support
+// reactions do external work  -1/2 (F_n + F_n+1) . dx  (and moments . dtheta).
+//
+// Threading: only through internal_forces() (deterministic) and the force terms; the
+// node loops here are serial and cheap, so runs are bitwise reproducible for a given
+// thread count (and for any count when the terms are).
 #pragma once
 
-#include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
 #include "core/energy.h"
 #include "core/force_term.h"
+#include "core/internal_forces.h"
 #include "core/rod_model.h"
 
 namespace braid {
@@ -48,6 +65,81 @@ class Kinematics {
   virtual const std::vector<int>& rotated_nodes() const = 0;
   /// Set x, v (resp. q, w) of the prescribed nodes at time t.
   virtual void apply(Real t, RodState& s) const = 0;
+};
+
+/// Quasi-static mode: damped dynamics until the residual (elastic + external) force and
+/// moment on every free node are below the tolerances.
+struct RelaxSettings {
+  Real force_tolerance = 0;    ///< max |f| over free nodes [N]
+  Real moment_tolerance = 0;   ///< max |m| over free nodes [N m]
+  Real max_time = std::numeric_limits<Real>::infinity();  ///< give up after this much simulated time [s]
+  long max_steps = 10000000;   ///< give up after this many steps
+};
+
+struct RelaxResult {
+  bool converged = false;
+  long steps = 0;
+  Real force_residual = 0;   ///< [N]
+  Real moment_residual = 0;  ///< [N m]
+};
+
+class Integrator {
+ public:
+  /// The model must outlive the integrator; `state` is advanced in place.
+  Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings = {});
+
+  /// Force terms (not owned) and the prescribed motion (not owned, may be null).
+  void add_term(ForceTerm* term);
+  void set_kinematics(const Kinematics* kinematics);
+
+  /// One accepted step, at most `dt_limit` long; returns its size [s].
+  Real step(Real dt_limit = std::numeric_limits<Real>::infinity());
+  /// Steps until state.time == t_end (the last step is shortened to land on it).
+  void advance_to(Real t_end);
+  /// Damped dynamics to equilibrium (see RelaxSettings).
+  RelaxResult relax(const RelaxSettings& settings);
+
+  /// Energies at the current state: strain split, kinetic, damping dissipation, support
+  /// work, plus every term's add_energies().
+  EnergyTally energies() const;
+  /// Per-element energies and total nodal forces (internal + terms) at the current state.
+  const ElementEnergies& element_energies() const { return element_energies_; }
+  const NodalForces& forces() const { return force_; }
+  /// Largest |f| and |m| over free nodes at the current state.
+  void residual(Real& force, Real& moment) const;
+
+  Real stable_dt() const { return dt_stable_; }  ///< element stability bound (unfactored) [s]
+  Real next_dt() const { return dt_; }           ///< the next trial step [s]
+  long steps() const { return steps_; }
+  long rejected_steps() const { return rejected_; }
+  const IntegratorSettings& settings() const { return settings_; }
+  void set_settings(const IntegratorSettings& s);
+
+  /// Full dynamic state, tallies and term histories, for bitwise checkpoint-restart.
+  void save_state(std::vector<Real>& out) const;
+  void load_state(const std::vector<Real>& in);
+
+ private:
+  void initialize();
+  void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies);
+  Real cap() const;
+
+  const RodModel& model_;
+  RodState& state_;
+  IntegratorSettings settings_;
+  std::vector<ForceTerm*> terms_;
+  const Kinematics* kinematics_ = nullptr;
+  std::vector<char> fixed_x_, fixed_r_;
+  std::vector<Real> length_scale_;
+  std::vector<Vec3> a_, alpha_;
+  NodalForces force_, trial_force_;
+  ElementEnergies element_energies_, trial_energies_;
+  InternalForceWorkspace workspace_;
+  RodState trial_;
+  Real dt_ = 0, dt_stable_ = 0;
+  Real damping_dissipated_ = 0, support_work_ = 0;
+  long steps_ = 0, rejected_ = 0;
+  bool initialized_ = false;
 };
 
 }  // namespace braid

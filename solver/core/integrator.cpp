@@ -1,0 +1,361 @@
+// Explicit predictor-corrector integrator; the scheme is described in integrator.h.
+#include "core/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "core/errors.h"
+#include "core/rotation.h"
+
+namespace braid {
+namespace {
+
+std::string at(int node, const char* what, Real t) {
+  std::ostringstream os;
+  os << what << " at node " << node << ", t = " << t << " s";
+  return os.str();
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+}  // namespace
+
+Integrator::Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings)
+    : model_(model), state_(state) {
+  set_settings(settings);
+  const int n = model.num_nodes();
+  if (static_cast<int>(state.x.size()) != n || state.q.size() != state.x.size() ||
+      state.v.size() != state.x.size() || state.w.size() != state.x.size())
+    throw InputError("integrator: state size does not match the model's node count");
+  fixed_x_.assign(n, 0);
+  fixed_r_.assign(n, 0);
+  length_scale_.assign(n, 0);
+  std::vector<int> count(n, 0);
+  for (const Element& e : model.elements)
+    for (int k : e.nodes) {
+      length_scale_[k] += e.rest_length;
+      ++count[k];
+    }
+  for (int i = 0; i < n; ++i) length_scale_[i] = count[i] ? length_scale_[i] / count[i] : 1;
+  a_.assign(n, Vec3::Zero());
+  alpha_.assign(n, Vec3::Zero());
+}
+
+void Integrator::set_settings(const IntegratorSettings& s) {
+  if (!(s.dt > 0) || !(s.dt_min > 0) || !(s.dt_max > 0) || !(s.tolerance > 0) ||
+      !(s.safety > 0) || !(s.growth_max >= 1) || !(s.stability_factor > 0) || !(s.psi >= 0))
+    throw InputError("integrator: settings out of range (dt, dt_min, dt_max, tolerance, safety > 0, "
+                     "growth_max >= 1, psi >= 0)");
+  settings_ = s;
+  if (dt_ == 0 || settings_.mode == IntegratorSettings::Mode::kFixed) dt_ = s.dt;
+  dt_ = std::min(dt_, s.dt_max);
+}
+
+void Integrator::add_term(ForceTerm* term) { terms_.push_back(term); }
+
+void Integrator::set_kinematics(const Kinematics* k) {
+  kinematics_ = k;
+  std::fill(fixed_x_.begin(), fixed_x_.end(), 0);
+  std::fill(fixed_r_.begin(), fixed_r_.end(), 0);
+  if (!k) return;
+  for (int i : k->translated_nodes()) fixed_x_.at(i) = 1;
+  for (int i : k->rotated_nodes()) fixed_r_.at(i) = 1;
+  initialized_ = false;
+}
+
+Real Integrator::cap() const {
+  return std::min(settings_.dt_max, settings_.stability_factor * dt_stable_);
+}
+
+void Integrator::evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies) {
+  if (kinematics_) kinematics_->apply(s.time, s);
+  internal_forces(model_, s, out, &energies, &workspace_);
+  for (ForceTerm* t : terms_) t->accumulate(model_, s, dt, out);
+  const int n = model_.num_nodes();
+  for (int i = 0; i < n; ++i) {
+    if (!finite(out.f[i])) throw InstabilityError(at(i, "non-finite force", s.time));
+    if (!finite(out.m[i])) throw InstabilityError(at(i, "non-finite moment", s.time));
+  }
+}
+
+void Integrator::initialize() {
+  // Element stability bound: Gershgorin row sums of M^-1/2 K M^-1/2 for the linear
+  // straight-beam stiffness of every element (axial EA/l, bending EI/l^3 [12 6l 4l^2 2l^2],
+  // torsion GJ/l), accumulated per node; omega_max^2 <= the largest row sum.
+  const int n = model_.num_nodes();
+  std::vector<Real> st(n, 0), sr(n, 0);
+  for (const Element& e : model_.elements) {
+    const Section& s = model_.sections[e.section];
+    const Real l = e.rest_length;
+    for (int end = 0; end < 2; ++end) {
+      const int i = e.nodes[end], j = e.nodes[1 - end];
+      const Real mi = model_.node_mass[i], mj = model_.node_mass[j];
+      const Real Ji = model_.node_inertia[i], Jj = model_.node_inertia[j];
+      if (!(mi > 0) || !(Ji > 0) || !(mj > 0) || !(Jj > 0))
+        throw InputError("integrator: every node needs a positive mass and rotational inertia");
+      const Real kb = s.EI / (l * l * l);
+      const Real axial = s.EA / l * (1 / mi + 1 / std::sqrt(mi * mj));
+      const Real trans = kb * (12 / mi + 6 * l / std::sqrt(mi * Ji) + 12 / std::sqrt(mi * mj) +
+                               6 * l / std::sqrt(mi * Jj));
+      const Real bend = kb * (6 * l / std::sqrt(Ji * mi) + 4 * l * l / Ji + 6 * l / std::sqrt(Ji * mj) +
+                              2 * l * l / std::sqrt(Ji * Jj));
+      const Real tors = s.GJ / l * (1 / Ji + 1 / std::sqrt(Ji * Jj));
+      st[i] += std::max(axial, trans);
+      sr[i] += std::max(bend, tors);
+    }
+  }
+  Real w2 = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!fixed_x_[i]) w2 = std::max(w2, st[i]);
+    if (!fixed_r_[i]) w2 = std::max(w2, sr[i]);
+  }
+  dt_stable_ = w2 > 0 ? 2 / std::sqrt(w2) : std::numeric_limits<Real>::infinity();
+
+  evaluate(state_, 0, force_, element_energies_);
+  for (ForceTerm* t : terms_) t->commit();
+  const Real psi = settings_.psi;
+  for (int i = 0; i < n; ++i) {
+    a_[i] = fixed_x_[i] ? Vec3::Zero() : Vec3(force_.f[i] / model_.node_mass[i] - psi * state_.v[i]);
+    alpha_[i] = fixed_r_[i] ? Vec3::Zero()
+                            : Vec3(force_.m[i] / model_.node_inertia[i] - psi * state_.w[i]);
+  }
+  initialized_ = true;
+}
+
+Real Integrator::step(Real dt_limit) {
+  if (!initialized_) initialize();
+  if (!(dt_limit > 0)) throw InputError("integrator: step limit must be > 0");
+  const bool adaptive = settings_.mode == IntegratorSettings::Mode::kAdaptive;
+  const int n = model_.num_nodes();
+  const Real psi = settings_.psi;
+  std::vector<Vec3> a1(n), al1(n);
+  for (;;) {
+    Real h;
+    if (adaptive)
+      h = std::min(dt_, cap());
+    else
+      h = settings_.allow_unstable ? settings_.dt : std::min(settings_.dt, cap());
+    bool clipped = false;
+    if (h >= dt_limit) {
+      h = dt_limit;
+      clipped = true;
+    }
+    // predictor
+    trial_ = state_;
+    trial_.time = state_.time + h;
+    const Real h2 = Real(0.5) * h * h;
+    for (int i = 0; i < n; ++i) {
+      if (!fixed_x_[i]) {
+        trial_.x[i] = state_.x[i] + h * state_.v[i] + h2 * a_[i];
+        trial_.v[i] = state_.v[i] + h * a_[i];
+      }
+      if (!fixed_r_[i]) {
+        trial_.q[i] = rotate_spatial(state_.q[i], h * state_.w[i] + h2 * alpha_[i]);
+        trial_.w[i] = state_.w[i] + h * alpha_[i];
+      }
+    }
+    evaluate(trial_, h, trial_force_, trial_energies_);
+    // corrector and error estimate
+    const Real damp = 1 / (1 + Real(0.5) * psi * h);
+    Real eta = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!fixed_x_[i]) {
+        const Vec3 fm = trial_force_.f[i] / model_.node_mass[i];
+        const Vec3 v1 = (state_.v[i] + Real(0.5) * h * (a_[i] + fm)) * damp;
+        trial_.v[i] = v1;
+        a1[i] = fm - psi * v1;
+        eta = std::max(eta, (a1[i] - a_[i]).norm() / length_scale_[i]);
+      } else {
+        a1[i].setZero();
+      }
+      if (!fixed_r_[i]) {
+        const Vec3 mj = trial_force_.m[i] / model_.node_inertia[i];
+        const Vec3 w1 = (state_.w[i] + Real(0.5) * h * (alpha_[i] + mj)) * damp;
+        trial_.w[i] = w1;
+        al1[i] = mj - psi * w1;
+        eta = std::max(eta, (al1[i] - alpha_[i]).norm());
+      } else {
+        al1[i].setZero();
+      }
+    }
+    eta *= h * h / (6 * settings_.tolerance);
+    if (adaptive && eta > 1 && h > settings_.dt_min) {
+      ++rejected_;
+      dt_ = h * std::max(Real(0.2), settings_.safety * std::pow(eta, Real(-1) / 3));
+      if (dt_ < settings_.dt_min) {
+        std::ostringstream os;
+        os << "time step collapsed below dt_min = " << settings_.dt_min << " s at t = " << state_.time
+           << " s (error estimate " << eta << " x tolerance)";
+        throw InstabilityError(os.str());
+      }
+      continue;
+    }
+    // accept
+    for (int i = 0; i < n; ++i) {
+      if (!finite(trial_.x[i]) || !finite(trial_.v[i]))
+        throw InstabilityError(at(i, "non-finite position/velocity", trial_.time));
+      if (!finite(trial_.w[i]) || !std::isfinite(trial_.q[i].w()))
+        throw InstabilityError(at(i, "non-finite orientation/angular velocity", trial_.time));
+    }
+    Real dissipated = 0, support = 0;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 dx = trial_.x[i] - state_.x[i];
+      if (!fixed_x_[i])
+        dissipated += psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
+      else
+        support -= Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
+      if (!fixed_r_[i]) {
+        const Vec3 dth = h * state_.w[i] + h2 * alpha_[i];
+        dissipated += psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
+      } else {
+        const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
+        support -= Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
+      }
+    }
+    damping_dissipated_ += dissipated;
+    support_work_ += support;
+    for (ForceTerm* t : terms_) t->commit();
+    std::swap(state_.x, trial_.x);
+    std::swap(state_.q, trial_.q);
+    std::swap(state_.v, trial_.v);
+    std::swap(state_.w, trial_.w);
+    state_.time = trial_.time;
+    std::swap(force_, trial_force_);
+    std::swap(element_energies_, trial_energies_);
+    std::swap(a_, a1);
+    std::swap(alpha_, al1);
+    ++steps_;
+    if (adaptive && !clipped) {
+      const Real grow = eta > 0 ? settings_.safety * std::pow(eta, Real(-1) / 3) : settings_.growth_max;
+      dt_ = std::min(h * std::min(settings_.growth_max, grow), cap());
+    }
+    return h;
+  }
+}
+
+void Integrator::advance_to(Real t_end) {
+  // Land exactly on t_end; steps shorter than 1e-9 of the current step are skipped.
+  while (t_end - state_.time > 1e-9 * std::max(dt_, settings_.dt_min)) step(t_end - state_.time);
+}
+
+void Integrator::residual(Real& force, Real& moment) const {
+  force = moment = 0;
+  for (int i = 0; i < model_.num_nodes(); ++i) {
+    if (!fixed_x_[i]) force = std::max(force, force_.f[i].norm());
+    if (!fixed_r_[i]) moment = std::max(moment, force_.m[i].norm());
+  }
+}
+
+RelaxResult Integrator::relax(const RelaxSettings& rs) {
+  if (!initialized_) initialize();
+  RelaxResult r;
+  const Real t0 = state_.time;
+  for (;;) {
+    residual(r.force_residual, r.moment_residual);
+    if (r.force_residual <= rs.force_tolerance && r.moment_residual <= rs.moment_tolerance) {
+      r.converged = true;
+      break;
+    }
+    if (r.steps >= rs.max_steps || state_.time - t0 >= rs.max_time) break;
+    step();
+    ++r.steps;
+  }
+  return r;
+}
+
+EnergyTally Integrator::energies() const {
+  EnergyTally t;
+  add_strain_energies(element_energies_, t);
+  Real k = 0;
+  for (int i = 0; i < model_.num_nodes(); ++i) {
+    if (!fixed_x_[i]) k += model_.node_mass[i] * state_.v[i].squaredNorm();
+    if (!fixed_r_[i]) k += model_.node_inertia[i] * state_.w[i].squaredNorm();
+  }
+  t.kinetic = Real(0.5) * k;
+  t.damping_dissipated = damping_dissipated_;
+  t.external_work = support_work_;
+  for (const ForceTerm* term : terms_) term->add_energies(t);
+  return t;
+}
+
+// Layout: [version, N, E, initialized, time, dt, dt_stable, steps, rejected, damping, support,
+//          per node x3 q4 v3 w3 a3 alpha3 f3 m3, per element stretch bend twist,
+//          per term: size, data...]
+void Integrator::save_state(std::vector<Real>& out) const {
+  const int n = model_.num_nodes(), ne = model_.num_elements();
+  out.clear();
+  out.insert(out.end(), {1.0, Real(n), Real(ne), Real(initialized_), state_.time, dt_, dt_stable_,
+                         Real(steps_), Real(rejected_), damping_dissipated_, support_work_});
+  auto put = [&](const Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); };
+  for (int i = 0; i < n; ++i) {
+    put(state_.x[i]);
+    out.insert(out.end(), {state_.q[i].w(), state_.q[i].x(), state_.q[i].y(), state_.q[i].z()});
+    put(state_.v[i]);
+    put(state_.w[i]);
+    put(a_[i]);
+    put(alpha_[i]);
+    put(initialized_ ? force_.f[i] : Vec3::Zero());
+    put(initialized_ ? force_.m[i] : Vec3::Zero());
+  }
+  for (int e = 0; e < ne; ++e) {
+    const bool have = initialized_ && static_cast<int>(element_energies_.stretch.size()) == ne;
+    out.insert(out.end(), {have ? element_energies_.stretch[e] : 0, have ? element_energies_.bend[e] : 0,
+                           have ? element_energies_.twist[e] : 0});
+  }
+  for (const ForceTerm* t : terms_) {
+    std::vector<Real> ts;
+    t->save_state(ts);
+    out.push_back(Real(ts.size()));
+    out.insert(out.end(), ts.begin(), ts.end());
+  }
+}
+
+void Integrator::load_state(const std::vector<Real>& in) {
+  const int n = model_.num_nodes(), ne = model_.num_elements();
+  if (in.size() < 11 || in[0] != 1.0 || in[1] != n || in[2] != ne)
+    throw InputError("checkpoint does not match this model (version, node or element count)");
+  size_t p = 3;
+  const bool init = in[p++] != 0;
+  state_.time = in[p++];
+  dt_ = in[p++];
+  dt_stable_ = in[p++];
+  steps_ = static_cast<long>(in[p++]);
+  rejected_ = static_cast<long>(in[p++]);
+  damping_dissipated_ = in[p++];
+  support_work_ = in[p++];
+  const size_t need = p + size_t(n) * 25 + size_t(ne) * 3;
+  if (in.size() < need) throw InputError("checkpoint is truncated");
+  auto get = [&]() { Vec3 v(in[p], in[p + 1], in[p + 2]); p += 3; return v; };
+  force_.reset(n);
+  element_energies_.stretch.resize(ne);
+  element_energies_.bend.resize(ne);
+  element_energies_.twist.resize(ne);
+  for (int i = 0; i < n; ++i) {
+    state_.x[i] = get();
+    state_.q[i] = Quat(in[p], in[p + 1], in[p + 2], in[p + 3]);
+    p += 4;
+    state_.v[i] = get();
+    state_.w[i] = get();
+    a_[i] = get();
+    alpha_[i] = get();
+    force_.f[i] = get();
+    force_.m[i] = get();
+  }
+  for (int e = 0; e < ne; ++e) {
+    element_energies_.stretch[e] = in[p++];
+    element_energies_.bend[e] = in[p++];
+    element_energies_.twist[e] = in[p++];
+  }
+  for (ForceTerm* t : terms_) {
+    if (p >= in.size()) throw InputError("checkpoint is missing force-term history");
+    const size_t m = static_cast<size_t>(in[p++]);
+    if (p + m > in.size()) throw InputError("checkpoint is truncated (force-term history)");
+    t->load_state(std::vector<Real>(in.begin() + p, in.begin() + p + m));
+    p += m;
+  }
+  initialized_ = init;
+}
+
+}  // namespace braid
