@@ -33,7 +33,7 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
   }
   const Element* el = model.elements.data();
   ElementForces* buf = w.element.data();
-#pragma omp parallel
+#pragma omp parallel if (ne >= 512)
   {
 #pragma omp for schedule(static)
     for (int e = 0; e < ne; ++e) {

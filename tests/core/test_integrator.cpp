@@ -1,0 +1,238 @@
+// Integrator: free vibration frequency and energy conservation of a cantilever, damped
+// energy balance, bitwise checkpoint-restart, thread-count independence, instability
+// detection, stability bound at the paper's wire scale.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/integrator.h"
+#include "core/rod_builder.h"
+#include "core/rotation.h"
+#include "sim/loads.h"
+
+using namespace braid;
+
+namespace {
+
+// Paper wire: d = 0.04 mm, E = 225 GPa, G = 98 GPa, rho = 9130 kg/m^3.
+Section paper_wire() { return circular_section(40e-6, 225e9, 98e9, 9130); }
+
+struct Cantilever {
+  RodModel model;
+  RodState state;
+  std::unique_ptr<PrescribedMotion> clamp;
+};
+
+// Cantilever along x of length L, N elements, clamped at node 0; optional initial
+// deflection in y with the first mode shape (amplitude A at the tip).
+Cantilever cantilever(Real L, int N, Real sphere_radius, Real A = 0) {
+  Cantilever c;
+  WireInput w;
+  w.reference = straight_wire(Vec3::Zero(), Vec3::UnitX(), L, N);
+  w.current = w.reference;
+  if (A != 0) {
+    const Real b = 1.875104068711961;
+    const Real sg = (std::cosh(b) + std::cos(b)) / (std::sinh(b) + std::sin(b));
+    auto phi = [&](Real s) { return std::cosh(b * s) - std::cos(b * s) - sg * (std::sinh(b * s) - std::sin(b * s)); };
+    auto dphi = [&](Real s) { return b * (std::sinh(b * s) + std::sin(b * s) - sg * (std::cosh(b * s) - std::cos(b * s))); };
+    const Real scale = A / phi(1);
+    for (int i = 0; i <= N; ++i) {
+      const Real s = Real(i) / N;
+      w.current.x[i].y() = scale * phi(s);
+      w.current.R[i] = rotation_exp(Vec3(0, 0, std::atan(scale * dphi(s) / L)));
+    }
+  }
+  MassOptions mo;
+  mo.sphere_radius = sphere_radius;
+  c.model = rod_model({paper_wire()}, {w}, mo, c.state);
+  NodeDriver d;
+  d.node = 0;
+  c.clamp = std::make_unique<PrescribedMotion>(c.state, std::vector<NodeDriver>{d});
+  return c;
+}
+
+}  // namespace
+
+// First bending frequency within 1 % of 1.875104^2 sqrt(EI / (rho A L^4)) / (2 pi), and
+// total energy of the undamped run bounded (|E - E0| / E0 < 1e-3 over 3 periods).
+TEST(Integrator, CantileverFrequencyAndEnergyDrift) {
+  const Real L = 5e-3;
+  const int N = 20;
+  for (auto mode : {IntegratorSettings::Mode::kFixed, IntegratorSettings::Mode::kAdaptive}) {
+    Cantilever c = cantilever(L, N, 0.5 * L / N, 1e-3 * L);
+    IntegratorSettings s;
+    s.mode = mode;
+    s.psi = 0;
+    s.dt = 1.0;  // capped by the stability bound
+    s.dt_max = 1.0;
+    Integrator integ(c.model, c.state, s);
+    integ.set_kinematics(c.clamp.get());
+    const Section sec = paper_wire();
+    const Real f_exact = std::pow(1.875104068711961, 2) * std::sqrt(sec.EI / (sec.rho_A * std::pow(L, 4))) / (2 * M_PI);
+    const int tip = N;
+    Real E0 = -1, drift = 0;
+    std::vector<Real> crossings;
+    Real y_prev = c.state.x[tip].y(), t_prev = 0;
+    while (crossings.size() < 7) {
+      integ.step();
+      const EnergyTally e = integ.energies();
+      const Real E = e.strain() + e.kinetic;
+      if (E0 < 0) E0 = E;
+      drift = std::max(drift, std::abs(E - E0) / E0);
+      const Real y = c.state.x[tip].y(), t = c.state.time;
+      if ((y_prev > 0) != (y > 0)) crossings.push_back(t_prev + (t - t_prev) * y_prev / (y_prev - y));
+      y_prev = y;
+      t_prev = t;
+      ASSERT_LT(t, 20 / f_exact);
+    }
+    const Real period = (crossings[6] - crossings[0]) / 3;
+    const Real err = std::abs(1 / period - f_exact) / f_exact;
+    std::printf("[measured] mode %d: f = %.6g Hz (exact %.6g), rel error %.2e, energy drift %.2e, steps %ld, dt %.3g s\n",
+                int(mode), 1 / period, f_exact, err, drift, integ.steps(), integ.stable_dt());
+    EXPECT_LT(err, 0.01);
+    EXPECT_LT(drift, 1e-3);
+  }
+}
+
+// With damping and a ramped tip load, strain + kinetic + damping - external work stays
+// constant to 1e-3 of the external work.
+TEST(Integrator, DampedEnergyBalance) {
+  const Real L = 5e-3;
+  Cantilever c = cantilever(L, 10, 0.5 * L / 10);
+  IntegratorSettings s;
+  s.psi = 2000;
+  s.dt = 1.0;
+  s.dt_max = 1.0;
+  Integrator integ(c.model, c.state, s);
+  integ.set_kinematics(c.clamp.get());
+  NodalLoad l;
+  l.node = 10;
+  l.force = Vec3(0, 1e-4, 2e-5);
+  l.moment = Vec3(1e-8, 0, 0);
+  l.ramp = {0, 2e-3};
+  NodalLoads loads(c.state, {l});
+  integ.add_term(&loads);
+  integ.advance_to(5e-3);
+  const EnergyTally e = integ.energies();
+  const Real balance = e.strain() + e.kinetic + e.damping_dissipated - e.external_work;
+  std::printf("[measured] W = %.4e J, U = %.4e, K = %.3e, D = %.4e, imbalance %.2e\n", e.external_work,
+              e.strain(), e.kinetic, e.damping_dissipated, balance / e.external_work);
+  EXPECT_GT(e.damping_dissipated, 0);
+  EXPECT_LT(std::abs(balance), 1e-3 * e.external_work);
+}
+
+// A run split at a checkpoint is bitwise identical to the unsplit run.
+TEST(Integrator, CheckpointRestartIsBitwise) {
+  auto run = [](int split) {
+    Cantilever c = cantilever(5e-3, 10, 2.5e-4);
+    IntegratorSettings s;
+    s.dt = 1.0;
+    s.dt_max = 1.0;
+    s.psi = 500;
+    NodalLoad l;
+    l.node = 10;
+    l.force = Vec3(0, 1e-4, 0);
+    l.follower = true;
+    std::vector<Real> ckpt;
+    const RodState initial = c.state;  // a restart rebuilds the scene from its initial state
+    {
+      NodalLoads loads(c.state, {l});
+      Integrator integ(c.model, c.state, s);
+      integ.set_kinematics(c.clamp.get());
+      integ.add_term(&loads);
+      for (int i = 0; i < split; ++i) integ.step();
+      integ.save_state(ckpt);
+    }
+    RodState fresh = initial;  // overwritten by load_state
+    NodalLoads loads(initial, {l});
+    Integrator integ(c.model, fresh, s);
+    integ.set_kinematics(c.clamp.get());
+    integ.add_term(&loads);
+    integ.load_state(ckpt);
+    for (int i = split; i < 300; ++i) integ.step();
+    return std::make_pair(fresh, integ.energies());
+  };
+  const auto a = run(0), b = run(137);
+  for (size_t i = 0; i < a.first.x.size(); ++i) {
+    EXPECT_EQ(a.first.x[i], b.first.x[i]);
+    EXPECT_EQ(a.first.q[i].coeffs(), b.first.q[i].coeffs());
+    EXPECT_EQ(a.first.w[i], b.first.w[i]);
+  }
+  EXPECT_EQ(a.second.external_work, b.second.external_work);
+  EXPECT_EQ(a.second.damping_dissipated, b.second.damping_dissipated);
+  EXPECT_EQ(a.first.time, b.first.time);
+}
+
+// internal_forces gives bitwise identical results with 1 and 2 threads.
+TEST(Integrator, InternalForcesIndependentOfThreadCount) {
+  std::vector<WireInput> wires;
+  for (int k = 0; k < 4; ++k) {
+    WireInput w;
+    w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 8e-3, 1.0, 200, k * M_PI / 2);
+    w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(1, 0.2, 0.1), 20e-3, 200);
+    wires.push_back(w);
+  }
+  RodState st;
+  RodModel m = rod_model({paper_wire()}, wires, {}, st);
+  NodalForces f1, f2;
+  ElementEnergies e1, e2;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  internal_forces(m, st, f1, &e1);
+  omp_set_num_threads(2);
+  internal_forces(m, st, f2, &e2);
+  omp_set_num_threads(saved);
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    EXPECT_EQ(f1.f[i], f2.f[i]);
+    EXPECT_EQ(f1.m[i], f2.m[i]);
+  }
+  EXPECT_EQ(e1.bend, e2.bend);
+  EXPECT_GT(f1.f[50].norm(), 0);
+}
+
+// NaN input and a collapsing step are InstabilityErrors naming the node / dt_min.
+TEST(Integrator, DetectsInstability) {
+  Cantilever c = cantilever(5e-3, 4, 0);
+  c.state.x[2].x() = std::nan("");
+  Integrator integ(c.model, c.state);
+  try {
+    integ.step();
+    FAIL() << "no exception";
+  } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("node"), std::string::npos) << e.what();
+  }
+  Cantilever d = cantilever(5e-3, 4, 0);
+  IntegratorSettings s;
+  s.tolerance = 1e-300;  // impossible accuracy: the step must collapse
+  s.dt_min = 1e-12;
+  d.state.v[4] = Vec3(0, 1, 0);
+  Integrator i2(d.model, d.state, s);
+  EXPECT_THROW(for (int k = 0; k < 100; ++k) i2.step(), InstabilityError);
+}
+
+// SPEC "Scales": bending with the sphere inertia of the wire radius governs at
+// ~2.2e-8 s for 0.15 mm elements; the Gershgorin bound is at most ~20 % below it.  An
+// unstable fixed step (2x the exact limit) blows up; the capped step does not.
+TEST(Integrator, StabilityBoundAtPaperScale) {
+  const int N = 30;
+  Cantilever c = cantilever(N * 0.15e-3, N, 0);
+  Integrator integ(c.model, c.state);
+  integ.set_kinematics(c.clamp.get());
+  integ.step();
+  std::printf("[measured] stability bound %.4g s (SPEC estimate 2.2e-8 s)\n", integ.stable_dt());
+  EXPECT_GT(integ.stable_dt(), 0.75 * 2.2e-8);
+  EXPECT_LT(integ.stable_dt(), 1.02 * 2.2e-8);
+
+  Cantilever u = cantilever(N * 0.15e-3, N, 0);
+  u.state.w[N / 2] = Vec3(0, 0, 1);  // excite the highest modes
+  IntegratorSettings s;
+  s.mode = IntegratorSettings::Mode::kFixed;
+  s.dt = 2.0 * 2.2e-8;
+  s.allow_unstable = true;
+  s.psi = 0;
+  Integrator bad(u.model, u.state, s);
+  bad.set_kinematics(u.clamp.get());
+  EXPECT_THROW(for (int k = 0; k < 20000; ++k) bad.step(), InstabilityError);
+}
