@@ -1,0 +1,162 @@
+#include "core/broad_phase.h"
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <cstdlib>
+#include <limits>
+
+#include <omp.h>
+
+#include "core/errors.h"
+#include "core/segment_distance.h"
+
+namespace braid {
+
+BroadPhase::BroadPhase(const RodModel& model, const BroadPhaseParams& params)
+    : model_(&model), params_(params) {
+  if (!(params.skin > 0)) throw InputError("broad phase: skin must be > 0");
+  if (params.exclude_neighbours < 1) throw InputError("broad phase: exclude_neighbours must be >= 1");
+  const int E = model.num_elements();
+  radius_.resize(E);
+  wire_.resize(E);
+  local_.resize(E);
+  for (int e = 0; e < E; ++e) {
+    const Element& el = model.elements[e];
+    radius_[e] = std::max(model.node_radius[el.nodes[0]], model.node_radius[el.nodes[1]]);
+    wire_[e] = el.wire;
+    local_[e] = e - model.wires[el.wire].first_element;
+  }
+}
+
+bool BroadPhase::excluded(int a, int b) const {
+  if (wire_[a] == wire_[b] && std::abs(local_[a] - local_[b]) <= params_.exclude_neighbours) return true;
+  const auto& na = model_->elements[a].nodes;
+  const auto& nb = model_->elements[b].nodes;
+  return na[0] == nb[0] || na[0] == nb[1] || na[1] == nb[0] || na[1] == nb[1];
+}
+
+bool BroadPhase::update(const std::vector<Vec3>& x) {
+  ++updates_;
+  if (x_build_.size() != x.size()) {
+    build(x);
+    return true;
+  }
+  Real m2 = 0;
+  const int n = static_cast<int>(x.size());
+  for (int i = 0; i < n; ++i) m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+  last_max_disp_ = std::sqrt(m2);
+  if (last_max_disp_ > 0.5 * params_.skin) {
+    build(x);
+    return true;
+  }
+  return false;
+}
+
+namespace {
+struct Box {
+  Vec3 lo, hi;
+};
+inline bool overlap(const Box& a, const Box& b) {
+  return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
+}
+}  // namespace
+
+void BroadPhase::build(const std::vector<Vec3>& x) {
+  ++builds_;
+  x_build_ = x;
+  last_max_disp_ = 0;
+  const RodModel& m = *model_;
+  const int E = m.num_elements();
+  pairs_.clear();
+  if (E < 2) return;
+  // 1. Inflated boxes and the cell size.
+  std::vector<Box> box(E);
+  Real h = 0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
+  for (int e = 0; e < E; ++e) {
+    const Vec3& p = x[m.elements[e].nodes[0]];
+    const Vec3& q = x[m.elements[e].nodes[1]];
+    const Real pad = radius_[e] + 0.5 * params_.skin;
+    box[e].lo = p.cwiseMin(q).array() - pad;
+    box[e].hi = p.cwiseMax(q).array() + pad;
+    h = std::max(h, (box[e].hi - box[e].lo).maxCoeff());
+    lo = lo.cwiseMin(box[e].lo);
+    hi = hi.cwiseMax(box[e].hi);
+  }
+  // 2. Grid: cap the cell count at ~8 per element so a spread-out scene stays cheap.
+  std::array<long, 3> n;
+  auto dims = [&](Real hh) {
+    for (int a = 0; a < 3; ++a) n[a] = std::max<long>(1, static_cast<long>(std::floor((hi[a] - lo[a]) / hh)) + 1);
+    return n[0] * n[1] * n[2];
+  };
+  const long cap = 8L * E + 64;
+  long total = dims(h);
+  while (total > cap) {
+    h *= std::cbrt(static_cast<Real>(total) / cap) * 1.01;
+    total = dims(h);
+  }
+  cells_ = static_cast<int>(total);
+  std::vector<int> cell_of(E);
+  std::vector<int> start(total + 1, 0);
+  auto coord = [&](const Vec3& c, int a) {
+    return std::clamp<long>(static_cast<long>(std::floor((c[a] - lo[a]) / h)), 0, n[a] - 1);
+  };
+  for (int e = 0; e < E; ++e) {
+    const Vec3 c = 0.5 * (box[e].lo + box[e].hi);
+    cell_of[e] = static_cast<int>((coord(c, 0) * n[1] + coord(c, 1)) * n[2] + coord(c, 2));
+    ++start[cell_of[e] + 1];
+  }
+  for (long c = 0; c < total; ++c) start[c + 1] += start[c];
+  std::vector<int> members(E);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int e = 0; e < E; ++e) members[fill[cell_of[e]]++] = e;
+  }
+  // 3. Pairs: 27-cell stencil, box test, then the exact segment distance cut.
+  const int T = omp_get_max_threads();
+  std::vector<std::vector<ElementPair>> local(T);
+#pragma omp parallel
+  {
+    std::vector<ElementPair>& out = local[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (int a = 0; a < E; ++a) {
+      const long c = cell_of[a];
+      const long ci = c / (n[1] * n[2]), cj = (c / n[2]) % n[1], ck = c % n[2];
+      const Vec3& p0 = x[m.elements[a].nodes[0]];
+      const Vec3& p1 = x[m.elements[a].nodes[1]];
+      for (long i = std::max<long>(ci - 1, 0); i <= std::min(ci + 1, n[0] - 1); ++i)
+        for (long j = std::max<long>(cj - 1, 0); j <= std::min(cj + 1, n[1] - 1); ++j)
+          for (long k = std::max<long>(ck - 1, 0); k <= std::min(ck + 1, n[2] - 1); ++k) {
+            const long cc = (i * n[1] + j) * n[2] + k;
+            for (int idx = start[cc]; idx < start[cc + 1]; ++idx) {
+              const int b = members[idx];
+              if (b <= a || !overlap(box[a], box[b]) || excluded(a, b)) continue;
+              const Real cut = radius_[a] + radius_[b] + params_.skin;
+              const SegmentClosest sc =
+                  segment_closest(p0, p1, x[m.elements[b].nodes[0]], x[m.elements[b].nodes[1]]);
+              if (sc.distance <= cut) out.emplace_back(a, b);
+            }
+          }
+    }
+  }
+  for (auto& l : local) pairs_.insert(pairs_.end(), l.begin(), l.end());
+  std::sort(pairs_.begin(), pairs_.end());
+}
+
+std::vector<ElementPair> brute_force_pairs(const RodModel& model, const std::vector<Vec3>& x,
+                                           const BroadPhaseParams& params) {
+  BroadPhase bp(model, params);  // for radii and the exclusion rule only
+  std::vector<ElementPair> out;
+  const int E = model.num_elements();
+  for (int a = 0; a < E; ++a)
+    for (int b = a + 1; b < E; ++b) {
+      if (bp.excluded(a, b)) continue;
+      const SegmentClosest sc = segment_closest(x[model.elements[a].nodes[0]], x[model.elements[a].nodes[1]],
+                                                x[model.elements[b].nodes[0]], x[model.elements[b].nodes[1]]);
+      if (sc.distance <= bp.element_radius(a) + bp.element_radius(b) + params.skin) out.emplace_back(a, b);
+    }
+  return out;
+}
+
+}  // namespace braid

@@ -1,0 +1,74 @@
+// Broad phase of wire-wire contact: a cell list (binning, paper ref. [36]) over element
+// bounding boxes with a Verlet skin.
+//
+//   build:   every element's AABB, inflated by (radius + skin/2), is binned by its centre
+//            into cubic cells of side >= the largest inflated box extent, so boxes that
+//            overlap sit in the same or adjacent cells (27-cell stencil).  Candidate pairs
+//            are the non-excluded pairs whose boxes overlap AND whose segment distance
+//            is <= r_a + r_b + skin.
+//   reuse:   while every node has moved less than skin/2 since the build, no pair outside
+//            the list can come closer than r_a + r_b (each segment point moves <= skin/2),
+//            so the list stays a superset of the contacting pairs.  update() measures the
+//            largest node displacement and rebuilds only when it exceeds skin/2.
+//
+// Exclusion: two elements of the same wire whose indices along the wire differ by
+// <= exclude_neighbours (>= 1: elements sharing a node are always excluded).
+// The list is sorted (a < b, lexicographic), independent of the thread count.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/rod_model.h"
+
+namespace braid {
+
+struct BroadPhaseParams {
+  Real skin = 0;               ///< Verlet skin [m] (> 0)
+  int exclude_neighbours = 1;  ///< same-wire exclusion half-width, in elements (>= 1) [-]
+};
+
+using ElementPair = std::pair<int, int>;
+
+class BroadPhase {
+ public:
+  BroadPhase() = default;
+  BroadPhase(const RodModel& model, const BroadPhaseParams& params);
+
+  /// Rebuild if some node moved more than skin/2 since the last build (or never built).
+  /// Returns true if it rebuilt.
+  bool update(const std::vector<Vec3>& x);
+  /// Unconditional rebuild at positions x.
+  void build(const std::vector<Vec3>& x);
+
+  const std::vector<ElementPair>& pairs() const { return pairs_; }
+  const BroadPhaseParams& params() const { return params_; }
+  bool excluded(int a, int b) const;
+  /// Contact radius of element e (max of its nodes' radii) [m].
+  Real element_radius(int e) const { return radius_[e]; }
+
+  // Statistics.
+  long builds() const { return builds_; }
+  long updates() const { return updates_; }
+  Real last_max_displacement() const { return last_max_disp_; }  ///< [m]
+  int cells() const { return cells_; }
+
+ private:
+  const RodModel* model_ = nullptr;
+  BroadPhaseParams params_;
+  std::vector<Real> radius_;
+  std::vector<int> wire_, local_;  // wire and index along it, per element
+  std::vector<Vec3> x_build_;
+  std::vector<ElementPair> pairs_;
+  long builds_ = 0, updates_ = 0;
+  Real last_max_disp_ = 0;
+  int cells_ = 0;
+};
+
+/// Reference O(E^2) search with the same definition (non-excluded pairs with segment
+/// distance <= r_a + r_b + skin), sorted.  For tests and the benchmark.
+std::vector<ElementPair> brute_force_pairs(const RodModel& model, const std::vector<Vec3>& x,
+                                           const BroadPhaseParams& params);
+
+}  // namespace braid

@@ -1,0 +1,106 @@
+// The contact law of one contacting pair: linear spring-dashpot normal force (paper
+// eq. 6) and Coulomb stick-slip friction with an elastic tangential spring (paper eqs.
+// 7-8, with the vector spring of Cundall & Strack 1979 in place of eq. 8; see
+// docs/model_contact.md for why).  Pure kernels: no scene, no history storage.
+//
+//            body A (a wire node, or a point on wire element a)
+//              |  n  (unit, from B into A: the direction A is pushed)
+//     ---------+---------  body B (wall, or wire element b)
+//
+//   delta  = penetration [m] (> 0 in contact)
+//   v_rel  = v_A - v_B at the contact point [m/s]
+//   approach rate  delta_dot = -v_rel . n
+//
+// Normal:    f_n = max(0, k_n delta + eta_n delta_dot)             [N], force on A = f_n n
+//   Release rule: the total normal force is clamped at zero, i.e. the pair separates (no
+//   force) as soon as the dashpot would pull; the force is never attractive.
+// Tangent:   v_t = v_rel - (v_rel . n) n;  xi = elastic tangential displacement [m],
+//   kept per pair, rotated into the current tangent plane (length kept), then
+//     xi_trial = xi + v_t dt,   f_trial = -k_t xi_trial - eta_t v_t
+//     stick if |f_trial| <= mu_stick f_n:  f_t = f_trial,  xi <- xi_trial
+//     slip otherwise:  f_t = -mu_slip f_n v_t / (|v_t| + eps_t)   (paper eq. 7)
+//                      xi <- xi_trial scaled to length mu_slip f_n / k_t
+// Force on A = f_n n + f_t; B receives the opposite.
+#pragma once
+
+#include "core/types.h"
+
+namespace braid {
+
+/// Contact parameters of one contact kind (wire-wire, artery, catheter), as a scene sets
+/// them.  Defaults follow SPEC.md; start from default_*_contact() below.
+struct ContactParams {
+  /// Normal stiffness k_n [N/m].  <= 0 selects the default k_n = stiffness_fraction * EA/l_e
+  /// of the wire element(s) involved (SPEC.md reading of "k_n = 1 % of k_s").
+  Real k_n = 0;
+  Real stiffness_fraction = 0.01;  ///< used when k_n <= 0 [-]
+  /// Coefficient of restitution e in (0, 1] [-]; sets eta_n = 2 zeta sqrt(k_n m_eff) with
+  /// the zeta that gives exactly e under the release rule (damping_ratio_for_restitution).
+  Real restitution = 0.1;
+  Real mu_stick = 0;               ///< stick (static) friction coefficient [-]; 0 = frictionless
+  Real slip_ratio = 0.9;           ///< mu_slip = slip_ratio * mu_stick [-]
+  Real tangential_stiffness_ratio = 1.0;  ///< k_t = ratio * k_n [-] (paper: 1)
+  Real tangential_damping_ratio = 1.0;    ///< eta_t = ratio * eta_n [-] (paper: 1)
+  Real eps_t = 1e-6;               ///< regularising velocity of eq. 7 [m/s]
+
+  bool has_friction() const { return mu_stick > 0; }
+  Real mu_slip() const { return slip_ratio * mu_stick; }
+  /// Throws InputError on a parameter out of range.
+  void validate() const;
+};
+
+/// SPEC.md defaults: k_n = 1 % EA/l_e, e = 0.1, mu_slip = 0.9 mu_stick, and
+/// mu_stick 0.8 (wire-wire), 0.1 (artery), 0.01 (catheter).
+ContactParams default_wire_contact();
+ContactParams default_artery_contact();
+ContactParams default_catheter_contact();
+
+/// Coefficients of one pair after k_n and m_eff are known.
+struct ContactCoefficients {
+  Real k_n = 0;       ///< [N/m]
+  Real eta_n = 0;     ///< [N s/m]
+  Real k_t = 0;       ///< [N/m]
+  Real eta_t = 0;     ///< [N s/m]
+  Real mu_stick = 0;  ///< [-]
+  Real mu_slip = 0;   ///< [-]
+  Real eps_t = 1e-6;  ///< [m/s]
+};
+
+/// Coefficients for stiffness k_n [N/m] and effective mass m_eff [kg] (node mass for a
+/// wall; m1 m2 / (m1 + m2) for two wires).  `zeta` is damping_ratio_for_restitution(e),
+/// passed in so that it is computed once per contact kind.
+ContactCoefficients contact_coefficients(const ContactParams& p, Real k_n, Real m_eff, Real zeta);
+
+/// Damping ratio zeta = eta / (2 sqrt(k m)) for which a linear spring-dashpot contact
+/// with the release rule above (separation when the total force reaches zero) rebounds
+/// with restitution e (Schwager & Poeschel 2007, Granular Matter 9:465; derived in
+/// docs/model_contact.md).  e = 1 gives 0.  Note e >= exp(-2) needs zeta <= 1; e = 0.1
+/// needs an overdamped zeta > 1.
+Real damping_ratio_for_restitution(Real e);
+/// Restitution of the release-rule contact with damping ratio zeta (the forward map).
+Real restitution_for_damping_ratio(Real zeta);
+/// The textbook relation zeta = -ln e / sqrt(pi^2 + ln^2 e), valid only if the dashpot
+/// may pull until delta = 0 (not used by the solver; kept for comparison in tests/docs).
+Real damping_ratio_unclamped(Real e);
+
+/// Result of one pair evaluation over a step dt.
+struct ContactResult {
+  Vec3 force = Vec3::Zero();   ///< total force on A [N] (B gets -force)
+  Real f_n = 0;                ///< clamped normal force magnitude [N]
+  Vec3 xi = Vec3::Zero();      ///< updated tangential spring [m] (to be committed)
+  bool slipping = false;
+  Real elastic_energy = 0;     ///< 1/2 k_n delta^2 + 1/2 k_t |xi|^2 after the step [J]
+  Real damping_work = 0;       ///< energy dissipated by the normal dashpot over dt [J] (>= 0)
+  Real friction_work = 0;      ///< energy dissipated by friction over dt [J]
+  Real work_on_pair = 0;       ///< force . v_rel dt: work of the contact force on the relative motion [J]
+};
+
+/// Evaluate the law for penetration delta > 0 [m], unit normal n, relative velocity v_rel
+/// [m/s] and the committed tangential spring xi_old [m] (ignored when mu_stick == 0), over
+/// a step dt [s].  Energy accounting over the step:
+///   damping_work  = (f_n - k_n delta) delta_dot dt          (>= 0 for the clamped law)
+///   friction_work = -f_t . v_t dt - (1/2 k_t |xi|^2 - 1/2 k_t |xi_old|^2)
+void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
+                   const Vec3& xi_old, bool friction, Real dt, ContactResult& out);
+
+}  // namespace braid

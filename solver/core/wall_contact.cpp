@@ -1,0 +1,159 @@
+#include "core/wall_contact.h"
+
+#include <string>
+
+#include "core/errors.h"
+
+namespace braid {
+
+WallContact::WallContact(const RodModel& model) : n_(model.num_nodes()) {
+  default_k_.assign(n_, 0);
+  std::vector<int> count(n_, 0);
+  for (const Element& e : model.elements) {
+    const Real k = model.sections[e.section].EA / e.rest_length;
+    for (int a : e.nodes) {
+      default_k_[a] += k;
+      ++count[a];
+    }
+  }
+  for (int i = 0; i < n_; ++i)
+    if (count[i]) default_k_[i] /= count[i];
+  mass_ = model.node_mass;
+  radius_ = model.node_radius;
+  if (static_cast<int>(mass_.size()) != n_ || static_cast<int>(radius_.size()) != n_)
+    throw InputError("wall contact: node_mass / node_radius do not match the node count");
+}
+
+int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams& p, std::string label) {
+  if (!wall) throw InputError("wall contact: null wall");
+  p.validate();
+  Entry e;
+  e.wall = std::move(wall);
+  e.params = p;
+  e.label = std::move(label);
+  e.zeta = damping_ratio_for_restitution(p.restitution);
+  e.k_n.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    e.k_n[i] = p.k_n > 0 ? p.k_n : p.stiffness_fraction * default_k_[i];
+    if (!(e.k_n[i] > 0)) throw InputError("wall contact: node " + std::to_string(i) + " has no stiffness (no element)");
+  }
+  if (p.has_friction()) {
+    e.xi.assign(n_, Vec3::Zero());
+    e.xi_staged.assign(n_, Vec3::Zero());
+  }
+  e.fn_staged.assign(n_, 0);
+  walls_.push_back(std::move(e));
+  return static_cast<int>(walls_.size()) - 1;
+}
+
+void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalForces& out) {
+  scratch_.resize(4 * size_t(n_));
+  for (Entry& w : walls_) {
+    const bool fric = w.params.has_friction();
+    const Vec3 zero = Vec3::Zero();
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n_; ++i) {
+      Real* sc = &scratch_[4 * size_t(i)];
+      sc[0] = sc[1] = sc[2] = sc[3] = 0;
+      w.fn_staged[i] = 0;
+      WallSample ws;
+      const bool acts = w.wall->sample(s.x[i], s.time, ws);
+      const Real delta = acts ? radius_[i] - ws.distance : -1;
+      if (!(delta > 0)) {
+        if (fric) {
+          // Leaving the wall releases the spring: its energy is lost to friction.
+          sc[2] = 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * w.xi[i].squaredNorm();
+          w.xi_staged[i].setZero();
+        }
+        continue;
+      }
+      const ContactCoefficients c = contact_coefficients(w.params, w.k_n[i], mass_[i], w.zeta);
+      ContactResult r;
+      contact_force(c, ws.normal, delta, s.v[i] - ws.velocity, fric ? w.xi[i] : zero, fric, dt, r);
+      out.f[i] += r.force;
+      if (fric) w.xi_staged[i] = r.xi;
+      w.fn_staged[i] = r.f_n;
+      sc[0] = r.elastic_energy;
+      sc[1] = r.damping_work;
+      sc[2] = r.friction_work;
+      sc[3] = r.force.dot(ws.velocity) * dt;
+    }
+    Real el = 0, dd = 0, df = 0, de = 0;
+    for (int i = 0; i < n_; ++i) {
+      const Real* sc = &scratch_[4 * size_t(i)];
+      el += sc[0];
+      dd += sc[1];
+      df += sc[2];
+      de += sc[3];
+    }
+    w.elastic_staged = el;
+    w.d_damping = dd;
+    w.d_friction = df;
+    w.d_external = de;
+  }
+}
+
+void WallContact::commit() {
+  for (Entry& w : walls_) {
+    w.damping += w.d_damping;
+    w.friction += w.d_friction;
+    w.external += w.d_external;
+    w.elastic = w.elastic_staged;
+    w.d_damping = w.d_friction = w.d_external = 0;
+    if (w.params.has_friction()) w.xi = w.xi_staged;
+  }
+}
+
+void WallContact::add_energies(EnergyTally& t) const {
+  for (const Entry& w : walls_) {
+    t.contact += w.elastic;
+    t.contact_damping_dissipated += w.damping;
+    t.friction_dissipated += w.friction;
+    t.external_work += w.external;
+  }
+}
+
+int WallContact::active_contacts(int wall) const {
+  int n = 0;
+  for (Real f : walls_.at(wall).fn_staged) n += f > 0;
+  return n;
+}
+
+Real WallContact::total_normal_force(int wall) const {
+  Real s = 0;
+  for (Real f : walls_.at(wall).fn_staged) s += f;
+  return s;
+}
+
+const std::vector<Vec3>& WallContact::tangential_spring(int wall) const { return walls_.at(wall).xi; }
+
+Real WallContact::node_stiffness(int node, int wall) const { return walls_.at(wall).k_n.at(node); }
+
+// Layout: per wall [damping, friction, external, elastic, (xi x 3N if friction)].
+void WallContact::save_state(std::vector<Real>& out) const {
+  for (const Entry& w : walls_) {
+    out.insert(out.end(), {w.damping, w.friction, w.external, w.elastic});
+    for (const Vec3& x : w.xi) out.insert(out.end(), {x.x(), x.y(), x.z()});
+  }
+}
+
+void WallContact::load_state(const std::vector<Real>& in) {
+  size_t need = 0;
+  for (const Entry& w : walls_) need += 4 + 3 * w.xi.size();
+  if (in.size() != need) throw InputError("wall contact: checkpoint state has the wrong size");
+  size_t k = 0;
+  for (Entry& w : walls_) {
+    w.damping = in[k++];
+    w.friction = in[k++];
+    w.external = in[k++];
+    w.elastic = in[k++];
+    w.d_damping = w.d_friction = w.d_external = 0;
+    for (Vec3& x : w.xi) {
+      x = Vec3(in[k], in[k + 1], in[k + 2]);
+      k += 3;
+    }
+    w.xi_staged = w.xi;
+  }
+}
+
+}  // namespace braid

@@ -1,0 +1,72 @@
+// Node-wall contact (paper section 2.1.2): every wire node against every wall of the
+// scene (artery SDF, catheter tube, analytic planes/cylinders), each wall with its own
+// ContactParams.  The force acts on the node (translational DOF only).
+//
+//   per node i, wall w:  d = wall.sample(x_i, t),  delta = r_i - d
+//   if delta > 0:  n = wall normal, v_rel = v_i - v_wall  ->  contact_force (contact_law.h)
+//   k_n = params.k_n, or stiffness_fraction * mean(EA/l_e) of the elements at node i;
+//   m_eff = node mass (the wall is rigid).
+//
+// History: one tangential spring per (node, wall) with friction (mu_stick > 0); a wall
+// without friction keeps no spring at all.  The spring is staged by accumulate() and
+// made permanent by commit(); it is reset when the node leaves the wall (its stored
+// energy is booked as friction dissipation).
+// Energies: contact = sum 1/2 k_n delta^2 + 1/2 k_t |xi|^2; damping and friction
+// dissipation as in contact_law.h; external_work += force . v_wall dt (moving walls).
+// Threads: OpenMP over nodes, each node owns its slot; sums are gathered in node order,
+// so results do not depend on the thread count.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/contact_law.h"
+#include "core/force_term.h"
+#include "core/wall.h"
+
+namespace braid {
+
+class WallContact : public ForceTerm {
+ public:
+  /// The model fixes the node count, masses, radii and default stiffnesses.
+  explicit WallContact(const RodModel& model);
+
+  /// Add a wall with its parameters (validated); returns its index.
+  int add_wall(std::shared_ptr<const Wall> wall, const ContactParams& params, std::string label = "wall");
+  int num_walls() const { return static_cast<int>(walls_.size()); }
+
+  std::string name() const override { return "wall contact"; }
+  void accumulate(const RodModel& model, const RodState& s, Real dt, NodalForces& out) override;
+  void commit() override;
+  void add_energies(EnergyTally& tally) const override;
+  void save_state(std::vector<Real>& out) const override;
+  void load_state(const std::vector<Real>& in) override;
+
+  // Diagnostics of the last accumulate() (staged, i.e. the trial step).
+  int active_contacts(int wall) const;                 ///< nodes in contact with the wall
+  Real total_normal_force(int wall) const;             ///< sum of f_n [N]
+  const std::vector<Vec3>& tangential_spring(int wall) const;  ///< committed xi per node (empty without friction)
+  Real node_stiffness(int node, int wall) const;       ///< k_n used at the node [N/m]
+
+ private:
+  struct Entry {
+    std::shared_ptr<const Wall> wall;
+    ContactParams params;
+    std::string label;
+    Real zeta = 0;
+    std::vector<Real> k_n;                 // per node [N/m]
+    std::vector<Vec3> xi, xi_staged;       // per node, friction only
+    std::vector<Real> fn_staged;           // per node [N]
+    // Cumulative (committed) and staged step increments [J].
+    Real damping = 0, friction = 0, external = 0, elastic = 0;
+    Real d_damping = 0, d_friction = 0, d_external = 0, elastic_staged = 0;
+  };
+  int n_ = 0;
+  std::vector<Real> default_k_;  // stiffness_fraction = 1 version: mean EA/l_e per node [N/m]
+  std::vector<Real> mass_, radius_;
+  std::vector<Entry> walls_;
+  std::vector<Real> scratch_;  // per node: 4 energies
+};
+
+}  // namespace braid

@@ -1,0 +1,85 @@
+// Concrete rigid walls (wall.h): an analytic plane, the inside or outside of a cylinder,
+// a grid SDF (the artery, paper eq. 5), and a tube of time-dependent radius around a
+// centerline that acts only on a range of its arc length (the catheter).
+// Every sample() is const and thread-safe; all lengths [m], times [s].
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "core/centerline.h"
+#include "core/sdf_grid.h"
+#include "core/wall.h"
+
+namespace braid {
+
+/// Half-space: free side {(x - p(t)) . n > 0}, p(t) = point + velocity t.
+class PlaneWall : public Wall {
+ public:
+  PlaneWall(const Vec3& point, const Vec3& normal, const Vec3& velocity = Vec3::Zero());
+  bool sample(const Vec3& x, Real t, WallSample& out) const override;
+
+ private:
+  Vec3 p_, n_, v_;
+};
+
+/// Infinite circular cylinder (axis through `point` along `axis`, radius R).
+/// kInside: wires live inside (distance R - rho, normal towards the axis).
+/// kOutside: wires live outside (distance rho - R, normal away from the axis).
+class CylinderWall : public Wall {
+ public:
+  enum class Side { kInside, kOutside };
+  CylinderWall(const Vec3& point, const Vec3& axis, Real radius, Side side);
+  bool sample(const Vec3& x, Real t, WallSample& out) const override;
+
+ private:
+  Vec3 p_, a_;
+  Real R_;
+  Side side_;
+};
+
+/// A grid SDF, positive in the lumen (sdf_grid.h, including its outside-the-grid rule).
+/// Static wall: velocity 0.
+class SdfWall : public Wall {
+ public:
+  explicit SdfWall(std::shared_ptr<const SdfGrid> grid);
+  bool sample(const Vec3& x, Real t, WallSample& out) const override;
+  const SdfGrid& grid() const { return *grid_; }
+
+ private:
+  std::shared_ptr<const SdfGrid> grid_;
+};
+
+/// Motion of a tube wall: all functions of time t [s].
+struct TubeMotion {
+  std::function<Real(Real)> radius;          ///< inner radius r(t) [m]
+  std::function<Real(Real)> s_lo;            ///< lower end of the active s-range [m]
+  std::function<Real(Real)> s_hi;            ///< upper end of the active s-range [m]
+  /// Axial velocity of the tube material along the centerline tangent [m/s] (e.g. a
+  /// catheter being pulled back); empty = 0.
+  std::function<Real(Real)> axial_speed;
+  /// dr/dt [m/s]; empty = central difference of radius() with step radius_rate_step.
+  std::function<Real(Real)> radius_rate;
+  Real radius_rate_step = 1e-6;  ///< [s]
+};
+
+/// Free inside a tube of radius r(t) around a centerline; acts only where the node's
+/// projection s onto the centerline lies in [s_lo(t), s_hi(t)] (sample() returns false
+/// elsewhere).  distance = r - rho (rho = distance to the centerline), normal towards the
+/// centerline, wall velocity = dr/dt * (radial outward) + axial_speed * tangent(s).
+class TubeWall : public Wall {
+ public:
+  TubeWall(Centerline centerline, TubeMotion motion);
+  bool sample(const Vec3& x, Real t, WallSample& out) const override;
+  const Centerline& centerline() const { return c_; }
+  const TubeMotion& motion() const { return m_; }
+
+ private:
+  Centerline c_;
+  TubeMotion m_;
+};
+
+/// A unit vector perpendicular to a (|a| > 0).
+Vec3 any_perpendicular(const Vec3& a);
+
+}  // namespace braid

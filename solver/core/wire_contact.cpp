@@ -1,0 +1,191 @@
+#include "core/wire_contact.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/segment_distance.h"
+#include "core/walls.h"
+
+namespace braid {
+
+namespace {
+BroadPhaseParams broad_params(const RodModel& m, const WireContactParams& p) {
+  BroadPhaseParams b;
+  b.exclude_neighbours = p.exclude_neighbours;
+  b.skin = p.skin;
+  if (!(b.skin > 0)) {
+    Real r = 0;
+    for (Real x : m.node_radius) r = std::max(r, x);
+    b.skin = 2 * r;
+  }
+  return b;
+}
+}  // namespace
+
+WireContact::WireContact(const RodModel& model, const WireContactParams& params)
+    : p_(params), num_elements_(model.num_elements()), bp_(model, broad_params(model, params)) {
+  p_.contact.validate();
+  if (!(p_.parallel_sin >= 0 && p_.parallel_sin < 0.5)) throw InputError("wire contact: parallel_sin must be in [0, 0.5)");
+  zeta_ = damping_ratio_for_restitution(p_.contact.restitution);
+  elem_k_.resize(num_elements_);
+  for (int e = 0; e < num_elements_; ++e) {
+    const Element& el = model.elements[e];
+    elem_k_[e] = model.sections[el.section].EA / el.rest_length;
+  }
+}
+
+const WireContact::Hist* WireContact::find(uint64_t k) const {
+  auto it = std::lower_bound(hist_.begin(), hist_.end(), k, [](const Hist& h, uint64_t v) { return h.key < v; });
+  return (it != hist_.end() && it->key == k) ? &*it : nullptr;
+}
+
+void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, NodalForces& out) {
+  bp_.update(s.x);
+  staged_pairs_ = bp_.pairs();
+  const int P = static_cast<int>(staged_pairs_.size());
+  slots_.resize(P);
+  const ContactParams& cp = p_.contact;
+  const bool fric = cp.has_friction();
+  const Real ps = p_.parallel_sin;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int k = 0; k < P; ++k) {
+    Slot& sl = slots_[k];
+    sl.active = false;
+    const int a = staged_pairs_[k].first, b = staged_pairs_[k].second;
+    const Element& ea = m.elements[a];
+    const Element& eb = m.elements[b];
+    const int a0 = ea.nodes[0], a1 = ea.nodes[1], b0 = eb.nodes[0], b1 = eb.nodes[1];
+    const Real ra = bp_.element_radius(a), rb = bp_.element_radius(b);
+    SegmentClosest sc = segment_closest(s.x[a0], s.x[a1], s.x[b0], s.x[b1]);
+    if (sc.distance >= ra + rb) continue;  // the closest distance bounds every rule below
+    // Weight: crossing rule (ownership of end points) blended with the parallel rule.
+    const Real lambda = ps > 0 ? std::clamp((2 * ps - sc.sin_angle) / ps, Real(0), Real(1)) : Real(0);
+    Real w_cross = 1;
+    {
+      const Wire& wa = m.wires[ea.wire];
+      const Wire& wb = m.wires[eb.wire];
+      const bool a_next = a + 1 < wa.first_element + wa.node_count - 1 && !bp_.excluded(a + 1, b);
+      const bool b_next = b + 1 < wb.first_element + wb.node_count - 1 && !bp_.excluded(a, b + 1);
+      if ((sc.s >= 1 && a_next) || (sc.t >= 1 && b_next)) w_cross = 0;
+    }
+    Real w = w_cross;
+    if (lambda > 0) {
+      sc = segment_overlap_point(s.x[a0], s.x[a1], s.x[b0], s.x[b1]);
+      const Real la = (s.x[a1] - s.x[a0]).norm(), lb = (s.x[b1] - s.x[b0]).norm();
+      const Real overlap = std::max(Real(0), sc.overlap_hi - sc.overlap_lo) * la;
+      const Real w_par = std::min(Real(1), overlap / (0.5 * (la + lb)));
+      w = lambda * w_par + (1 - lambda) * w_cross;
+    }
+    const Real delta = ra + rb - sc.distance;
+    if (!(delta > 0) || !(w > 0)) continue;
+    const Vec3 d = sc.point_p - sc.point_q;
+    Vec3 n;
+    if (sc.distance > 1e-12 * (ra + rb)) {
+      n = d / sc.distance;
+    } else {  // axes intersect: push along the common normal of the two directions
+      const Vec3 c = (s.x[a1] - s.x[a0]).cross(s.x[b1] - s.x[b0]);
+      n = c.norm() > 0 ? Vec3(c.normalized()) : any_perpendicular(s.x[a1] - s.x[a0]);
+    }
+    const Real ma = (1 - sc.s) * m.node_mass[a0] + sc.s * m.node_mass[a1];
+    const Real mb = (1 - sc.t) * m.node_mass[b0] + sc.t * m.node_mass[b1];
+    const Real k_n = cp.k_n > 0 ? cp.k_n : cp.stiffness_fraction * 0.5 * (elem_k_[a] + elem_k_[b]);
+    ContactCoefficients c = contact_coefficients(cp, k_n, ma * mb / (ma + mb), zeta_);
+    c.k_n *= w;
+    c.eta_n *= w;
+    c.k_t *= w;
+    c.eta_t *= w;
+    const Vec3 va = (1 - sc.s) * s.v[a0] + sc.s * s.v[a1];
+    const Vec3 vb = (1 - sc.t) * s.v[b0] + sc.t * s.v[b1];
+    Vec3 xi_old = Vec3::Zero();
+    if (fric)
+      if (const Hist* h = find(key(a, b))) xi_old = h->xi;
+    ContactResult r;
+    contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
+    sl.active = true;
+    sl.c = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
+    sl.xi = r.xi;
+    sl.e_t = fric ? 0.5 * c.k_t * r.xi.squaredNorm() : 0;
+    sl.elastic = r.elastic_energy;
+    sl.damping = r.damping_work;
+    sl.friction = r.friction_work;
+  }
+  // Ordered gather.
+  Real el = 0, dd = 0, df = 0;
+  for (int k = 0; k < P; ++k) {
+    const Slot& sl = slots_[k];
+    if (!sl.active) continue;
+    const Element& ea = m.elements[sl.c.a];
+    const Element& eb = m.elements[sl.c.b];
+    const Vec3& F = sl.c.force;
+    out.f[ea.nodes[0]] += (1 - sl.c.s) * F;
+    out.f[ea.nodes[1]] += sl.c.s * F;
+    out.f[eb.nodes[0]] -= (1 - sl.c.t) * F;
+    out.f[eb.nodes[1]] -= sl.c.t * F;
+    el += sl.elastic;
+    dd += sl.damping;
+    df += sl.friction;
+  }
+  elastic_staged_ = el;
+  d_damping_ = dd;
+  d_friction_ = df;
+}
+
+void WireContact::commit() {
+  Real released = 0;
+  if (p_.contact.has_friction()) {
+    std::vector<Hist> next;
+    for (size_t k = 0; k < slots_.size(); ++k)
+      if (slots_[k].active) next.push_back(Hist{key(staged_pairs_[k].first, staged_pairs_[k].second), slots_[k].xi, slots_[k].e_t});
+    // Springs of pairs that separated: their energy is dissipated.
+    size_t j = 0;
+    for (const Hist& h : hist_) {
+      while (j < next.size() && next[j].key < h.key) ++j;
+      if (j == next.size() || next[j].key != h.key) released += h.energy;
+    }
+    hist_.swap(next);
+  }
+  damping_ += d_damping_;
+  friction_ += d_friction_ + released;
+  elastic_ = elastic_staged_;
+  d_damping_ = d_friction_ = 0;
+}
+
+void WireContact::add_energies(EnergyTally& t) const {
+  t.contact += elastic_;
+  t.contact_damping_dissipated += damping_;
+  t.friction_dissipated += friction_;
+}
+
+std::vector<WireContactPoint> WireContact::contacts() const {
+  std::vector<WireContactPoint> out;
+  for (const Slot& s : slots_)
+    if (s.active) out.push_back(s.c);
+  return out;
+}
+
+// Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy)].
+// Keys are < 2^53 for any model below ~9e7 elements, so they are exact as doubles.
+void WireContact::save_state(std::vector<Real>& out) const {
+  out.insert(out.end(), {damping_, friction_, elastic_, static_cast<Real>(hist_.size())});
+  for (const Hist& h : hist_) out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy});
+}
+
+void WireContact::load_state(const std::vector<Real>& in) {
+  if (in.size() < 4) throw InputError("wire contact: checkpoint state too short");
+  const size_t H = static_cast<size_t>(in[3]);
+  if (in.size() != 4 + 5 * H) throw InputError("wire contact: checkpoint state has the wrong size");
+  damping_ = in[0];
+  friction_ = in[1];
+  elastic_ = in[2];
+  d_damping_ = d_friction_ = 0;
+  hist_.resize(H);
+  for (size_t i = 0; i < H; ++i) {
+    const Real* p = &in[4 + 5 * i];
+    hist_[i] = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4]};
+  }
+  slots_.clear();
+  staged_pairs_.clear();
+}
+
+}  // namespace braid

@@ -1,0 +1,111 @@
+// Wire-wire contact (paper section 2.1.2): element pairs from the broad phase
+// (broad_phase.h), closest points of the two segments (segment_distance.h), the contact
+// law (contact_law.h) at the closest points, and the pair force split to the four nodes
+// by the segment parameters: (1-s, s) on element a, (1-t, t) on element b.
+//
+//        a0 o-------*-------o a1        P(s): contact point on a,  force +F
+//                   | n (from b to a), delta = r_a + r_b - |P - Q|
+//        b0 o-------*-------o b1        Q(t): contact point on b,  force -F
+//
+// One contact per element pair, evaluated so that a contact is counted once:
+//  * crossing pairs (|sin angle| >= 2 parallel_sin): the exact closest points.  When the
+//    closest point is the END node of a (s = 1) and a has a next element on its wire, the
+//    pair skips it: the next element's pair sees the same point with s = 0 and owns it
+//    (likewise t = 1 for b).  Rods touching at a node are therefore counted once, not
+//    once per element that shares the node.
+//  * parallel pairs (|sin angle| <= parallel_sin): the closest pair is a whole interval.
+//    The contact point is the midpoint of the overlap of b projected on a, and the pair
+//    force is weighted by w = overlap length / mean element length, so that a run of
+//    parallel elements carries one k_n delta per element length whatever the relative
+//    node offset: the force is smooth as parallel wires slide past each other, and the
+//    aligned case is not double counted (end-to-end neighbours overlap with length 0).
+//  * in between, w blends linearly in |sin angle| from the parallel to the crossing rule.
+// k_n = params.k_n or stiffness_fraction * mean(EA_a/l_a, EA_b/l_b); m_eff = m_a m_b /
+// (m_a + m_b) with m_a = (1-s) m_a0 + s m_a1 (likewise b).  Forces act on translations
+// only (no contact moments, as in the paper).
+//
+// Friction history: one tangential spring per element pair in contact, keyed by (a, b),
+// staged in accumulate(), made permanent in commit(), dropped when the pair separates.
+// Threads: OpenMP over candidate pairs writing per-pair slots; the nodal gather and the
+// energy sums run in pair order, so results are bitwise identical for any thread count
+// and do not depend on when the candidate list was rebuilt.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/broad_phase.h"
+#include "core/contact_law.h"
+#include "core/force_term.h"
+
+namespace braid {
+
+struct WireContactParams {
+  ContactParams contact = default_wire_contact();
+  /// Verlet skin [m]; <= 0 selects 2 x the largest node radius.
+  Real skin = 0;
+  /// Same-wire elements whose indices differ by <= this never touch (>= 1) [-].
+  int exclude_neighbours = 1;
+  /// |sin angle| below which two segments are treated as parallel (line contact) [-].
+  Real parallel_sin = 0.05;
+};
+
+/// One active contact (diagnostics).
+struct WireContactPoint {
+  int a = 0, b = 0;       ///< elements
+  Real s = 0, t = 0;      ///< parameters on a and b
+  Real delta = 0;         ///< penetration [m]
+  Real weight = 1;        ///< pair weight w
+  Real f_n = 0;           ///< normal force [N]
+  Vec3 force = Vec3::Zero();  ///< total force on a [N]
+  Vec3 normal = Vec3::Zero();
+  bool slipping = false;
+};
+
+class WireContact : public ForceTerm {
+ public:
+  WireContact(const RodModel& model, const WireContactParams& params);
+
+  std::string name() const override { return "wire-wire contact"; }
+  void accumulate(const RodModel& model, const RodState& s, Real dt, NodalForces& out) override;
+  void commit() override;
+  void add_energies(EnergyTally& tally) const override;
+  void save_state(std::vector<Real>& out) const override;
+  void load_state(const std::vector<Real>& in) override;
+
+  const BroadPhase& broad_phase() const { return bp_; }
+  const WireContactParams& params() const { return p_; }
+  /// Active contacts of the last accumulate() (staged), in pair order.
+  std::vector<WireContactPoint> contacts() const;
+  /// Committed friction springs (sorted by pair).
+  size_t history_size() const { return hist_.size(); }
+
+ private:
+  struct Hist {
+    uint64_t key = 0;
+    Vec3 xi = Vec3::Zero();
+    Real energy = 0;  // 1/2 k_t |xi|^2 [J]
+  };
+  struct Slot {
+    WireContactPoint c;
+    bool active = false;
+    Vec3 xi = Vec3::Zero();
+    Real e_t = 0, elastic = 0, damping = 0, friction = 0;
+  };
+  uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
+  const Hist* find(uint64_t k) const;
+
+  WireContactParams p_;
+  int num_elements_ = 0;
+  Real zeta_ = 0;
+  std::vector<Real> elem_k_;  // EA/l_e per element [N/m]
+  BroadPhase bp_;
+  std::vector<ElementPair> staged_pairs_;
+  std::vector<Slot> slots_;
+  std::vector<Hist> hist_;  // committed, sorted by key
+  Real damping_ = 0, friction_ = 0, elastic_ = 0;
+  Real d_damping_ = 0, d_friction_ = 0, elastic_staged_ = 0;
+};
+
+}  // namespace braid
