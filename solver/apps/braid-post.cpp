@@ -1,12 +1,69 @@
-// braid-post: not implemented yet (see the issue tracker).
+// braid-post: postprocess one simulated case.  Reads the simulation file of braid-sim
+// and the artery file, and for every frame computes the centerline coordinate s of the
+// nodes, the cross-section stations (a, b, flatness φ, diameter), the fish-mouth ratios
+// and the element energies in bins of s.  Writes a post HDF5 (kind "post"), optional
+// CSV tables and an optional summary.json.  Definitions: docs/postprocessing.md.
 //
-//   braid-post --help
+//   braid-post results/x/sim.h5 results/x/artery.h5 -o results/x/post.h5
+//     --summary results/x/summary.json --csv-dir results/x/tables
+//   braid-post sim.h5 artery.h5 -o post.h5 --station-spacing-mm 0.25 --bin-mm 1.0
+//
+// Exit codes: 0 success, 1 runtime/I/O error, 2 usage or input error (the message names
+// the file and dataset).  Nothing is written unless every frame was read and processed.
+#include <iostream>
+
 #include "io/cli.h"
+#include "io/h5.h"
+#include "sim/postprocess.h"
 
 int main(int argc, char** argv) {
-  braid::Cli cli("braid-post", "braidsim post stage (not implemented yet)", "  braid-post --help\n");
-  cli.add_io("input files", "output file", true);
-  return cli.run(argc, argv, [] () -> int {
-    throw braid::RuntimeError("not implemented yet");
+  using namespace braid;
+  // 1. Options.
+  Cli cli("braid-post", "Postprocess a braidsim simulation: stations, flatness, fish-mouth, energy along s",
+          "  braid-post results/x/sim.h5 results/x/artery.h5 -o results/x/post.h5 \\\n"
+          "      --summary results/x/summary.json --csv-dir results/x/tables\n"
+          "  braid-post sim.h5 artery.h5 -o post.h5 --station-spacing-mm 0.25 --bin-mm 1.0\n");
+  cli.add_io("SIM.h5 ARTERY.h5: the simulation file and the artery file", "post HDF5 file to write");
+  cli.add_threads();
+  PostSettings ps;
+  std::string summary, csv_dir;
+  double spacing_mm = 1e3 * ps.station_spacing, bin_mm = 1e3 * ps.bin_width;
+  double end_mm = 1e3 * ps.end_length;
+  cli.app.add_option("--summary", summary, "summary.json to write");
+  cli.app.add_option("--csv-dir", csv_dir, "directory for the CSV tables (created)");
+  cli.app.add_option("--station-spacing-mm", spacing_mm, "distance between stations [mm]")->capture_default_str();
+  cli.app.add_option("--bin-mm", bin_mm, "width of the energy bins along s [mm]")->capture_default_str();
+  cli.app.add_option("--min-points", ps.min_points, "fewer wire crossings: station absent")->capture_default_str();
+  cli.app.add_option("--search-radius-factor", ps.search_radius_factor,
+                     "crossings farther than this x lumen radius from the station point are ignored")->capture_default_str();
+  cli.app.add_option("--end-length-mm", end_mm, "length of each end section (fish-mouth) [mm]")->capture_default_str();
+  cli.app.add_option("--mid-fraction", ps.mid_fraction, "mid-section length / stent length")->capture_default_str();
+
+  return cli.run(argc, argv, [&]() -> int {
+    if (cli.inputs.size() != 2)
+      throw InputError("expects exactly two inputs, SIM.h5 ARTERY.h5 (got " +
+                       std::to_string(cli.inputs.size()) + ")");
+    ps.station_spacing = 1e-3 * spacing_mm;
+    ps.bin_width = 1e-3 * bin_mm;
+    ps.end_length = 1e-3 * end_mm;
+    ps.check();
+    // 2. Read and check the inputs.
+    const SimReader sim(cli.inputs[0]);
+    const ArteryData artery = read_artery(cli.inputs[1]);
+    if (!cli.quiet)
+      std::cerr << "braid-post: " << sim.frames().size() << " frames, "
+                << sim.topology().node_count() << " nodes, " << sim.topology().element_count()
+                << " elements; stations every " << spacing_mm << " mm, bins " << bin_mm << " mm\n";
+    // 3. Compute everything before writing anything.
+    PostResult r = postprocess(sim, artery, ps);
+    r.artery_path = cli.inputs[1];
+    r.sim_sha256 = file_sha256(cli.inputs[0]);
+    r.artery_sha256 = file_sha256(cli.inputs[1]);
+    // 4. Write.
+    write_post_h5(cli.output, r);
+    if (!csv_dir.empty()) write_post_csv(csv_dir, r);
+    if (!summary.empty()) write_summary_json(summary, r);
+    if (!cli.quiet) std::cerr << "braid-post: wrote " << cli.output << "\n";
+    return kExitOk;
   });
 }

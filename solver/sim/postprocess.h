@@ -1,0 +1,94 @@
+// Postprocessing of one simulated case (braid-post): centerline coordinates,
+// cross-section stations, fish-mouth ratios and energy along s, for every frame.
+// Definitions (also in docs/postprocessing.md):
+//
+//  * s of a node: arc length of its closest point on the artery centerline
+//    (Centerline::project, ends extended).  s of an element: s of its midpoint.
+//  * Stations: s_k = k·Δ (integers k, Δ = station_spacing, so s = 0 is a station),
+//    covering [min, max] of the node s over all frames; one grid for all frames.
+//    Station k is the plane through centerline point(s_k) normal to tangent(s_k);
+//    crossings farther than search_radius_factor × lumen radius(s_k) from that point
+//    are ignored.  Fewer than min_points crossings: NaN (absent).
+//  * Energy bins: [j·w, (j+1)·w) in s (w = bin_width) covering every element's s, so
+//    the bins of a frame sum exactly to its totals.  Sums in J; density = sum / w.
+//  * Stent extent of a frame: [s_min, s_max] = range of its node s.
+//    End sections: valid stations in [s_min, s_min + end_length] (proximal) and
+//    [s_max − end_length, s_max] (distal).  Mid-section: valid stations with
+//    |s − s_c| ≤ mid_fraction·(s_max − s_min)/2, s_c = (s_min + s_max)/2.
+//    Fish-mouth ratio = mean end-section diameter / mean mid-section diameter
+//    (< 1: the end is under-expanded).  NaN if a section has no valid station.
+//  * Final frame: the frame labelled "final", else the last frame.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cross_section.h"
+#include "io/artery_file.h"
+#include "io/sim_reader.h"
+
+namespace braid {
+
+struct PostSettings {
+  Real station_spacing = 0.5e-3;     ///< Δ between stations [m]
+  Real bin_width = 0.5e-3;           ///< energy bin width w [m]
+  int min_points = 6;                ///< fewer crossings -> station absent
+  Real search_radius_factor = 1.5;   ///< crossing search radius / lumen radius [-]
+  Real end_length = 1.0e-3;          ///< length of each end section [m]
+  Real mid_fraction = 1.0 / 3.0;     ///< mid-section length / stent length [-]
+  /// InputError if a value is out of range.
+  void check() const;
+};
+
+struct FishMouth {
+  Real proximal_diameter;  ///< mean diameter of the proximal end section [m] (NaN: none)
+  Real distal_diameter;    ///< [m]
+  Real mid_diameter;       ///< mean diameter of the mid-section [m]
+  Real proximal_ratio;     ///< proximal / mid [-]
+  Real distal_ratio;       ///< distal / mid [-]
+};
+
+struct FramePost {
+  SimFrameInfo info;
+  std::vector<Real> node_s;            ///< #N [m]
+  std::vector<Real> element_s;         ///< #E [m]
+  std::vector<SectionShape> stations;  ///< #K, aligned with PostResult::station_s
+  std::vector<Real> bin_stretch, bin_bend, bin_twist;  ///< #B sums [J]
+  Real total_stretch = 0, total_bend = 0, total_twist = 0;  ///< [J]
+  Real s_min = 0, s_max = 0;           ///< stent extent along s [m]
+  FishMouth fish_mouth{};
+  Real phi_max = 0;                    ///< max φ over valid stations (NaN if none)
+  Real phi_max_s = 0;                  ///< its s [m]
+};
+
+struct PostResult {
+  PostSettings settings;
+  std::vector<Real> station_s;            ///< #K [m]
+  std::vector<Vec3> station_point;        ///< #K centerline points [m]
+  std::vector<Vec3> station_tangent;      ///< #K plane normals
+  std::vector<Real> station_search_radius;  ///< #K [m]
+  std::vector<Real> bin_edges;            ///< #B+1 [m]
+  std::vector<FramePost> frames;
+  size_t final_frame = 0;                 ///< index into frames
+  std::map<std::string, std::vector<double>> history;  ///< copied from the sim file
+  SimTopology topology;
+  Real curvature = 0;                     ///< artery arc curvature [1/m]
+  std::string artery_kind;
+  std::optional<double> steps, wall_time, max_kinetic_strain_ratio;  ///< sim root attrs
+  std::string sim_path, artery_path, sim_sha256, artery_sha256;
+};
+
+/// Run the postprocessing of every frame (no output written).
+PostResult postprocess(const SimReader& sim, const ArteryData& artery, const PostSettings& settings);
+
+/// Post HDF5 (kind "post"), written atomically.
+void write_post_h5(const std::string& path, const PostResult& r);
+/// CSV tables into `dir` (created): frames.csv and, per frame,
+/// <frame>_<label>_stations.csv and <frame>_<label>_energy.csv.
+void write_post_csv(const std::string& dir, const PostResult& r);
+/// summary.json (docs/postprocessing.md lists the keys and units).
+void write_summary_json(const std::string& path, const PostResult& r);
+
+}  // namespace braid
