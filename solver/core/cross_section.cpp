@@ -12,25 +12,25 @@ std::vector<Vec3> plane_crossings(const std::vector<Vec3>& x,
                                   const std::vector<std::array<int64_t, 2>>& elements,
                                   const Vec3& origin, const Vec3& normal, Real search_radius) {
   std::vector<Vec3> out;
+  std::vector<char> on_plane;  // nodes with d = 0 exactly that a segment leaves from
   const Real r2 = search_radius * search_radius;
+  auto keep = [&](const Vec3& p) {
+    if ((p - origin).squaredNorm() <= r2) out.push_back(p);
+  };
   for (const auto& e : elements) {
     const Vec3& xi = x[static_cast<size_t>(e[0])];
     const Vec3& xj = x[static_cast<size_t>(e[1])];
     const Real di = normal.dot(xi - origin);
     const Real dj = normal.dot(xj - origin);
-    // Half-open rule: d = 0 counts as the positive side (one point per passage).
-    if (!((di < 0 && dj >= 0) || (dj < 0 && di >= 0))) continue;
-    Vec3 p;
-    if (di == 0) {
-      p = xi;
-    } else if (dj == 0) {
-      p = xj;
-    } else {
-      const Real t = di / (di - dj);
-      p = xi + t * (xj - xi);
+    if ((di < 0 && dj > 0) || (di > 0 && dj < 0)) {
+      keep(xi + (di / (di - dj)) * (xj - xi));
+    } else if ((di == 0) != (dj == 0)) {
+      if (on_plane.empty()) on_plane.assign(x.size(), 0);
+      on_plane[static_cast<size_t>(di == 0 ? e[0] : e[1])] = 1;
     }
-    if ((p - origin).squaredNorm() <= r2) out.push_back(p);
   }
+  for (size_t i = 0; i < on_plane.size(); ++i)
+    if (on_plane[i]) keep(x[i]);
   return out;
 }
 

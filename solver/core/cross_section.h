@@ -19,12 +19,13 @@
 //           \|                d = n·(x − o) signed distance of a node
 //            o
 //
-// A segment (i, j) crosses the plane iff its signed distances satisfy the half-open
-// rule (d_i < 0 ≤ d_j) or (d_j < 0 ≤ d_i): a node lying exactly on the plane (d = 0)
-// counts as the positive side, so a wire passing through the plane at a node gives
-// exactly one point (the node), not two.  Crossings farther than `search_radius` from
-// o are dropped, so that in a strongly curved vessel a plane does not pick up distant
-// parts of the stent.
+// A segment (i, j) crosses the plane where its signed distances have strictly opposite
+// signs (d_i d_j < 0).  A node lying exactly on the plane (d = 0) is one crossing point,
+// counted once however many of its segments touch the plane (a wire passing through the
+// plane at a node gives one point, not two; a free wire end on the plane gives one point
+// on either side).  A segment lying in the plane adds no point of its own.  Crossings
+// farther than `search_radius` from o are dropped, so that in a strongly curved vessel
+// a plane does not pick up distant parts of the stent.
 //
 // Kernels are pure functions (no I/O); all lengths in metres.
 #pragma once
@@ -50,7 +51,7 @@ struct SectionShape {
 
 /// Points where the segments `elements` (#E, node index pairs into `x`, #N by 3) cross
 /// the plane through `origin` with unit `normal`, keeping those within `search_radius`
-/// of the origin.  Half-open rule above: a node on the plane is counted once.
+/// of the origin.  A node on the plane is counted once (rule above).
 std::vector<Vec3> plane_crossings(const std::vector<Vec3>& x,
                                   const std::vector<std::array<int64_t, 2>>& elements,
                                   const Vec3& origin, const Vec3& normal, Real search_radius);

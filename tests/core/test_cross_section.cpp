@@ -135,6 +135,12 @@ TEST(PlaneCrossings, NodeExactlyOnThePlaneCountsOnce) {
   // Opposite normal: still one.
   pts = plane_crossings(x, el, Vec3::Zero(), -Vec3::UnitZ(), 10);
   ASSERT_EQ(pts.size(), 1u);
+  // A free wire end on the plane counts once, whichever side the wire lies on.
+  EXPECT_EQ(plane_crossings(x, {{1, 2}}, Vec3::Zero(), Vec3::UnitZ(), 10).size(), 1u);
+  EXPECT_EQ(plane_crossings(x, {{0, 1}}, Vec3::Zero(), Vec3::UnitZ(), 10).size(), 1u);
+  // A wire touching the plane at a node and turning back: one point.
+  const std::vector<Vec3> v = {Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(2, 0, -1)};
+  EXPECT_EQ(plane_crossings(v, el, Vec3::Zero(), Vec3::UnitZ(), 10).size(), 1u);
   // A wire lying in the plane (both nodes at d = 0) does not cross it.
   pts = plane_crossings({Vec3(0, 0, 0), Vec3(1, 0, 0)}, {{0, 1}}, Vec3::Zero(), Vec3::UnitZ(), 10);
   EXPECT_TRUE(pts.empty());

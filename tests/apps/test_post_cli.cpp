@@ -1,0 +1,193 @@
+// braid-post end to end on a tiny synthetic case: good input writes post.h5, the CSV
+// tables and summary.json; bad input exits 2 naming the file and dataset and leaves no
+// output behind; usage errors exit 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "io/artery_file.h"
+#include "io/h5.h"
+
+using namespace braid;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const std::string kBin = BRAID_BIN_DIR "/braid-post";
+
+/// 24 helical wires of radius r on z ∈ [−5, 5] mm, two frames; `skip` omits a dataset.
+void write_sim(const std::string& path, const std::string& skip = "") {
+  const int W = 24, n = 81;
+  H5Writer w(path, "simulation");
+  std::vector<int64_t> el, ew, nw;
+  std::vector<double> rest;
+  for (int wi = 0; wi < W; ++wi)
+    for (int i = 0; i < n; ++i) {
+      nw.push_back(wi);
+      if (i) {
+        el.insert(el.end(), {wi * n + i - 1, wi * n + i});
+        ew.push_back(wi);
+        rest.push_back(0.125e-3);
+      }
+    }
+  const size_t E = ew.size(), N = nw.size();
+  w.write("/topology/elements", el, {E, 2});
+  w.write("/topology/element_wire", ew);
+  w.write("/topology/node_wire", nw);
+  w.write("/topology/rest_length", rest);
+  const double radius[2] = {0.35e-3, 2e-3};
+  const char* labels[2] = {"deploy_000", "final"};
+  for (int f = 0; f < 2; ++f) {
+    const std::string g = std::string("/frames/00000") + char('0' + f);
+    std::vector<double> pos, tri;
+    for (int wi = 0; wi < W; ++wi) {
+      const int hand = wi < W / 2 ? 1 : -1;
+      for (int i = 0; i < n; ++i) {
+        const double z = 1e-3 * (-5.0 + 0.125 * i);
+        const double th = 2 * kPi * (wi % 12) / 12 + hand * z / 2e-3;
+        pos.insert(pos.end(), {radius[f] * std::cos(th), radius[f] * std::sin(th), z});
+        for (int k = 0; k < 9; ++k) tri.push_back(k % 4 == 0 ? 1.0 : 0.0);
+      }
+    }
+    w.write(g + "/position", pos, {N, 3});
+    w.write(g + "/triad", tri, {N, 3, 3});
+    w.write(g + "/energy_stretch", std::vector<double>(E, 1e-9));
+    if (!(f == 1 && skip == "energy_bend")) w.write(g + "/energy_bend", std::vector<double>(E, 2e-9));
+    w.write(g + "/energy_twist", std::vector<double>(E, 3e-9));
+    w.attr(g, "time", 0.1 * f);
+    w.attr(g, "deployment", 100.0 * f);
+    w.attr(g, "step", static_cast<int64_t>(10 * f));
+    w.attr(g, "label", labels[f]);
+  }
+  w.write("/history/time", std::vector<double>{0, 0.05, 0.1});
+  w.write("/history/deployment", std::vector<double>{0, 50, 100});
+  w.write("/history/stretch", std::vector<double>{1, 2, 3});
+  w.write("/history/bend", std::vector<double>{4, 5, 6});
+  w.write("/history/twist", std::vector<double>{7, 8, 9});
+  w.write("/history/kinetic", std::vector<double>{0, 0.01, 0});
+  w.attr("/", "steps", static_cast<int64_t>(20));
+  w.attr("/", "wall_time", 1.5);
+  w.attr("/", "max_kinetic_strain_ratio", 0.002);
+  w.finish();
+}
+
+void write_art(const std::string& path) {
+  ArteryData a;
+  for (int i = 0; i <= 20; ++i) {
+    a.position.emplace_back(0, 0, 1e-3 * (i - 10));
+    a.s.push_back(1e-3 * (i - 10));
+    a.tangent.emplace_back(0, 0, 1);
+    a.radius.push_back(2e-3);
+  }
+  a.diameter = 4e-3;
+  write_artery(path, a);
+}
+
+int run(const std::string& args, std::string* err = nullptr) {
+  const std::string cmd = kBin + " " + args + " 2> cli_post_stderr.txt";
+  const int st = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream in("cli_post_stderr.txt");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    *err = ss.str();
+  }
+  std::remove("cli_post_stderr.txt");
+  return WEXITSTATUS(st);
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct TmpDir {
+  fs::path p;
+  TmpDir() : p(fs::temp_directory_path() / ("braid_post_cli_" + std::to_string(::getpid()))) {
+    fs::remove_all(p);
+    fs::create_directories(p);
+  }
+  ~TmpDir() { fs::remove_all(p); }
+  std::string operator/(const std::string& s) const { return (p / s).string(); }
+};
+
+}  // namespace
+
+TEST(BraidPostCli, GoodInputWritesAllOutputs) {
+  TmpDir d;
+  write_sim(d / "sim.h5");
+  write_art(d / "artery.h5");
+  std::string err;
+  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5" + " --summary " +
+                d / "summary.json" + " --csv-dir " + d / "tables" + " -q", &err), 0) << err;
+  H5Reader r(d / "post.h5");
+  r.expect_kind("post");
+  const auto s = r.doubles("/stations/s");
+  EXPECT_EQ(s.size(), 21u);
+  const auto dia = r.doubles("/frames/000001/station_diameter");
+  EXPECT_NEAR(dia[10], 4e-3, 1e-15);
+  EXPECT_EQ(r.attr_string("/", "final_frame"), "000001");
+  EXPECT_EQ(r.strings("/frame_table/label")[0], "deploy_000");
+  const std::string js = slurp(d / "summary.json");
+  for (const char* key : {"\"curvature_per_mm\"", "\"mesh\"", "\"wires\": 24", "\"steps\": 20",
+                          "\"wall_time_s\": 1.5", "\"final_phi\"", "\"final_phi_max\"",
+                          "\"final_diameter_mm\"", "\"fish_mouth\"", "\"proximal_ratio\": 1,",
+                          "\"energy_initial_J\"", "\"energy_final_J\"", "\"bend\": 6",
+                          "\"contact\": null", "\"max_kinetic_strain_ratio\": 0.002"})
+    EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
+  EXPECT_TRUE(fs::exists(d / "tables/frames.csv"));
+  const std::string st = slurp(d / "tables/000001_final_stations.csv");
+  EXPECT_EQ(st.substr(0, st.find('\n')), "s_mm,a_mm,b_mm,phi,diameter_mm,n_points");
+  EXPECT_NE(st.find("\n0,2,2,"), std::string::npos) << st;
+  EXPECT_NE(st.find("\n-5,2,2,"), std::string::npos) << "end station through the wire ends\n" << st;
+  EXPECT_NE(st.find(",4,24\n5,2,2,"), std::string::npos) << st;
+  EXPECT_TRUE(fs::exists(d / "tables/000000_deploy_000_energy.csv"));
+  // Reruns are byte-identical.
+  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post2.h5" + " -q"), 0);
+  EXPECT_TRUE(slurp(d / "post.h5") == slurp(d / "post2.h5"));
+}
+
+TEST(BraidPostCli, BadInputExits2NamingTheDatasetAndLeavesNoOutput) {
+  TmpDir d;
+  write_sim(d / "bad.h5", "energy_bend");
+  write_art(d / "artery.h5");
+  std::string err;
+  EXPECT_EQ(run(d / "bad.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5" + " --summary " +
+                d / "summary.json" + " --csv-dir " + d / "tables", &err), 2);
+  EXPECT_NE(err.find("/frames/000001/energy_bend"), std::string::npos) << err;
+  EXPECT_NE(err.find("bad.h5"), std::string::npos) << err;
+  for (const char* f : {"post.h5", "post.h5.part", "summary.json", "tables"})
+    EXPECT_FALSE(fs::exists(d / f)) << f;
+  // The artery file where the simulation is expected: wrong kind.
+  EXPECT_EQ(run(d / "artery.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5", &err), 2);
+  EXPECT_NE(err.find("expected a simulation file"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d / "post.h5"));
+  // A missing file.
+  EXPECT_EQ(run(d / "nope.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5", &err), 2);
+  EXPECT_NE(err.find("nope.h5"), std::string::npos) << err;
+}
+
+TEST(BraidPostCli, UsageErrorsExit2AndHelpShowsExamples) {
+  std::string err;
+  EXPECT_EQ(run("only_one.h5 -o x.h5", &err), 2);
+  EXPECT_NE(err.find("two inputs"), std::string::npos) << err;
+  EXPECT_EQ(run("a.h5 b.h5 -o x.h5 --station-spacing-mm -1", &err), 2);
+  EXPECT_EQ(run("--bogus", &err), 2);
+  const std::string cmd = kBin + " --help > cli_post_help.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string help = slurp("cli_post_help.txt");
+  std::remove("cli_post_help.txt");
+  EXPECT_NE(help.find("--summary"), std::string::npos);
+  EXPECT_NE(help.find("Examples:"), std::string::npos);
+}
