@@ -59,10 +59,30 @@ Vec3 Centerline::tangent(Real s) const {
 }
 
 Centerline::Projection Centerline::project(const Vec3& x, bool extend) const {
+  return project_range(x, 0, static_cast<int>(p_.size()) - 2, extend);
+}
+
+Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const {
+  const int m = static_cast<int>(p_.size());
+  int best = 0;
+  Real d2 = std::numeric_limits<Real>::infinity();
+  for (int i = 0; i < m; i += stride) {
+    const Real d = (p_[i] - x).squaredNorm();
+    if (d < d2) {
+      d2 = d;
+      best = i;
+    }
+  }
+  if ((p_[m - 1] - x).squaredNorm() < d2) best = m - 1;
+  return project_range(x, std::max(best - stride - 1, 0), std::min(best + stride, m - 2), true);
+}
+
+Centerline::Projection Centerline::project_range(const Vec3& x, int first, int last,
+                                                 bool extend) const {
   Projection best;
   best.distance = std::numeric_limits<Real>::infinity();
   const int n = static_cast<int>(p_.size()) - 1;
-  for (int i = 0; i < n; ++i) {
+  for (int i = first; i <= last; ++i) {
     const Vec3 d = p_[i + 1] - p_[i];
     const Real L2 = d.squaredNorm();
     Real t = (x - p_[i]).dot(d) / L2;

@@ -39,9 +39,14 @@ class Centerline {
   };
   /// Closest point on the polyline (ends extended linearly if `extend`).
   Projection project(const Vec3& x, bool extend = true) const;
+  /// The same for points near a smooth centerline (closer to it than its radius of
+  /// curvature): nearest of every `stride`-th vertex, then exact projection onto the
+  /// segments around it.  O(M / stride + stride) instead of O(M).
+  Projection project_near(const Vec3& x, int stride = 8) const;
 
  private:
   int segment_of(Real s) const;
+  Projection project_range(const Vec3& x, int first, int last, bool extend) const;
   std::vector<Vec3> p_;
   std::vector<Real> s_;
 };

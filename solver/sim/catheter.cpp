@@ -1,0 +1,89 @@
+#include "sim/catheter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace braid {
+
+Real smoothstep(Real u) {
+  u = std::clamp(u, Real(0), Real(1));
+  return u * u * (3 - 2 * u);
+}
+
+namespace {
+Real smoothstep_rate(Real u) { return (u <= 0 || u >= 1) ? 0 : 6 * u * (1 - u); }
+}  // namespace
+
+CatheterWall::CatheterWall(const CatheterPath& path, const CatheterSchedule& schedule)
+    : path_(path), sched_(schedule) {
+  current_ = previous_ = path_.at(0);
+  update(0);
+}
+
+Real CatheterWall::radius(Real t) const {
+  const Real T = sched_.crimp_end;
+  const Real u = T > 0 ? t / T : 1;
+  return sched_.r_initial + (sched_.r_crimped - sched_.r_initial) * smoothstep(u);
+}
+
+Real CatheterWall::bend(Real t) const {
+  const Real T = sched_.bend_end - sched_.crimp_end;
+  if (t <= sched_.crimp_end) return 0;
+  return T > 0 ? smoothstep((t - sched_.crimp_end) / T) : 1;
+}
+
+Real CatheterWall::tip(Real t) const {
+  const Real T = sched_.deploy_end - sched_.bend_end;
+  if (t <= sched_.bend_end) return sched_.tip_start;
+  const Real u = T > 0 ? std::min((t - sched_.bend_end) / T, Real(1)) : 1;
+  return sched_.tip_start + (sched_.tip_end - sched_.tip_start) * u;
+}
+
+Real CatheterWall::tip_speed(Real t) const {
+  const Real T = sched_.deploy_end - sched_.bend_end;
+  if (t <= sched_.bend_end || t >= sched_.deploy_end || T <= 0) return 0;
+  return (sched_.tip_end - sched_.tip_start) / T;
+}
+
+void CatheterWall::update(Real t) {
+  if (t == t_) return;
+  r_ = radius(t);
+  const Real T = sched_.crimp_end;
+  r_rate_ = T > 0 ? (sched_.r_crimped - sched_.r_initial) * smoothstep_rate(t / T) / T : 0;
+  tip_ = tip(t);
+  tip_rate_ = tip_speed(t);
+  const Real b = bend(t);
+  moving_path_ = t > sched_.crimp_end && t < sched_.bend_end;
+  if (b != bend(t_) || t_ < 0) current_ = path_.at(b);
+  if (moving_path_) {
+    // Path velocity by a backward difference over a fixed interval: a function of t only,
+    // so a restarted run sees exactly the same wall.
+    path_dt_ = 1e-3 * (sched_.bend_end - sched_.crimp_end);
+    previous_ = path_.at(bend(t - path_dt_));
+  }
+  t_ = t;
+}
+
+Real CatheterWall::radius_at(Real s) const {
+  const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
+  if (u <= 0) return r_;
+  return r_ + (std::max(sched_.r_open, r_) - r_) * smoothstep(u);
+}
+
+bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
+  const Centerline::Projection p = current_.project_near(x);
+  if (p.s > tip_) return false;
+  const Real r = radius_at(p.s);
+  out.distance = r - p.distance;
+  if (out.distance < -outside_tolerance) return false;
+  const Vec3 radial = p.distance > 0 ? Vec3((x - p.point) / p.distance) : Vec3(current_.tangent(p.s).unitOrthogonal());
+  out.normal = -radial;
+  const Vec3 tangent = current_.tangent(p.s);
+  // Wall material velocity: radial shrink (only where the radius is r(t)), axial slide.
+  const bool in_flare = p.s > tip_ - sched_.flare;
+  out.velocity = (in_flare ? 0 : r_rate_) * radial + tip_rate_ * tangent;
+  if (moving_path_) out.velocity += (current_.point(p.s) - previous_.point(p.s)) / path_dt_;
+  return true;
+}
+
+}  // namespace braid

@@ -1,0 +1,69 @@
+// The catheter of the deployment procedure (SPEC.md "Procedure", paper Fig. 3): a rigid
+// tube around a centerline, seen by the wire nodes from inside.
+//
+//        proximal                                   s_tip - L_f   s_tip      distal
+//   ======================================================\_______  |
+//   r(t) (crimp: r0 -> r1)                        flare  r -> r_open |  no wall beyond
+//   ======================================================/-------  |
+//
+// Shape at time t (set by update(t) before the node queries of a force evaluation):
+//  * centerline: CatheterPath::at(bend(t)), straight at bend 0, the artery at bend 1;
+//  * radius r(t) along s <= s_tip - L_f; over the last L_f before the tip it opens
+//    smoothly (C1 smoothstep) to r_open, so a wire leaving the tip is released gradually,
+//    without the impulse of a step change; beyond s_tip the catheter does not act;
+//  * a node more than `outside_tolerance` outside the tube wall (distance < -tol) is taken
+//    to be outside the catheter (its outer side), and is not pulled in.
+// Wall velocity: radial rate dr/dt during crimp, the axial pull-back speed during
+// deployment (the catheter material slides proximally), and the motion of the centerline
+// during bending (backward difference of the path over 1/1000 of the bend duration).
+#pragma once
+
+#include <memory>
+
+#include "core/catheter_path.h"
+#include "core/wall.h"
+
+namespace braid {
+
+/// Time schedule of the three phases (all times [s], lengths [m]).
+struct CatheterSchedule {
+  Real crimp_end = 0;      ///< crimp runs over [0, crimp_end]
+  Real bend_end = 0;       ///< bend over [crimp_end, bend_end]
+  Real deploy_end = 0;     ///< deploy over [bend_end, deploy_end]
+  Real r_initial = 2.5e-3; ///< inner radius before crimping
+  Real r_crimped = 0.35e-3;///< inner radius after crimping
+  Real r_open = 2.5e-3;    ///< radius the flare opens to at the tip
+  Real flare = 1e-3;       ///< flare length L_f
+  Real tip_start = 0;      ///< s of the tip during crimp and bend and at deployment start
+  Real tip_end = 0;        ///< s of the tip at the end of deployment
+};
+
+/// C1 ramp 0 -> 1 over u in [0, 1] (3u^2 - 2u^3), clamped.
+Real smoothstep(Real u);
+
+class CatheterWall : public Wall {
+ public:
+  CatheterWall(const CatheterPath& path, const CatheterSchedule& schedule);
+
+  /// Set the shape for time t (not thread-safe; call before the parallel node queries).
+  void update(Real t);
+  bool sample(const Vec3& x, Real t, WallSample& out) const override;
+
+  Real radius(Real t) const;      ///< r(t) of the straight part [m]
+  Real bend(Real t) const;        ///< bend fraction in [0, 1]
+  Real tip(Real t) const;         ///< s of the tip [m]
+  Real tip_speed(Real t) const;   ///< ds_tip/dt [m/s]
+  const Centerline& centerline() const { return current_; }
+  const CatheterSchedule& schedule() const { return sched_; }
+  Real outside_tolerance = 40e-6; ///< [m]
+
+ private:
+  Real radius_at(Real s) const;   ///< at the current time, flare included
+  CatheterPath path_;
+  CatheterSchedule sched_;
+  Centerline current_, previous_;
+  Real t_ = -1, path_dt_ = 1, r_ = 0, r_rate_ = 0, tip_ = 0, tip_rate_ = 0;
+  bool moving_path_ = false;
+};
+
+}  // namespace braid

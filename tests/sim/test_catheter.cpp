@@ -1,0 +1,87 @@
+// The catheter wall: crimp radius schedule, the smooth tip flare, no wall beyond the tip,
+// the straight-to-artery bend, and the wall velocities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/catheter.h"
+
+using namespace braid;
+
+namespace {
+Centerline arc_line(Real kappa) {
+  std::vector<Vec3> p;
+  for (int i = 0; i <= 400; ++i) {
+    const Real s = -20e-3 + 40e-3 * i / 400.0;
+    p.push_back(kappa > 0 ? Vec3((1 - std::cos(kappa * s)) / kappa, 0, std::sin(kappa * s) / kappa) : Vec3(0, 0, s));
+  }
+  return Centerline(p, -20e-3);
+}
+
+CatheterSchedule schedule() {
+  CatheterSchedule c;
+  c.crimp_end = 1;
+  c.bend_end = 2;
+  c.deploy_end = 3;
+  c.r_initial = 2.5e-3;
+  c.r_crimped = 0.35e-3;
+  c.r_open = 2.5e-3;
+  c.flare = 1e-3;
+  c.tip_start = 10e-3;
+  c.tip_end = -10e-3;
+  return c;
+}
+}  // namespace
+
+TEST(Catheter, CrimpScheduleAndRadialVelocity) {
+  CatheterWall w(CatheterPath(arc_line(0), 0), schedule());
+  EXPECT_DOUBLE_EQ(w.radius(0), 2.5e-3);
+  EXPECT_DOUBLE_EQ(w.radius(1), 0.35e-3);
+  EXPECT_NEAR(w.radius(0.5), 0.5 * (2.5e-3 + 0.35e-3), 1e-15);
+  w.update(0.5);
+  WallSample ws;
+  ASSERT_TRUE(w.sample(Vec3(1e-3, 0, 0), 0.5, ws));
+  EXPECT_NEAR(ws.distance, w.radius(0.5) - 1e-3, 1e-12);
+  EXPECT_NEAR((ws.normal - Vec3(-1, 0, 0)).norm(), 0, 1e-12);
+  // dr/dt of the smoothstep at mid-crimp: 1.5 * (r1 - r0) / T; the wall moves inward
+  EXPECT_NEAR(ws.velocity.x(), 1.5 * (0.35e-3 - 2.5e-3), 1e-9);
+}
+
+TEST(Catheter, TipFlareIsSmoothAndNothingActsBeyondTheTip) {
+  CatheterWall w(CatheterPath(arc_line(0), 0), schedule());
+  w.update(2.5);  // mid-deployment: tip at 0, crimped radius
+  EXPECT_NEAR(w.tip(2.5), 0, 1e-15);
+  WallSample ws;
+  Real prev = -1;
+  Real worst_jump = 0;
+  for (Real z = -3e-3; z < -1e-6; z += 1e-5) {
+    ASSERT_TRUE(w.sample(Vec3(0.3e-3, 0, z), 2.5, ws));
+    if (prev >= 0) worst_jump = std::max(worst_jump, std::abs(ws.distance - prev));
+    prev = ws.distance;
+  }
+  EXPECT_LT(worst_jump, 1e-4 * 3);  // smooth: < 3e-4 per 10 um step (max slope 1.5 (r_open-r)/L_f)
+  EXPECT_NEAR(prev, 2.5e-3 - 0.3e-3, 1e-6);  // fully open at the tip
+  EXPECT_FALSE(w.sample(Vec3(0.3e-3, 0, 0.1e-3), 2.5, ws));
+  // the axial wall velocity is the pull-back speed
+  ASSERT_TRUE(w.sample(Vec3(0.3e-3, 0, -5e-3), 2.5, ws));
+  EXPECT_NEAR(ws.velocity.z(), -20e-3, 1e-12);
+  // a node well outside the tube wall is outside the catheter, not pulled in
+  EXPECT_FALSE(w.sample(Vec3(1.5e-3, 0, -5e-3), 2.5, ws));
+}
+
+TEST(Catheter, BendFollowsTheArtery) {
+  const Real kappa = 94.0;
+  CatheterWall w(CatheterPath(arc_line(kappa), 0), schedule());
+  w.update(2.0);
+  const Centerline target = arc_line(kappa);
+  for (Real s = -15e-3; s <= 15e-3; s += 5e-3)
+    EXPECT_NEAR((w.centerline().point(s) - target.point(s)).norm(), 0, 1e-9);
+  w.update(1.0);
+  EXPECT_NEAR(w.centerline().point(10e-3).x(), 0, 1e-6);  // polygon tangent at the anchor
+  // mid-bend the path moves: the wall at the distal part moves towards +x
+  w.update(1.5);
+  WallSample ws;
+  const Vec3 c = w.centerline().point(10e-3);
+  ASSERT_TRUE(w.sample(c + Vec3(0, 0.2e-3, 0), 1.5, ws));
+  EXPECT_GT(ws.velocity.x(), 0);
+}
