@@ -1,12 +1,89 @@
-// braid-sim: not implemented yet (see the issue tracker).
+// braid-sim: run a scene (paper eq. 9 with contact, loads and prescribed motion).
 //
-//   braid-sim --help
+// The scene YAML's `scene` key selects what runs:
+//   scene: rods        generic rod scenes (wires from polylines or straight/arc/helix,
+//                      clamps/drivers, nodal forces/moments, gravity), e.g. the
+//                      verification cases in configs/verification/
+//   scene: deployment  crimp -> bend -> deploy of a stent (added by the deployment stage)
+// Output: the simulation HDF5 of docs/formats.md, written as <out>.part and renamed.
+//
+//   braid-sim configs/verification/end_moment.yaml -o results/verification/end_moment.h5
+//   braid-sim configs/verification/helix_relax.yaml -o /tmp/helix.h5 --threads 2
+//   braid-sim SCENE.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
 #include "io/cli.h"
+#include "io/config.h"
+#include "sim/progress.h"
+#include "sim/rod_scene.h"
+#include "sim/sim_writer.h"
+
+namespace {
+
+const char* kExamples =
+    "  braid-sim configs/verification/end_moment.yaml -o end_moment.h5\n"
+    "  braid-sim configs/verification/helix_relax.yaml -o helix.h5 --threads 2\n"
+    "  braid-sim deploy.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5\n";
+
+struct Options {
+  std::string stent, artery, sdf;
+  bool restart = false;
+};
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// scene: rods
+int run_rods(const braid::Config& cfg, const braid::Cli& cli, const Options& opt) {
+  using namespace braid;
+  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart)
+    throw InputError("--stent/--artery/--sdf/--restart do not apply to 'scene: rods'");
+  // 1. build the scene (strict config), 2. print the effective parameters
+  RodScene scene = read_rod_scene(cfg);
+  if (!cli.quiet) std::cout << describe(scene) << std::flush;
+  // 3. run, writing frames and history
+  const auto t0 = std::chrono::steady_clock::now();
+  SimWriter writer(cli.output, scene.model);
+  Progress progress(2.0, cli.quiet);
+  const RodRunResult r = run_rod_scene(scene, &writer, &progress);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // 4. finish the file and report
+  writer.finish({{"wall_time", wall}, {"stable_dt", r.stable_dt}},
+                {{"scene", file_text(cfg.file())}, {"scene_kind", "rods"}, {"artery_file", ""},
+                 {"sdf_file", ""}, {"stent_file", ""}});
+  std::ostringstream os;
+  os << "steps " << r.steps << " (rejected " << r.rejected << "), t = " << scene.state.time
+     << " s, strain " << r.energy.strain() << " J, kinetic " << r.energy.kinetic << " J, residual "
+     << r.force_residual << " N / " << r.moment_residual << " N m";
+  progress.done(os.str());
+  if (!r.converged)
+    throw RuntimeError("relaxation did not reach the residual tolerance (output written to " + cli.output + ")");
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  braid::Cli cli("braid-sim", "braidsim sim stage (not implemented yet)", "  braid-sim --help\n");
-  cli.add_io("input files", "output file", true);
-  return cli.run(argc, argv, [] () -> int {
-    throw braid::RuntimeError("not implemented yet");
+  braid::Cli cli("braid-sim", "Run a braidsim scene (rods or deployment)", kExamples);
+  cli.add_io("scene YAML", "simulation HDF5 to write");
+  cli.add_threads();
+  Options opt;
+  cli.app.add_option("--stent", opt.stent, "stent HDF5 (overrides the scene's)");
+  cli.app.add_option("--artery", opt.artery, "artery HDF5 (overrides the scene's)");
+  cli.app.add_option("--sdf", opt.sdf, "SDF grid HDF5 (overrides the scene's)");
+  cli.app.add_flag("--restart", opt.restart, "continue from the checkpoint next to the output");
+  return cli.run(argc, argv, [&]() -> int {
+    if (cli.inputs.size() != 1) throw braid::InputError("expected exactly one scene YAML");
+    const braid::Config cfg = braid::Config::load(cli.inputs[0]);
+    const std::string kind = cfg.choice("scene", {"rods", "deployment"});
+    if (kind == "rods") return run_rods(cfg, cli, opt);
+    throw braid::InputError(cfg.where("scene") + ": 'deployment' is not available in this build yet");
   });
 }

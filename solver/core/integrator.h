@@ -92,6 +92,10 @@ class Integrator {
   void add_term(ForceTerm* term);
   void set_kinematics(const Kinematics* kinematics);
 
+  /// Evaluate the forces at the current state, the stability bound and the initial
+  /// accelerations.  step() calls it on first use; call it earlier to query energies(),
+  /// forces() or stable_dt() before stepping.  Add terms and kinematics first.
+  void initialize();
   /// One accepted step, at most `dt_limit` long; returns its size [s].
   Real step(Real dt_limit = std::numeric_limits<Real>::infinity());
   /// Steps until state.time == t_end (the last step is shortened to land on it).
@@ -120,7 +124,6 @@ class Integrator {
   void load_state(const std::vector<Real>& in);
 
  private:
-  void initialize();
   void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies);
   Real cap() const;
 

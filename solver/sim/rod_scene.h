@@ -1,0 +1,63 @@
+// Generic rod scenes (`scene: rods`): wires given as polylines or generated straight /
+// arc / helix shapes, clamped or driven nodes, nodal forces and moments, gravity, run as
+// dynamics over a duration or relaxed to equilibrium.  The verification cases in
+// configs/verification/ are such scenes.  Keys and units: docs/model_rods.md.
+//
+//   Config cfg = Config::load("configs/verification/end_moment.yaml");
+//   RodScene scene = read_rod_scene(cfg);     // strict: unknown keys are InputErrors
+//   std::cout << describe(scene);
+//   RodRunResult r = run_rod_scene(scene, &writer, &progress);
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/integrator.h"
+#include "core/rod_builder.h"
+#include "core/rod_model.h"
+#include "sim/loads.h"
+
+namespace braid {
+
+class Config;
+class Progress;
+class SimWriter;
+
+struct RodScene {
+  std::string title;
+  RodModel model;
+  RodState initial, state;
+  std::vector<NodeDriver> drivers;
+  std::vector<NodalLoad> loads;
+  Vec3 gravity = Vec3::Zero();          ///< [m/s^2]
+  IntegratorSettings integrator;
+  enum class Run { kDynamic, kRelax } run = Run::kDynamic;
+  Real duration = 0;                    ///< dynamic: simulated time; relax: loading phase [s]
+  RelaxSettings relax;
+  int frames = 2;                       ///< frames written (>= 2: initial and final)
+  int history_every = 100;              ///< history row every N accepted steps
+  MassOptions mass;
+  /// Global index of node `node` of rod `rod` (negative counts from the end: -1 = last).
+  int node_index(int rod, int node) const;
+};
+
+/// Read and validate a `scene: rods` config (the `scene` key is consumed here).
+RodScene read_rod_scene(const Config& cfg);
+
+/// The effective parameters, one per line (printed at the start of a run).
+std::string describe(const RodScene& scene);
+
+struct RodRunResult {
+  bool converged = true;   ///< relax: residual below tolerance
+  long steps = 0;
+  long rejected = 0;
+  Real force_residual = 0, moment_residual = 0;  ///< [N], [N m]
+  Real stable_dt = 0;      ///< element stability bound [s]
+  EnergyTally energy;      ///< at the end
+};
+
+/// Run the scene (state advanced in place).  `writer` and `progress` may be null.
+RodRunResult run_rod_scene(RodScene& scene, SimWriter* writer, Progress* progress);
+
+}  // namespace braid
