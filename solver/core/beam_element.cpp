@@ -35,9 +35,10 @@ inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
   Real t;
   if (cs > Real(-0.99)) {
     const Real s = std::sqrt(s2);
+    const Real inv_s = 1 / s;
     t = std::atan2(s, cs);
-    th = (t / s) * v;
-    c = Real(0.5) * t * (1 + cs) / s;
+    th = (t * inv_s) * v;
+    c = Real(0.5) * t * (1 + cs) * inv_s;
   } else {
     th = rotation_log(Rl);
     t = th.norm();
@@ -148,16 +149,20 @@ Eigen::Matrix<Real, 12, 7> transformation_matrix(const Element& e, const Vec3& x
 
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Quat& qa, const Quat& qb, ElementForces& out) {
+  // Same algebra as local_deformations / local_energy / local_forces, written with
+  // reciprocals (divisions dominate otherwise).
   const Mat3 Ra = qa.toRotationMatrix();
   const Mat3 Rb = qb.toRotationMatrix();
   const Vec3 dx = xb - xa;
   const Real l = dx.norm();
-  const Vec3 r1 = dx / l;
+  const Real inv_l = 1 / l;
+  const Vec3 r1 = dx * inv_l;
   const Vec3 qa2 = Ra.col(1), qb2v = Rb.col(1);
   const Vec3 q = Real(0.5) * (qa2 + qb2v);
   const Vec3 s3 = r1.cross(q);
   const Real qbar2 = s3.norm();
-  const Vec3 r3 = s3 / qbar2;
+  const Real inv_q2 = 1 / qbar2;
+  const Vec3 r3 = s3 * inv_q2;
   const Vec3 r2 = r3.cross(r1);
   const Real qbar1 = q.dot(r1);
   Mat3 Rr;
@@ -170,18 +175,27 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
   log_tangent(Rr.transpose() * Ra, tha, ca, da);
   log_tangent(Rr.transpose() * Rb, thb, cb, db);
 
-  Vec7 loc;
-  loc(0) = l - e.rest_length;
-  loc.segment<3>(1) = tha - e.theta0_a;
-  loc.segment<3>(4) = thb - e.theta0_b;
-  local_energy(s, e.rest_length, loc, out.stretch, out.bend, out.twist);
-  const Vec7 fl = local_forces(s, e.rest_length, loc);
+  const Real inv_l0 = 1 / e.rest_length;
+  const Real u = l - e.rest_length;
+  const Vec3 Da = tha - e.theta0_a, Db = thb - e.theta0_b;
+  // energies (eq. 1 integrated: linear axial/torsion, cubic Hermite bending)
+  const Real tw = Db(0) - Da(0);
+  out.stretch = Real(0.5) * s.EA * u * u * inv_l0;
+  out.twist = Real(0.5) * s.GJ * tw * tw * inv_l0;
+  const Real kb = 2 * s.EI * inv_l0;
+  out.bend = kb * (Da(1) * Da(1) + Da(1) * Db(1) + Db(1) * Db(1) + Da(2) * Da(2) + Da(2) * Db(2) +
+                   Db(2) * Db(2));
+  // local forces (eq. 3)
+  const Real N = s.EA * u * inv_l0;
+  const Real T = s.GJ * tw * inv_l0;
+  const Vec3 ma(-T, kb * (2 * Da(1) + Db(1)), kb * (2 * Da(2) + Db(2)));
+  const Vec3 mb(T, kb * (Da(1) + 2 * Db(1)), kb * (Da(2) + 2 * Db(2)));
 
-  const Vec3 mua = tangent_inverse_transpose_times(tha, ca, da, fl.segment<3>(1));
-  const Vec3 mub = tangent_inverse_transpose_times(thb, cb, db, fl.segment<3>(4));
+  const Vec3 mua = tangent_inverse_transpose_times(tha, ca, da, ma);
+  const Vec3 mub = tangent_inverse_transpose_times(thb, cb, db, mb);
   const Vec3 M = mua + mub;  // local components
-  const Vec3 h = fl(0) * r1 + (M(0) * qbar1 / (qbar2 * l) + M(1) / l) * r3 - (M(2) / l) * r2;
-  const Real k = M(0) / (2 * qbar2);
+  const Vec3 h = N * r1 + ((M(0) * qbar1 * inv_q2 + M(1)) * inv_l) * r3 - (M(2) * inv_l) * r2;
+  const Real k = Real(0.5) * M(0) * inv_q2;
   out.f_a = h;
   out.f_b = -h;
   out.m_a = k * qa2.cross(r3) - Rr * mua;

@@ -1,0 +1,122 @@
+// Rod mechanics cost: the element force kernel, the assembled internal forces and one
+// full integrator step, on a stent-sized set of 24 helical wires x 200 elements (the
+// paper's wire, 0.15 mm elements), at 1 and 2 OpenMP threads.  Reported as
+// ns_per_element (per element evaluation, or per element-step for the integrator).
+// The "naive" kernel forms the explicit 12x7 B matrix and multiplies (baseline).
+//
+//   build/bench/bench_rods --benchmark_min_time=0.5
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/beam_element.h"
+#include "core/integrator.h"
+#include "core/internal_forces.h"
+#include "core/rod_builder.h"
+#include "core/rotation.h"
+
+using namespace braid;
+
+namespace {
+
+struct Stent {
+  RodModel model;
+  RodState state;
+};
+
+// 24 wires (12 per hand) on a 45 deg helix of radius 2.5 mm, 200 elements of ~0.15 mm,
+// deformed a little (random) so every element has non-zero forces.
+Stent stent() {
+  Stent s;
+  std::vector<WireInput> wires;
+  const Real r = 2.5e-3, pitch = 2 * M_PI * r;  // 45 deg
+  const Real turns = 200 * 0.15e-3 / (std::sqrt(2.0) * 2 * M_PI * r);
+  for (int k = 0; k < 24; ++k) {
+    WireInput w;
+    const Real hand = k < 12 ? 1 : -1;
+    w.reference = helix_wire(Vec3::Zero(), r, hand * pitch, turns, 200, 2 * M_PI * (k % 12) / 12);
+    w.current = w.reference;
+    w.hand = int(hand);
+    wires.push_back(w);
+  }
+  s.model = rod_model({circular_section(40e-6, 225e9, 98e9, 9130)}, wires, {}, s.state);
+  std::mt19937 rng(1);
+  std::normal_distribution<Real> n01;
+  for (int i = 0; i < s.model.num_nodes(); ++i) {
+    s.state.x[i] += 1e-6 * Vec3(n01(rng), n01(rng), n01(rng));
+    s.state.q[i] = rotate_spatial(s.state.q[i], 1e-2 * Vec3(n01(rng), n01(rng), n01(rng)));
+  }
+  return s;
+}
+
+void per_element(benchmark::State& st, int elements) {
+  st.counters["ns_per_element"] = benchmark::Counter(
+      double(st.iterations()) * elements * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ElementKernel(benchmark::State& st) {
+  Stent s = stent();
+  std::vector<ElementForces> out(s.model.num_elements());
+  for (auto _ : st) {
+    for (int e = 0; e < s.model.num_elements(); ++e) {
+      const Element& E = s.model.elements[e];
+      beam_forces(s.model.sections[0], E, s.state.x[E.nodes[0]], s.state.x[E.nodes[1]],
+                  s.state.q[E.nodes[0]], s.state.q[E.nodes[1]], out[e]);
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  per_element(st, s.model.num_elements());
+}
+BENCHMARK(BM_ElementKernel)->Unit(benchmark::kMicrosecond);
+
+void BM_ElementKernelNaiveB(benchmark::State& st) {
+  Stent s = stent();
+  std::vector<Eigen::Matrix<Real, 12, 1>> out(s.model.num_elements());
+  for (auto _ : st) {
+    for (int e = 0; e < s.model.num_elements(); ++e) {
+      const Element& E = s.model.elements[e];
+      const Mat3 Ra = s.state.q[E.nodes[0]].toRotationMatrix(), Rb = s.state.q[E.nodes[1]].toRotationMatrix();
+      const Vec3& xa = s.state.x[E.nodes[0]];
+      const Vec3& xb = s.state.x[E.nodes[1]];
+      const auto loc = local_deformations(E, xa, xb, Ra, Rb);
+      out[e] = -(transformation_matrix(E, xa, xb, Ra, Rb) * local_forces(s.model.sections[0], E.rest_length, loc));
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  per_element(st, s.model.num_elements());
+}
+BENCHMARK(BM_ElementKernelNaiveB)->Unit(benchmark::kMicrosecond);
+
+void BM_InternalForces(benchmark::State& st) {
+  omp_set_num_threads(int(st.range(0)));
+  Stent s = stent();
+  NodalForces f;
+  ElementEnergies en;
+  InternalForceWorkspace ws;
+  for (auto _ : st) {
+    internal_forces(s.model, s.state, f, &en, &ws);
+    benchmark::DoNotOptimize(f.f.data());
+  }
+  per_element(st, s.model.num_elements());
+}
+BENCHMARK(BM_InternalForces)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_IntegratorStep(benchmark::State& st) {
+  omp_set_num_threads(int(st.range(0)));
+  Stent s = stent();
+  IntegratorSettings set;
+  set.mode = IntegratorSettings::Mode::kFixed;
+  set.dt = 1e-8;
+  Integrator integ(s.model, s.state, set);
+  integ.initialize();
+  for (auto _ : st) integ.step();
+  per_element(st, s.model.num_elements());
+}
+BENCHMARK(BM_IntegratorStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
