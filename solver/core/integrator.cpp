@@ -130,7 +130,10 @@ Real Integrator::step(Real dt_limit) {
   const bool adaptive = settings_.mode == IntegratorSettings::Mode::kAdaptive;
   const int n = model_.num_nodes();
   const Real psi = settings_.psi;
-  std::vector<Vec3> a1(n), al1(n);
+  std::vector<Vec3>& a1 = a_next_;
+  std::vector<Vec3>& al1 = alpha_next_;
+  a1.resize(n);
+  al1.resize(n);
   for (;;) {
     Real h;
     if (adaptive)

@@ -134,7 +134,7 @@ class Integrator {
   const Kinematics* kinematics_ = nullptr;
   std::vector<char> fixed_x_, fixed_r_;
   std::vector<Real> length_scale_;
-  std::vector<Vec3> a_, alpha_;
+  std::vector<Vec3> a_, alpha_, a_next_, alpha_next_;
   NodalForces force_, trial_force_;
   ElementEnergies element_energies_, trial_energies_;
   InternalForceWorkspace workspace_;

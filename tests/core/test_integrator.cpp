@@ -236,3 +236,30 @@ TEST(Integrator, StabilityBoundAtPaperScale) {
   bad.set_kinematics(u.clamp.get());
   EXPECT_THROW(for (int k = 0; k < 20000; ++k) bad.step(), InstabilityError);
 }
+
+// A whole run (800 elements, so internal_forces goes parallel) is bitwise identical at
+// 1 and 2 threads.
+TEST(Integrator, RunIsBitwiseIndependentOfThreadCount) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    std::vector<WireInput> wires;
+    for (int k = 0; k < 4; ++k) {
+      WireInput w;
+      w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 2);
+      w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(0, 0, 1), 0.03, 200);
+      wires.push_back(w);
+    }
+    RodState st;
+    RodModel m = rod_model({paper_wire()}, wires, {}, st);
+    Integrator integ(m, st);
+    for (int i = 0; i < 50; ++i) integ.step();
+    return st;
+  };
+  const int saved = omp_get_max_threads();
+  const RodState a = run(1), b = run(2);
+  omp_set_num_threads(saved);
+  for (size_t i = 0; i < a.x.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << i;
+    ASSERT_EQ(a.q[i].coeffs(), b.q[i].coeffs()) << i;
+  }
+}

@@ -211,3 +211,21 @@ TEST(RodVerification, FortyFiveDegreeBend) {
               x.x(), x.y(), x.z(), err);
   EXPECT_LT(err, 0.01);
 }
+
+// Driven end (linear ramps of displacement and rotation): strain energy ½EA d²/L +
+// ½GJ phi²/L to 1e-6, and the supports' work = strain + damping dissipation to 1e-4.
+TEST(RodVerification, DrivenEndEnergyAndWork) {
+  RodScene s = load("driven_end.yaml");
+  const RodRunResult r = run_rod_scene(s, nullptr, nullptr);
+  ASSERT_TRUE(r.converged);
+  const Real L = 0.1, d = 1e-4, phi = M_PI / 6;
+  const Real exact = 0.5 * 1e4 * d * d / L + 0.5 * 1.0 * phi * phi / L;
+  const EnergyTally& e = r.energy;
+  std::printf("[measured] driven end: strain %.9g J (exact %.9g), work %.6g, damping %.6g, balance %.2e\n",
+              e.strain(), exact, e.external_work, e.damping_dissipated,
+              (e.strain() + e.kinetic + e.damping_dissipated - e.external_work) / e.external_work);
+  EXPECT_NEAR(e.strain(), exact, 1e-6 * exact);
+  EXPECT_NEAR(e.strain() + e.kinetic + e.damping_dissipated, e.external_work, 1e-4 * e.external_work);
+  const int tip = s.node_index(0, -1);
+  EXPECT_NEAR(s.state.x[tip].x(), L + d, 1e-15);
+}
