@@ -19,18 +19,40 @@ namespace braid {
 namespace {
 
 // Rotation vector of a local rotation Rl and the coefficients of T_s^{-1}:
-// c = (t/2) cot(t/2), d = (1 - c)/t^2.  Skew-part formula (one atan2) away from pi.
+// c = (t/2) cot(t/2), d = (1 - c)/t^2.
+// Fast path (t up to ~0.39 rad, the usual local rotations): with x = tan(t/2) =
+// s/(1 + cos t), s = sin t, y = x^2, the series p(y) = atan(x)/x = sum (-y)^k/(2k+1) gives
+// c = p, theta = (2p/(1 + cos t)) v and d = q/(4 p^2) with q = (1 - p)/y: no sqrt, no atan2,
+// no cancellation as t -> 0.  Truncation after y^11 (y < 0.04): relative error < 1e-18.
+// Otherwise atan2 on the skew part, and near pi the quaternion-based log.
 inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
   const Vec3 v = Real(0.5) * Vec3(Rl(2, 1) - Rl(1, 2), Rl(0, 2) - Rl(2, 0), Rl(1, 0) - Rl(0, 1));
   const Real cs = Real(0.5) * (Rl(0, 0) + Rl(1, 1) + Rl(2, 2) - 1);
   const Real s2 = v.squaredNorm();
-  if (cs > 0 && s2 < 1e-6) {
-    const Real f = 1 + s2 / 6 + s2 * s2 * Real(3.0 / 40);  // asin(s)/s
-    th = f * v;
-    const Real t2 = f * f * s2;
-    c = 1 - t2 / 12 - t2 * t2 / 720;
-    d = Real(1) / 12 + t2 / 720;
-    return;
+  const Real w = 1 + cs;
+  if (cs > 0) {
+    const Real iw = 1 / w;
+    const Real y = s2 * iw * iw;
+    if (y < Real(0.04)) {
+      // q = sum_{j=0..11} (-y)^j / (2j + 3), Horner
+      Real q = Real(1.0 / 25);
+      q = -q * y + Real(1.0 / 23);
+      q = -q * y + Real(1.0 / 21);
+      q = -q * y + Real(1.0 / 19);
+      q = -q * y + Real(1.0 / 17);
+      q = -q * y + Real(1.0 / 15);
+      q = -q * y + Real(1.0 / 13);
+      q = -q * y + Real(1.0 / 11);
+      q = -q * y + Real(1.0 / 9);
+      q = -q * y + Real(1.0 / 7);
+      q = -q * y + Real(1.0 / 5);
+      q = -q * y + Real(1.0 / 3);
+      const Real p = 1 - y * q;
+      th = (2 * p * iw) * v;
+      c = p;
+      d = q / (4 * p * p);
+      return;
+    }
   }
   Real t;
   if (cs > Real(-0.99)) {
@@ -38,7 +60,7 @@ inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
     const Real inv_s = 1 / s;
     t = std::atan2(s, cs);
     th = (t * inv_s) * v;
-    c = Real(0.5) * t * (1 + cs) * inv_s;
+    c = Real(0.5) * t * w * inv_s;
   } else {
     th = rotation_log(Rl);
     t = th.norm();

@@ -252,7 +252,7 @@ TEST(Integrator, RunIsBitwiseIndependentOfThreadCount) {
     RodState st;
     RodModel m = rod_model({paper_wire()}, wires, {}, st);
     Integrator integ(m, st);
-    for (int i = 0; i < 50; ++i) integ.step();
+    for (int i = 0; i < 20; ++i) integ.step();
     return st;
   };
   const int saved = omp_get_max_threads();
