@@ -159,3 +159,22 @@ TEST(BeamElement, ArcAndTwistEnergies) {
   reference_rotations(xa, xb, qa.toRotationMatrix(), qb.toRotationMatrix(), e.theta0_a, e.theta0_b);
   EXPECT_LT((element_kappa0(e) - Vec3(0, 0, phi / e.rest_length)).norm(), 1e-12);
 }
+
+// kappa0 of a Frenet-framed helix (rod_builder) tends to (tau, 0, kappa) =
+// (c, 0, r)/(r^2 + c^2) at second order in the element length.
+#include "core/rod_builder.h"
+TEST(BeamElement, HelixNaturalCurvatureAndTwist) {
+  const Real r = 2.5e-3, pitch = 2 * M_PI * r, c = pitch / (2 * M_PI);
+  const Vec3 exact(c / (r * r + c * c), 0, r / (r * r + c * c));
+  Real prev = 0;
+  for (int n : {50, 100, 200}) {
+    RodState st;
+    const RodModel m = rod_model({circular_section(40e-6, 225e9, 98e9, 9130)},
+                                 {WireInput{helix_wire(Vec3::Zero(), r, pitch, 1.0, n), {}, 0, 1}}, {}, st);
+    Real err = 0;
+    for (const Element& e : m.elements) err = std::max(err, (element_kappa0(e) - exact).norm() / exact.norm());
+    if (prev > 0) EXPECT_GT(std::log2(prev / err), 1.9);
+    EXPECT_LT(err, 2e-3);
+    prev = err;
+  }
+}
