@@ -85,7 +85,8 @@ struct RelaxResult {
 
 class Integrator {
  public:
-  /// The model must outlive the integrator; `state` is advanced in place.
+  /// The model must outlive the integrator; `state` is advanced in place (its vectors
+  /// are swapped with internal buffers on every accepted step: do not cache .data()).
   Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings = {});
 
   /// Force terms (not owned) and the prescribed motion (not owned, may be null).

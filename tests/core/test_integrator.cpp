@@ -263,3 +263,46 @@ TEST(Integrator, RunIsBitwiseIndependentOfThreadCount) {
     ASSERT_EQ(a.q[i].coeffs(), b.q[i].coeffs()) << i;
   }
 }
+
+// The error estimator acts: a tip load and a kick at one node with a tight tolerance cause
+// rejections and steps below the stability cap, and the adaptive run is closer to a
+// 10x-refined fixed-step reference than a fixed run at the cap.
+TEST(Integrator, AdaptiveStepControlsLocalError) {
+  auto run = [](IntegratorSettings::Mode mode, Real dt, Real tol, long* steps, long* rejected) {
+    Cantilever c = cantilever(5e-3, 10, 2.5e-4);
+    IntegratorSettings s;
+    s.mode = mode;
+    s.psi = 0;
+    s.dt = dt;
+    s.dt_max = 1.0;
+    s.tolerance = tol;
+    s.allow_unstable = false;
+    Integrator integ(c.model, c.state, s);
+    integ.set_kinematics(c.clamp.get());
+    NodalLoad l;
+    l.node = 10;
+    l.force = Vec3(0, 1e-4, 0);
+    NodalLoads loads(c.state, {l});
+    integ.add_term(&loads);
+    c.state.v[5] = Vec3(0, 0, 0.1);  // a kick: every mode is excited
+    integ.advance_to(5e-5);
+    if (steps) *steps = integ.steps();
+    if (rejected) *rejected = integ.rejected_steps();
+    return c.state.x[10];
+  };
+  long s_fix = 0, s_ad = 0, rej = 0;
+  const Vec3 at_cap = run(IntegratorSettings::Mode::kFixed, 1.0, 1, &s_fix, nullptr);
+  // reference: 1/10 of the cap
+  Cantilever probe = cantilever(5e-3, 10, 2.5e-4);
+  Integrator p(probe.model, probe.state);
+  p.set_kinematics(probe.clamp.get());
+  p.initialize();
+  const Real cap = 0.8 * p.stable_dt();
+  const Vec3 ref = run(IntegratorSettings::Mode::kFixed, cap / 10, 1, nullptr, nullptr);
+  const Vec3 ad = run(IntegratorSettings::Mode::kAdaptive, 1.0, 1e-8, &s_ad, &rej);
+  std::printf("[measured] adaptive: %ld steps (%ld rejected) vs %ld at the cap; tip error %.2e vs %.2e m\n", s_ad,
+              rej, s_fix, (ad - ref).norm(), (at_cap - ref).norm());
+  EXPECT_GT(rej, 0);
+  EXPECT_GT(s_ad, s_fix);
+  EXPECT_LT((ad - ref).norm(), (at_cap - ref).norm());
+}
