@@ -116,7 +116,7 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
   // 3. Pairs: 27-cell stencil, box test, then the exact segment distance cut.
   const int T = omp_get_max_threads();
   std::vector<std::vector<ElementPair>> local(T);
-#pragma omp parallel
+#pragma omp parallel if (E > 1024)
   {
     std::vector<ElementPair>& out = local[omp_get_thread_num()];
 #pragma omp for schedule(static)

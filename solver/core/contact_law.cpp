@@ -48,8 +48,8 @@ Real restitution_for_damping_ratio(Real zeta) {
   if (zeta <= 0) return 1;
   const Real d = zeta - 1;
   if (std::abs(d) < 1e-6) {  // both closed forms are 0/0 at zeta = 1: interpolate across
-    const Real a = restitution_for_damping_ratio(1 - 1e-6), b = restitution_for_damping_ratio(1 + 1e-6);
-    return a + (b - a) * (d + 1e-6) / 2e-6;
+    const Real a = restitution_for_damping_ratio(1 - 2e-6), b = restitution_for_damping_ratio(1 + 2e-6);
+    return a + (b - a) * (d + 2e-6) / 4e-6;
   }
   if (zeta < 1) {
     const Real w = std::sqrt(1 - zeta * zeta);
@@ -92,7 +92,8 @@ ContactCoefficients contact_coefficients(const ContactParams& p, Real k_n, Real 
 }
 
 void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
-                   const Vec3& xi_old, bool friction, Real dt, ContactResult& out) {
+                   const Vec3& xi_in, bool friction, Real dt, ContactResult& out) {
+  const Vec3 xi_old = xi_in;  // may alias out.xi
   const Real vn = v_rel.dot(n);
   const Real delta_dot = -vn;
   const Real f_el = c.k_n * delta;

@@ -51,7 +51,7 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
   for (Entry& w : walls_) {
     const bool fric = w.params.has_friction();
     const Vec3 zero = Vec3::Zero();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_ > 2048)
     for (int i = 0; i < n_; ++i) {
       Real* sc = &scratch_[4 * size_t(i)];
       sc[0] = sc[1] = sc[2] = sc[3] = 0;

@@ -48,7 +48,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   const ContactParams& cp = p_.contact;
   const bool fric = cp.has_friction();
   const Real ps = p_.parallel_sin;
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (P > 512)
   for (int k = 0; k < P; ++k) {
     Slot& sl = slots_[k];
     sl.active = false;

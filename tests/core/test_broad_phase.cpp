@@ -1,0 +1,98 @@
+// BroadPhase: finds exactly the pairs brute force finds (randomised wires, several skins
+// and exclusion widths), never lists excluded neighbours, rebuilds only after a node has
+// moved more than half the skin, and the list stays a superset of contacts until then.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/broad_phase.h"
+#include "core/segment_distance.h"
+#include "test_contact_util.h"
+
+using namespace braid;
+using braid::testing::Scene;
+
+namespace {
+
+// Random-walk wires in a box of side L: dense enough that many pairs are candidates.
+Scene random_wires(unsigned seed, int wires, int elems, Real L) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> u(0, 1), d(-1, 1);
+  Scene sc;
+  for (int w = 0; w < wires; ++w) {
+    std::vector<Vec3> pts{Vec3(u(rng), u(rng), u(rng)) * L};
+    Vec3 dir = Vec3(d(rng), d(rng), d(rng)).normalized();
+    for (int i = 0; i < elems; ++i) {
+      dir = (dir + 2.0 * Vec3(d(rng), d(rng), d(rng))).normalized();
+      pts.push_back(pts.back() + 1.5e-4 * dir);
+    }
+    braid::testing::add_wire(sc, pts);
+  }
+  return sc;
+}
+
+}  // namespace
+
+TEST(BroadPhase, MatchesBruteForceRandomised) {
+  for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
+    Scene sc = random_wires(seed, 12, 40, 0.4e-3);
+    for (Real skin : {1e-5, 4e-5, 2e-4}) {
+      for (int excl : {1, 3}) {
+        BroadPhaseParams p{skin, excl};
+        BroadPhase bp(sc.model, p);
+        bp.build(sc.state.x);
+        const auto ref = brute_force_pairs(sc.model, sc.state.x, p);
+        ASSERT_GT(ref.size(), 10u) << "test scene too sparse";
+        EXPECT_EQ(bp.pairs(), ref) << "seed " << seed << " skin " << skin << " excl " << excl;
+      }
+    }
+  }
+}
+
+TEST(BroadPhase, ExcludesNeighboursOfTheSameWire) {
+  Scene sc;
+  std::vector<Vec3> pts;
+  // A tight zig-zag so that neighbours are close.
+  for (int i = 0; i < 30; ++i) pts.push_back(Vec3(i * 2e-5, (i % 2) * 1.4e-4, 0));
+  braid::testing::add_wire(sc, pts);
+  for (int excl : {1, 2, 4}) {
+    BroadPhase bp(sc.model, BroadPhaseParams{5e-5, excl});
+    bp.build(sc.state.x);
+    ASSERT_FALSE(bp.pairs().empty());
+    for (const auto& [a, b] : bp.pairs()) EXPECT_GT(b - a, excl);
+  }
+}
+
+TEST(BroadPhase, RebuildsOnlyAfterHalfSkinAndStaysSuperset) {
+  Scene sc = random_wires(7, 8, 30, 0.4e-3);
+  const Real skin = 4e-5;
+  BroadPhaseParams p{skin, 1};
+  BroadPhase bp(sc.model, p);
+  EXPECT_TRUE(bp.update(sc.state.x));  // first call builds
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<Real> d(-1, 1);
+  std::vector<Vec3> x = sc.state.x;
+  std::vector<Vec3> dir(x.size());
+  for (auto& v : dir) v = Vec3(d(rng), d(rng), d(rng)).normalized();
+  const Real step = 0.03 * skin;
+  int rebuilds = 0;
+  for (int k = 1; k <= 100; ++k) {
+    for (size_t i = 0; i < x.size(); ++i) x[i] = sc.state.x[i] + k * step * dir[i];
+    const bool rebuilt = bp.update(x);
+    rebuilds += rebuilt;
+    // Every pair actually within contact distance is listed.
+    for (int a = 0; a < sc.model.num_elements(); ++a)
+      for (int b = a + 1; b < sc.model.num_elements(); ++b) {
+        if (bp.excluded(a, b)) continue;
+        const auto& ea = sc.model.elements[a].nodes;
+        const auto& eb = sc.model.elements[b].nodes;
+        const Real dist = segment_closest(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]).distance;
+        if (dist <= bp.element_radius(a) + bp.element_radius(b)) {
+          ASSERT_TRUE(std::binary_search(bp.pairs().begin(), bp.pairs().end(), ElementPair(a, b))) << k;
+        }
+      }
+  }
+  // Every node moves 0.03 skin per call: a rebuild every 17 calls (0.51 > 0.5 skin).
+  EXPECT_EQ(rebuilds, 100 / 17);
+  EXPECT_EQ(bp.builds(), 1 + 100 / 17);
+}

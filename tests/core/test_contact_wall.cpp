@@ -1,0 +1,206 @@
+// WallContact: static force = k_n delta with the SPEC default stiffness, staged history
+// (a rejected trial leaves no trace), release of the spring on separation, moving-wall
+// relative velocity and external work, checkpoint round trip, frictionless = no state,
+// thread-count independence.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <memory>
+
+#include "core/errors.h"
+#include "core/wall_contact.h"
+#include "core/walls.h"
+#include "test_contact_util.h"
+
+using namespace braid;
+using braid::testing::Scene;
+
+namespace {
+
+Scene rod_on_plane(Real gap) {
+  Scene sc;
+  const Real r = 0.02e-3;
+  braid::testing::add_straight(sc, Vec3(0, 0, r + gap), Vec3(1.5e-3, 0, r + gap), 10);
+  return sc;
+}
+
+std::shared_ptr<Wall> floor_plane(const Vec3& v = Vec3::Zero()) {
+  return std::make_shared<PlaneWall>(Vec3::Zero(), Vec3::UnitZ(), v);
+}
+
+}  // namespace
+
+TEST(WallContact, StaticForceIsKnDeltaWithSpecStiffness) {
+  Scene sc = rod_on_plane(-1e-7);  // 0.1 um penetration
+  WallContact wc(sc.model);
+  wc.add_wall(floor_plane(), default_artery_contact(), "floor");
+  NodalForces f;
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, 1e-9, f);
+  const Real k = 0.01 * sc.model.sections[0].EA / 1.5e-4;  // 1 % EA / l_e
+  EXPECT_NEAR(wc.node_stiffness(3, 0), k, 1e-9 * k);
+  for (int i = 0; i < sc.model.num_nodes(); ++i) {
+    EXPECT_NEAR(f.f[i].z(), k * 1e-7, 1e-9 * k * 1e-7);
+    EXPECT_EQ(f.f[i].x(), 0);
+  }
+  EXPECT_EQ(wc.active_contacts(0), 11);
+  EXPECT_NEAR(wc.total_normal_force(0), 11 * k * 1e-7, 1e-6 * k * 1e-7);
+  wc.commit();
+  EnergyTally t;
+  wc.add_energies(t);
+  EXPECT_NEAR(t.contact, 11 * 0.5 * k * 1e-14, 1e-9 * t.contact);
+  // Far from the wall: nothing.
+  Scene far = rod_on_plane(1e-5);
+  WallContact wc2(far.model);
+  wc2.add_wall(floor_plane(), default_artery_contact());
+  f.reset(far.model.num_nodes());
+  wc2.accumulate(far.model, far.state, 1e-9, f);
+  EXPECT_EQ(wc2.active_contacts(0), 0);
+  for (const Vec3& x : f.f) EXPECT_EQ(x.norm(), 0);
+}
+
+TEST(WallContact, RejectedTrialLeavesNoTrace) {
+  Scene sc = rod_on_plane(-1e-7);
+  for (Vec3& v : sc.state.v) v = Vec3(1e-4, 0, 0);  // sliding slowly: the springs load
+  WallContact a(sc.model), b(sc.model);
+  a.add_wall(floor_plane(), default_artery_contact());
+  b.add_wall(floor_plane(), default_artery_contact());
+  NodalForces fa, fb;
+  RodState wild = sc.state;
+  for (Vec3& v : wild.v) v = Vec3(-3e-2, 1e-2, 0);
+  for (int step = 0; step < 5; ++step) {
+    fa.reset(sc.model.num_nodes());
+    fb.reset(sc.model.num_nodes());
+    // a: a rejected trial at a wild state first, then the real one.
+    a.accumulate(sc.model, wild, 1e-8, fa);
+    fa.reset(sc.model.num_nodes());
+    a.accumulate(sc.model, sc.state, 1e-8, fa);
+    b.accumulate(sc.model, sc.state, 1e-8, fb);
+    a.commit();
+    b.commit();
+    for (int i = 0; i < sc.model.num_nodes(); ++i) EXPECT_EQ(fa.f[i], fb.f[i]);
+  }
+  EXPECT_EQ(a.tangential_spring(0), b.tangential_spring(0));
+  EXPECT_GT(a.tangential_spring(0)[2].norm(), 0);
+  EnergyTally ta, tb;
+  a.add_energies(ta);
+  b.add_energies(tb);
+  EXPECT_EQ(ta.friction_dissipated, tb.friction_dissipated);
+  EXPECT_EQ(ta.contact, tb.contact);
+}
+
+TEST(WallContact, SpringReleasedOnSeparationAndEnergyBooked) {
+  Scene sc = rod_on_plane(-1e-7);
+  for (Vec3& v : sc.state.v) v = Vec3(1e-4, 0, 0);
+  WallContact wc(sc.model);
+  wc.add_wall(floor_plane(), default_artery_contact());
+  NodalForces f;
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, 1e-8, f);
+  wc.commit();
+  EnergyTally t0;
+  wc.add_energies(t0);
+  ASSERT_GT(t0.contact, 0);
+  // Lift the rod off: springs vanish, their energy goes to friction dissipation.
+  for (Vec3& x : sc.state.x) x.z() += 1e-5;
+  for (Vec3& v : sc.state.v) v.setZero();
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, 1e-8, f);
+  wc.commit();
+  EnergyTally t1;
+  wc.add_energies(t1);
+  EXPECT_EQ(t1.contact, 0);
+  for (const Vec3& xi : wc.tangential_spring(0)) EXPECT_EQ(xi.norm(), 0);
+  const Real spring_energy = t0.contact - 11 * 0.5 * wc.node_stiffness(0, 0) * 1e-14;
+  EXPECT_NEAR(t1.friction_dissipated - t0.friction_dissipated, spring_energy, 1e-9 * t0.contact);
+}
+
+TEST(WallContact, MovingWallUsesRelativeVelocityAndDoesWork) {
+  Scene sc = rod_on_plane(-1e-7);
+  const Vec3 vw(2e-3, 0, 1e-3);
+  for (Vec3& v : sc.state.v) v = vw;  // moving with the wall: no dashpot, no slip
+  WallContact wc(sc.model);
+  wc.add_wall(floor_plane(vw), default_catheter_contact());
+  NodalForces f;
+  f.reset(sc.model.num_nodes());
+  const Real dt = 1e-8;
+  wc.accumulate(sc.model, sc.state, dt, f);
+  const Real k = wc.node_stiffness(0, 0);
+  for (const Vec3& x : f.f) {
+    EXPECT_NEAR(x.z(), k * 1e-7, 1e-9 * k * 1e-7);
+    EXPECT_NEAR(x.x(), 0, 1e-20);
+  }
+  wc.commit();
+  EnergyTally t;
+  wc.add_energies(t);
+  EXPECT_NEAR(t.external_work, 11 * k * 1e-7 * vw.z() * dt, 1e-9 * std::abs(t.external_work));
+  EXPECT_NEAR(t.contact_damping_dissipated, 0, 1e-30);
+}
+
+TEST(WallContact, FrictionlessWallKeepsNoState) {
+  Scene sc = rod_on_plane(-1e-7);
+  WallContact wc(sc.model);
+  ContactParams p = default_artery_contact();
+  p.mu_stick = 0;
+  wc.add_wall(floor_plane(), p);
+  EXPECT_TRUE(wc.tangential_spring(0).empty());
+  std::vector<Real> st;
+  wc.save_state(st);
+  EXPECT_EQ(st.size(), 4u);
+}
+
+TEST(WallContact, CheckpointRoundTripIsBitwise) {
+  Scene sc = rod_on_plane(-1e-7);
+  for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.v[i] = Vec3(1e-4 * i, -2e-5, 1e-5);
+  auto make = [&] {
+    auto w = std::make_unique<WallContact>(sc.model);
+    w->add_wall(floor_plane(), default_artery_contact());
+    w->add_wall(std::make_shared<PlaneWall>(Vec3(0, 1e-5, 0), -Vec3::UnitY()), default_catheter_contact());
+    return w;
+  };
+  auto a = make();
+  NodalForces f;
+  for (int s = 0; s < 3; ++s) {
+    f.reset(sc.model.num_nodes());
+    a->accumulate(sc.model, sc.state, 1e-8, f);
+    a->commit();
+  }
+  std::vector<Real> st;
+  a->save_state(st);
+  auto b = make();
+  b->load_state(st);
+  NodalForces fa, fb;
+  fa.reset(sc.model.num_nodes());
+  fb.reset(sc.model.num_nodes());
+  a->accumulate(sc.model, sc.state, 1e-8, fa);
+  b->accumulate(sc.model, sc.state, 1e-8, fb);
+  for (int i = 0; i < sc.model.num_nodes(); ++i) EXPECT_EQ(fa.f[i], fb.f[i]);
+  std::vector<Real> bad(st.begin(), st.end() - 1);
+  EXPECT_THROW(b->load_state(bad), InputError);
+}
+
+TEST(WallContact, ThreadCountDoesNotChangeResults) {
+  Scene sc;  // 3001 nodes: above the threading threshold
+  braid::testing::add_straight(sc, Vec3(0, 0, 0.02e-3 - 1e-7), Vec3(0.45, 0, 0.02e-3 - 1e-7), 3000);
+  for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.v[i] = Vec3(1e-3 * std::sin(i), 1e-4 * i, -1e-3);
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    WallContact wc(sc.model);
+    wc.add_wall(std::make_shared<CylinderWall>(Vec3(0, 0, 1e-3), Vec3::UnitX(), 1e-3 - 1e-7,
+                                               CylinderWall::Side::kInside),
+                default_artery_contact());
+    NodalForces f;
+    f.reset(sc.model.num_nodes());
+    wc.accumulate(sc.model, sc.state, 1e-8, f);
+    wc.commit();
+    EnergyTally t;
+    wc.add_energies(t);
+    f.f.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
+    return f.f;
+  };
+  const int n0 = omp_get_max_threads();
+  const auto r1 = run(1), r2 = run(2);
+  omp_set_num_threads(n0);
+  EXPECT_EQ(r1, r2);
+}

@@ -1,0 +1,290 @@
+// WireContact: crossed rods pressed together (force balance, penetration = load / k_n,
+// also when the crossing sits on a shared node of one or both rods: no double counting),
+// parallel rods along their length (constant total force whatever the node offset,
+// continuous nodal forces, steady friction while sliding), history staging and release,
+// checkpoint round trip, bitwise independence of thread count and candidate list.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <random>
+
+#include "core/wire_contact.h"
+#include "test_contact_util.h"
+
+using namespace braid;
+using braid::testing::Scene;
+
+namespace {
+
+constexpr Real kL = 1.5e-4;   // element length [m]
+constexpr Real kR = 0.02e-3;  // wire radius [m]
+
+// Rod A along x at height z, rod B along y at z = 0; B's axis crosses A at x = xa; A's
+// axis crosses B at y = yb.
+Scene crossed(Real xa, Real yb, Real z) {
+  Scene sc;
+  braid::testing::add_straight(sc, Vec3(-xa, 0, z), Vec3(10 * kL - xa, 0, z), 10);
+  braid::testing::add_straight(sc, Vec3(0, -yb, 0), Vec3(0, 10 * kL - yb, 0), 10);
+  return sc;
+}
+
+Vec3 total_force(const NodalForces& f, int n0, int n1) {
+  Vec3 s = Vec3::Zero();
+  for (int i = n0; i < n1; ++i) s += f.f[i];
+  return s;
+}
+
+// Rigid-body relaxation of rod A (translation along z only) under a total downward load
+// P spread over its nodes; B is held.  Returns the final penetration.
+Real press(Scene& sc, Real P, Vec3& fa, Vec3& fb) {
+  WireContactParams wp;
+  wp.contact.mu_stick = 0;
+  WireContact wc(sc.model, wp);
+  const int nA = sc.model.wires[0].node_count, N = sc.model.num_nodes();
+  Real M = 0;
+  for (int i = 0; i < nA; ++i) M += sc.model.node_mass[i];
+  const Real k = 0.01 * sc.model.sections[0].EA / kL;
+  const Real dt = 0.05 * std::sqrt(M / k);
+  Real vz = 0;
+  NodalForces f;
+  for (int it = 0; it < 5000; ++it) {
+    for (int i = 0; i < nA; ++i) sc.state.v[i] = Vec3(0, 0, vz);
+    f.reset(N);
+    wc.accumulate(sc.model, sc.state, dt, f);
+    wc.commit();
+    const Real Fz = total_force(f, 0, nA).z() - P;
+    vz = (vz + dt * Fz / M) * 0.995;  // extra numerical damping for a fast static answer
+    for (int i = 0; i < nA; ++i) sc.state.x[i].z() += dt * vz;
+  }
+  for (int i = 0; i < nA; ++i) sc.state.v[i].setZero();
+  f.reset(N);
+  wc.accumulate(sc.model, sc.state, dt, f);
+  fa = total_force(f, 0, nA);
+  fb = total_force(f, nA, N);
+  return 2 * kR - sc.state.x[0].z();
+}
+
+}  // namespace
+
+TEST(WireContact, CrossedRodsBalanceLoadWithPenetrationLoadOverKn) {
+  const Real P = 1e-3;  // 1 mN
+  const Real k = 0.01 * braid::testing::paper_section().EA / kL;
+  struct Case {
+    Real xa, yb;
+    const char* what;
+  };
+  for (const Case& c : {Case{4.5 * kL, 4.5 * kL, "mid-element on both"},
+                        Case{5.0 * kL, 4.3 * kL, "on a node of A"},
+                        Case{5.0 * kL, 5.0 * kL, "on a node of A and of B"}}) {
+    Scene sc = crossed(c.xa, c.yb, 2 * kR);
+    Vec3 fa, fb;
+    const Real delta = press(sc, P, fa, fb);
+    EXPECT_NEAR(fa.z(), P, 1e-8 * P) << c.what;
+    EXPECT_NEAR((fa + fb).norm(), 0, 1e-12 * P) << c.what;
+    EXPECT_NEAR(delta, P / k, 1e-6 * P / k) << c.what;
+  }
+}
+
+TEST(WireContact, ParallelRodsSmoothAndNotDoubleCounted) {
+  const Real d0 = 1e-7;
+  const Real k = 0.01 * braid::testing::paper_section().EA / kL;
+  std::vector<Vec3> prev;
+  Real worst_jump = 0;
+  for (int step = 0; step <= 30; ++step) {
+    const Real c = kL * step / 30.0;
+    Scene sc;
+    braid::testing::add_straight(sc, Vec3(0, 0, 0), Vec3(10 * kL, 0, 0), 10);
+    braid::testing::add_straight(sc, Vec3(-2 * kL + c, 2 * kR - d0, 0), Vec3(12 * kL + c, 2 * kR - d0, 0), 14);
+    WireContactParams wp;
+    wp.contact.mu_stick = 0;
+    WireContact wc(sc.model, wp);
+    NodalForces f;
+    f.reset(sc.model.num_nodes());
+    wc.accumulate(sc.model, sc.state, 1e-9, f);
+    const Vec3 fa = total_force(f, 0, 11);
+    // One k_n delta per element of A, whatever the offset (no double counting).
+    EXPECT_NEAR(fa.y(), -10 * k * d0, 1e-9 * k * d0) << "offset " << c;
+    EXPECT_NEAR((fa + total_force(f, 11, 26)).norm(), 0, 1e-12 * k * d0);
+    if (step == 0) {  // aligned nodes: k delta on interior nodes, half at the ends
+      EXPECT_NEAR(f.f[0].y(), -0.5 * k * d0, 1e-9 * k * d0);
+      for (int i = 1; i < 10; ++i) EXPECT_NEAR(f.f[i].y(), -k * d0, 1e-9 * k * d0) << i;
+    }
+    std::vector<Vec3> cur(f.f.begin(), f.f.begin() + 11);
+    if (!prev.empty())
+      for (int i = 0; i < 11; ++i) worst_jump = std::max(worst_jump, (cur[i] - prev[i]).norm());
+    prev = cur;
+  }
+  // Nodal forces vary continuously with the offset: each 1/30 of an element moves at
+  // most ~1/30 of k delta between nodes.
+  EXPECT_LT(worst_jump, 0.05 * k * d0);
+}
+
+TEST(WireContact, ParallelRodsSlidingGiveSteadyForces) {
+  const Real d0 = 1e-7, v = 1e-3, dt = 1e-7;
+  const Real k = 0.01 * braid::testing::paper_section().EA / kL;
+  Scene sc;
+  braid::testing::add_straight(sc, Vec3(0, 0, 0), Vec3(10 * kL, 0, 0), 10);
+  braid::testing::add_straight(sc, Vec3(-3 * kL, 2 * kR - d0, 0), Vec3(13 * kL, 2 * kR - d0, 0), 16);
+  for (int i = 11; i < sc.model.num_nodes(); ++i) sc.state.v[i] = Vec3(v, 0, 0);
+  WireContactParams wp;  // wire-wire friction 0.8 / 0.72
+  WireContact wc(sc.model, wp);
+  NodalForces f;
+  Real fx_min = 1e9, fx_max = -1e9, fy_dev = 0;
+  const int steps = 4000;  // B slides 2.7 element lengths
+  for (int s = 0; s < steps; ++s) {
+    f.reset(sc.model.num_nodes());
+    wc.accumulate(sc.model, sc.state, dt, f);
+    wc.commit();
+    const Vec3 fa = total_force(f, 0, 11);
+    fy_dev = std::max(fy_dev, std::abs(fa.y() + 10 * k * d0));
+    if (s > 1000) {  // after the initial stick phase (mu_stick delta / (v dt) = 800 steps)
+      fx_min = std::min(fx_min, fa.x());
+      fx_max = std::max(fx_max, fa.x());
+    }
+    for (int i = 11; i < sc.model.num_nodes(); ++i) sc.state.x[i] += dt * sc.state.v[i];
+  }
+  const Real slip = 0.72 * 10 * k * d0 * v / (v + wp.contact.eps_t), stick = 0.8 * 10 * k * d0;
+  EXPECT_LT(fy_dev, 1e-9 * k * d0);
+  // Friction drags A along +x.  With mu_slip < mu_stick a driven slide is the model's
+  // regular stick-slip saw-tooth between the slip and stick limits (period
+  // (mu_stick - mu_slip) delta / v); pair hand-overs as B's nodes pass A's add no dips.
+  EXPECT_GT(fx_min, 0.99 * slip);
+  EXPECT_LT(fx_max, 1.01 * stick);
+  EXPECT_GT(fx_max, 0.99 * stick);
+}
+
+TEST(WireContact, HistoryStagedKeptAndDroppedOnSeparation) {
+  Scene sc = crossed(4.5 * kL, 4.5 * kL, 2 * kR - 1e-7);
+  for (int i = 0; i < 11; ++i) sc.state.v[i] = Vec3(1e-5, 0, 0);
+  WireContact wc(sc.model, WireContactParams());
+  NodalForces f;
+  f.reset(sc.model.num_nodes());
+  RodState wild = sc.state;
+  for (int i = 0; i < 11; ++i) wild.v[i] = Vec3(0, 0.3, 0);
+  wc.accumulate(sc.model, wild, 1e-8, f);  // rejected trial
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, 1e-8, f);
+  EXPECT_EQ(wc.history_size(), 0u);  // nothing committed yet
+  wc.commit();
+  ASSERT_EQ(wc.history_size(), 1u);
+  const auto c = wc.contacts();
+  ASSERT_EQ(c.size(), 1u);
+  // Stick: the spring carries k_t v dt + eta_t v along -x, no y component from the wild trial.
+  EXPECT_LT(c[0].force.x(), 0);
+  EXPECT_NEAR(c[0].force.y(), 0, 1e-20);
+  // Separate: the spring is dropped and its energy booked as friction dissipation.
+  EnergyTally t0;
+  wc.add_energies(t0);
+  for (int i = 0; i < 11; ++i) sc.state.x[i].z() += 1e-5;
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, 1e-8, f);
+  wc.commit();
+  EXPECT_EQ(wc.history_size(), 0u);
+  EnergyTally t1;
+  wc.add_energies(t1);
+  EXPECT_EQ(t1.contact, 0);
+  EXPECT_GT(t1.friction_dissipated, t0.friction_dissipated);
+}
+
+namespace {
+// Random crossing wires in a small box with some penetrations, random velocities.
+Scene jumble(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> u(0, 1), d(-1, 1);
+  Scene sc;
+  for (int w = 0; w < 48; ++w) {
+    std::vector<Vec3> pts{Vec3(u(rng), u(rng), u(rng)) * 6e-4};
+    Vec3 dir = Vec3(d(rng), d(rng), d(rng)).normalized();
+    for (int i = 0; i < 12; ++i) {
+      dir = (dir + 0.3 * Vec3(d(rng), d(rng), d(rng))).normalized();
+      pts.push_back(pts.back() + kL * dir);
+    }
+    braid::testing::add_wire(sc, pts);
+  }
+  for (Vec3& v : sc.state.v) v = 1e-3 * Vec3(d(rng), d(rng), d(rng));
+  return sc;
+}
+
+std::vector<Vec3> run_jumble(int threads, Real skin, int steps, std::vector<Real>* state = nullptr) {
+  omp_set_num_threads(threads);
+  Scene sc = jumble(5);
+  WireContactParams wp;
+  wp.skin = skin;
+  WireContact wc(sc.model, wp);
+  NodalForces f;
+  for (int s = 0; s < steps; ++s) {
+    f.reset(sc.model.num_nodes());
+    wc.accumulate(sc.model, sc.state, 1e-8, f);
+    wc.commit();
+    for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e-8 * sc.state.v[i];
+  }
+  EnergyTally t;
+  wc.add_energies(t);
+  f.f.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
+  if (state) wc.save_state(*state);
+  f.f.push_back(Vec3(wc.broad_phase().pairs().size(), wc.contacts().size(), 0));
+  return f.f;
+}
+}  // namespace
+
+TEST(WireContact, BitwiseIndependentOfThreadsAndCandidateList) {
+  const int n0 = omp_get_max_threads();
+  const auto a = run_jumble(1, 1.5e-4, 20);
+  const auto b = run_jumble(2, 1.5e-4, 20);
+  const auto c = run_jumble(2, 4e-4, 20);  // a much larger skin: a different candidate superset
+  omp_set_num_threads(n0);
+  ASSERT_GT(a.back().y(), 20);   // the scene has contacts
+  ASSERT_GT(a.back().x(), 512);  // enough candidates for the threaded path
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(std::vector<Vec3>(a.begin(), a.end() - 1), std::vector<Vec3>(c.begin(), c.end() - 1));
+  EXPECT_GT(c.back().x(), a.back().x());  // c really had a different candidate list
+}
+
+TEST(WireContact, CheckpointRoundTripIsBitwise) {
+  Scene sc = jumble(9);
+  WireContact a(sc.model, WireContactParams());
+  NodalForces f;
+  for (int s = 0; s < 5; ++s) {
+    f.reset(sc.model.num_nodes());
+    a.accumulate(sc.model, sc.state, 1e-8, f);
+    a.commit();
+  }
+  ASSERT_GT(a.history_size(), 0u);
+  std::vector<Real> st;
+  a.save_state(st);
+  WireContact b(sc.model, WireContactParams());
+  b.load_state(st);
+  NodalForces fa, fb;
+  fa.reset(sc.model.num_nodes());
+  fb.reset(sc.model.num_nodes());
+  a.accumulate(sc.model, sc.state, 1e-8, fa);
+  b.accumulate(sc.model, sc.state, 1e-8, fb);
+  EXPECT_EQ(fa.f, fb.f);
+  std::vector<Real> sa, sb;
+  a.commit();
+  b.commit();
+  a.save_state(sa);
+  b.save_state(sb);
+  EXPECT_EQ(sa, sb);
+}
+
+TEST(WireContact, NeighboursOfTheSameWireNeverTouch) {
+  Scene sc;
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 12; ++i) pts.push_back(Vec3(i * 1e-5, (i % 2) * 1.4e-4, 0));  // sharp zig-zag
+  braid::testing::add_wire(sc, pts);
+  WireContactParams wp;
+  wp.exclude_neighbours = 1;
+  WireContact wc(sc.model, wp);
+  NodalForces f;
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, 1e-8, f);
+  for (const auto& c : wc.contacts()) EXPECT_GT(c.b - c.a, 1);
+  ASSERT_FALSE(wc.contacts().empty());  // the zig-zag folds onto itself two elements on
+  wp.exclude_neighbours = 3;
+  WireContact wc3(sc.model, wp);
+  f.reset(sc.model.num_nodes());
+  wc3.accumulate(sc.model, sc.state, 1e-8, f);
+  for (const auto& c : wc3.contacts()) EXPECT_GT(c.b - c.a, 3);
+}

@@ -1,0 +1,125 @@
+// segment_closest: against a reference minimisation on random segments (at the wire
+// scale 1e-4 m and at 1e-8 / 1e3 m), parallel overlaps (midpoint rule), disjoint parallel
+// segments, degenerate (point) segments, intersecting segments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/segment_distance.h"
+
+using namespace braid;
+
+namespace {
+
+// Distance from point x to segment [q0, q1].
+Real point_segment(const Vec3& x, const Vec3& q0, const Vec3& q1) {
+  const Vec3 d = q1 - q0;
+  const Real L2 = d.squaredNorm();
+  const Real t = L2 > 0 ? std::clamp((x - q0).dot(d) / L2, Real(0), Real(1)) : Real(0);
+  return (x - q0 - t * d).norm();
+}
+
+// Reference: golden-section search over s of the convex function dist(P(s), Q).
+Real reference_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  auto f = [&](Real s) { return point_segment(p0 + s * (p1 - p0), q0, q1); };
+  Real a = 0, b = 1;
+  const Real g = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 200; ++i) {
+    const Real c = b - g * (b - a), d = a + g * (b - a);
+    (f(c) < f(d) ? b : a) = (f(c) < f(d) ? d : c);
+  }
+  return std::min({f(0.5 * (a + b)), f(0), f(1)});
+}
+
+}  // namespace
+
+TEST(SegmentDistance, RandomAgainstReferenceAtSeveralScales) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  for (Real scale : {1e-8, 1.5e-4, 1e3}) {
+    Real worst = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const Vec3 p0(u(rng), u(rng), u(rng)), p1(u(rng), u(rng), u(rng));
+      const Vec3 q0(u(rng), u(rng), u(rng)), q1(u(rng), u(rng), u(rng));
+      const SegmentClosest r = segment_closest(scale * p0, scale * p1, scale * q0, scale * q1);
+      const Real ref = reference_distance(scale * p0, scale * p1, scale * q0, scale * q1);
+      worst = std::max(worst, std::abs(r.distance - ref) / scale);
+      // The returned points are on the segments and realise the distance.
+      EXPECT_GE(r.s, 0);
+      EXPECT_LE(r.s, 1);
+      EXPECT_GE(r.t, 0);
+      EXPECT_LE(r.t, 1);
+      EXPECT_NEAR((r.point_p - r.point_q).norm(), r.distance, 1e-14 * scale);
+    }
+    EXPECT_LT(worst, 1e-9) << "scale " << scale;
+  }
+}
+
+TEST(SegmentDistance, ParallelOverlapGivesMidpoint) {
+  const Real l = 1.5e-4, g = 3.9e-5;
+  // Q is P shifted by 0.3 l along the axis and g sideways: overlap s in [0.3, 1].
+  const SegmentClosest r = segment_closest(Vec3(0, 0, 0), Vec3(l, 0, 0), Vec3(0.3 * l, g, 0), Vec3(1.3 * l, g, 0));
+  EXPECT_NEAR(r.s, 0.65, 1e-12);
+  EXPECT_NEAR(r.t, 0.35, 1e-12);
+  EXPECT_NEAR(r.distance, g, 1e-18);
+  EXPECT_NEAR(r.overlap_lo, 0.3, 1e-12);
+  EXPECT_NEAR(r.overlap_hi, 1.0, 1e-12);
+  EXPECT_EQ(r.sin_angle, 0);
+  // Anti-parallel direction gives the same point.
+  const SegmentClosest r2 = segment_closest(Vec3(0, 0, 0), Vec3(l, 0, 0), Vec3(1.3 * l, g, 0), Vec3(0.3 * l, g, 0));
+  EXPECT_NEAR(r2.s, 0.65, 1e-12);
+  EXPECT_NEAR(r2.t, 0.65, 1e-12);
+}
+
+TEST(SegmentDistance, ParallelDisjointAndCollinear) {
+  const Real l = 1.0;
+  SegmentClosest r = segment_closest(Vec3(0, 0, 0), Vec3(l, 0, 0), Vec3(2, 1, 0), Vec3(3, 1, 0));
+  EXPECT_NEAR(r.distance, std::sqrt(2.0), 1e-14);
+  EXPECT_EQ(r.s, 1);
+  EXPECT_EQ(r.t, 0);
+  r = segment_closest(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(-3, 0, 0), Vec3(-1, 0, 0));  // collinear, apart
+  EXPECT_NEAR(r.distance, 1, 1e-14);
+  EXPECT_EQ(r.s, 0);
+  EXPECT_EQ(r.t, 1);
+}
+
+TEST(SegmentDistance, DegenerateSegments) {
+  SegmentClosest r = segment_closest(Vec3(1, 1, 0), Vec3(1, 1, 0), Vec3(0, 0, 0), Vec3(2, 0, 0));
+  EXPECT_NEAR(r.distance, 1, 1e-14);
+  EXPECT_NEAR(r.t, 0.5, 1e-14);
+  r = segment_closest(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(3, 1, 0), Vec3(3, 1, 0));
+  EXPECT_NEAR(r.distance, std::sqrt(2.0), 1e-14);
+  EXPECT_EQ(r.s, 1);
+  r = segment_closest(Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 3, 4), Vec3(0, 3, 4));
+  EXPECT_NEAR(r.distance, 5, 1e-14);
+  // A wire-scale point segment (1e-20 m long) is handled as a point.
+  r = segment_closest(Vec3(0, 0, 0), Vec3(1e-20, 0, 0), Vec3(-1e-4, 1e-5, 0), Vec3(1e-4, 1e-5, 0));
+  EXPECT_NEAR(r.distance, 1e-5, 1e-18);
+}
+
+TEST(SegmentDistance, IntersectingAndCrossing) {
+  SegmentClosest r = segment_closest(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0, 1, 0));
+  EXPECT_NEAR(r.distance, 0, 1e-15);
+  EXPECT_NEAR(r.s, 0.5, 1e-15);
+  EXPECT_NEAR(r.sin_angle, 1, 1e-15);
+  r = segment_closest(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0.5, -1, 0.2), Vec3(0.5, 1, 0.2));
+  EXPECT_NEAR(r.distance, 0.2, 1e-15);
+  EXPECT_NEAR(r.s, 0.75, 1e-15);
+  EXPECT_NEAR(r.t, 0.5, 1e-15);
+}
+
+TEST(SegmentDistance, NearlyParallelIsContinuous) {
+  // Turning Q through the parallel threshold must not make the distance jump.
+  const Real g = 1e-5;
+  Real prev = -1;
+  for (Real ang = 1e-4; ang > 1e-9; ang *= 0.5) {
+    const SegmentClosest r = segment_closest(Vec3(0, 0, 0), Vec3(1e-4, 0, 0), Vec3(0.2e-4, g, 0),
+                                             Vec3(1.2e-4, g + ang * 1e-4, 0));
+    if (prev >= 0) {
+      // The parallel rule switches on at |sin| = 1e-6: a jump of at most 1e-6 x length.
+      EXPECT_NEAR(r.distance, prev, 1e-6 * 1e-4);
+    }
+    prev = r.distance;
+  }
+}
