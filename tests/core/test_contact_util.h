@@ -15,17 +15,7 @@ struct Scene {
 };
 
 /// Paper wire: d = 0.04 mm, E = 225 GPa, G = 98 GPa, rho = 9130 kg/m^3.
-inline Section paper_section() {
-  const Real d = 0.04e-3, E = 225e9, G = 98e9, rho = 9130;
-  const Real A = M_PI * d * d / 4, I = M_PI * d * d * d * d / 64;
-  Section s;
-  s.EA = E * A;
-  s.EI = E * I;
-  s.GJ = G * 2 * I;
-  s.rho_A = rho * A;
-  s.radius = d / 2;
-  return s;
-}
+inline Section paper_section() { return circular_section(0.04e-3, 225e9, 98e9, 9130); }
 
 /// Append a wire through the given points (>= 2) to the scene.
 inline void add_wire(Scene& sc, const std::vector<Vec3>& pts, int hand = 0) {
