@@ -3,7 +3,7 @@
 // 0.15 mm elements, k_n = 1 % EA/l_e):
 //  - restitution: a rod dropped flat on a plane rebounds with e within 2 % of the set
 //    value (release rule: the pair separates when the total normal force reaches zero);
-//  - incline: below atan(mu_stick) the rod stays put (drift < 1e-11 m over 2 ms); above
+//  - incline: below atan(mu_stick) the rod stays put (drift < 1e-12 m over 1 ms); above
 //    it, it slides with a = g (sin theta - mu_slip cos theta) within 2 %;
 //  - energy balance of a frictional scene (a rod dropped across another lying on an
 //    inclined plane, wall and wire-wire friction, gravity, Rayleigh damping) closes.

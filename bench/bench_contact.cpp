@@ -1,0 +1,178 @@
+// Wire-wire contact cost on a crimped-like braid, cell-list broad phase against brute
+// force, in one run.
+//
+// Scene: 24 wires (12 per hand) x 200 elements of 0.15 mm, Ø 0.04 mm, helices at 45 deg
+// on a 0.35 mm-radius cylinder (the crimped stent).  The two hands sit 0.95 wire radii
+// outside / inside the cylinder, so that every crossing penetrates by 0.1 r.
+//
+//   build/bench/bench_contact                       # all
+//   build/bench/bench_contact --benchmark_filter=Step
+//
+// Counters: ns_per_element = cost per element and per step (or per build); pairs =
+// candidates; contacts = active contacts; rebuild_every = steps between broad-phase
+// rebuilds for the moving variant.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "core/broad_phase.h"
+#include "core/segment_distance.h"
+#include "core/wire_contact.h"
+
+using namespace braid;
+
+namespace {
+
+struct Braid {
+  RodModel model;
+  RodState state;
+};
+
+Braid crimped_braid(int wires_per_hand = 12, int elements = 200) {
+  const Real R = 0.35e-3, r = 0.02e-3, l = 0.15e-3, angle = M_PI / 4;
+  const Real d = 0.04e-3, E = 225e9, G = 98e9, rho = 9130;
+  Braid b;
+  Section s;
+  s.EA = E * M_PI * d * d / 4;
+  s.EI = E * M_PI * std::pow(d, 4) / 64;
+  s.GJ = 2 * G * M_PI * std::pow(d, 4) / 64;
+  s.rho_A = rho * M_PI * d * d / 4;
+  s.radius = r;
+  b.model.sections.push_back(s);
+  for (int hand : {+1, -1}) {
+    const Real Rh = R + hand * 0.95 * r;
+    for (int k = 0; k < wires_per_hand; ++k) {
+      Wire w;
+      w.first_node = b.model.num_nodes();
+      w.node_count = elements + 1;
+      w.first_element = b.model.num_elements();
+      w.hand = hand;
+      const int wi = static_cast<int>(b.model.wires.size());
+      b.model.wires.push_back(w);
+      const Real phi0 = 2 * M_PI * k / wires_per_hand;
+      // Arc length ds along a 45-degree helix: d(phi) = ds sin(angle) / Rh, dz = ds cos(angle).
+      for (int i = 0; i <= elements; ++i) {
+        const Real sarc = i * l;
+        const Real phi = phi0 + hand * sarc * std::sin(angle) / Rh;
+        b.state.x.emplace_back(Rh * std::cos(phi), Rh * std::sin(phi), sarc * std::cos(angle));
+        b.state.v.push_back(Vec3::Zero());
+        b.state.q.push_back(Quat::Identity());
+        b.state.w.push_back(Vec3::Zero());
+        b.model.node_wire.push_back(wi);
+        b.model.node_mass.push_back(s.rho_A * l * (i == 0 || i == elements ? 0.5 : 1.0));
+        b.model.node_inertia.push_back(1e-20);
+        b.model.node_radius.push_back(r);
+      }
+      for (int i = 0; i < elements; ++i) {
+        Element e;
+        e.nodes = {{w.first_node + i, w.first_node + i + 1}};
+        e.wire = wi;
+        e.rest_length = l;
+        b.model.elements.push_back(e);
+      }
+    }
+  }
+  return b;
+}
+
+const Real kSkin = 0.04e-3;  // 2 wire radii (the WireContact default)
+
+void BM_BroadPhaseBuildCellList(benchmark::State& st) {
+  Braid b = crimped_braid();
+  BroadPhase bp(b.model, BroadPhaseParams{kSkin, 1});
+  for (auto _ : st) {
+    bp.build(b.state.x);
+    benchmark::DoNotOptimize(bp.pairs().data());
+  }
+  st.counters["pairs"] = bp.pairs().size();
+  st.counters["cells"] = bp.cells();
+  st.counters["ns_per_element"] =
+      benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BroadPhaseBuildCellList)->Unit(benchmark::kMillisecond);
+
+void BM_BroadPhaseBruteForce(benchmark::State& st) {
+  Braid b = crimped_braid();
+  std::vector<ElementPair> pairs;
+  for (auto _ : st) {
+    pairs = brute_force_pairs(b.model, b.state.x, BroadPhaseParams{kSkin, 1});
+    benchmark::DoNotOptimize(pairs.data());
+  }
+  st.counters["pairs"] = pairs.size();
+  st.counters["ns_per_element"] =
+      benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BroadPhaseBruteForce)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// One contact evaluation per step on the candidate list (no rebuild: static braid).
+void BM_WireContactStep(benchmark::State& st) {
+  Braid b = crimped_braid();
+  WireContact wc(b.model, WireContactParams());
+  NodalForces f;
+  f.reset(b.model.num_nodes());
+  for (auto _ : st) {
+    wc.accumulate(b.model, b.state, 2e-8, f);
+    wc.commit();
+  }
+  st.counters["pairs"] = wc.broad_phase().pairs().size();
+  st.counters["contacts"] = wc.contacts().size();
+  st.counters["ns_per_element"] =
+      benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WireContactStep)->Unit(benchmark::kMicrosecond);
+
+// Brute-force narrow phase: every non-excluded element pair tested every step.
+void BM_BruteForceNarrowStep(benchmark::State& st) {
+  Braid b = crimped_braid();
+  BroadPhase excl(b.model, BroadPhaseParams{kSkin, 1});
+  const int E = b.model.num_elements();
+  long contacts = 0;
+  for (auto _ : st) {
+    contacts = 0;
+    for (int a = 0; a < E; ++a)
+      for (int c = a + 1; c < E; ++c) {
+        if (excl.excluded(a, c)) continue;
+        const auto& ea = b.model.elements[a].nodes;
+        const auto& ec = b.model.elements[c].nodes;
+        const SegmentClosest sc = segment_closest(b.state.x[ea[0]], b.state.x[ea[1]], b.state.x[ec[0]], b.state.x[ec[1]]);
+        contacts += sc.distance < 2 * 0.02e-3;
+      }
+    benchmark::DoNotOptimize(contacts);
+  }
+  st.counters["contacts"] = contacts;
+  st.counters["ns_per_element"] = benchmark::Counter(double(st.iterations()) * E, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BruteForceNarrowStep)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// A braid expanding radially at 0.5 m/s with dt = 2e-8 s (1e-8 m per step, far faster
+// than a quasi-static deployment): the rebuild frequency (expected every
+// (skin/2) / (vr dt) = 2001 steps) and its amortised cost.
+void BM_WireContactStepExpanding(benchmark::State& st) {
+  Braid b = crimped_braid();
+  WireContact wc(b.model, WireContactParams());
+  NodalForces f;
+  f.reset(b.model.num_nodes());
+  const Real dt = 2e-8, vr = 0.5;
+  std::vector<Vec3> er(b.model.num_nodes());
+  for (int i = 0; i < b.model.num_nodes(); ++i) {
+    er[i] = Vec3(b.state.x[i].x(), b.state.x[i].y(), 0).normalized();
+    b.state.v[i] = vr * er[i];
+  }
+  long steps = 0;
+  for (auto _ : st) {
+    wc.accumulate(b.model, b.state, dt, f);
+    wc.commit();
+    for (int i = 0; i < b.model.num_nodes(); ++i) b.state.x[i] += dt * b.state.v[i];
+    ++steps;
+  }
+  const long builds = wc.broad_phase().builds();
+  st.counters["rebuilds"] = builds;
+  st.counters["rebuild_every"] = builds > 1 ? double(steps) / (builds - 1) : double(steps);
+  st.counters["ns_per_element"] =
+      benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WireContactStepExpanding)->Unit(benchmark::kMicrosecond)->Iterations(8005);
+
+}  // namespace
+
+BENCHMARK_MAIN();
