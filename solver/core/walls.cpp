@@ -1,6 +1,8 @@
 #include "core/walls.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.h"
 
@@ -58,13 +60,76 @@ bool SdfWall::sample(const Vec3& x, Real, WallSample& out) const {
   return true;
 }
 
+namespace {
+constexpr int kChunk = 8;  // segments per bounding sphere
+}
+
 TubeWall::TubeWall(Centerline centerline, TubeMotion motion)
     : c_(std::move(centerline)), m_(std::move(motion)) {
   if (!m_.radius || !m_.s_lo || !m_.s_hi) throw InputError("tube wall: radius, s_lo and s_hi are required");
+  const auto& p = c_.points();
+  const int n = static_cast<int>(p.size()) - 1;  // segments
+  for (int c0 = 0; c0 < n; c0 += kChunk) {
+    const int c1 = std::min(n, c0 + kChunk);  // segments c0..c1-1, points c0..c1
+    Vec3 lo = p[c0], hi = p[c0];
+    for (int i = c0; i <= c1; ++i) {
+      lo = lo.cwiseMin(p[i]);
+      hi = hi.cwiseMax(p[i]);
+    }
+    const Vec3 c = 0.5 * (lo + hi);
+    Real r = 0;
+    for (int i = c0; i <= c1; ++i) r = std::max(r, (p[i] - c).norm());
+    chunk_center_.push_back(c);
+    chunk_radius_.push_back(r * (1 + 1e-12));
+  }
+}
+
+Centerline::Projection TubeWall::project(const Vec3& x) const {
+  const auto& p = c_.points();
+  const auto& sv = c_.s();
+  const int n = static_cast<int>(p.size()) - 1;
+  Centerline::Projection best;
+  best.distance = std::numeric_limits<Real>::infinity();
+  // Same arithmetic as Centerline::project; ties go to the lower segment index.
+  auto try_segment = [&](int i) {
+    const Vec3 d = p[i + 1] - p[i];
+    Real t = (x - p[i]).dot(d) / d.squaredNorm();
+    const Real lo = i == 0 ? -std::numeric_limits<Real>::infinity() : 0;
+    const Real hi = i == n - 1 ? std::numeric_limits<Real>::infinity() : 1;
+    t = std::clamp(t, lo, hi);
+    const Vec3 c = p[i] + t * d;
+    const Real dist = (x - c).norm();
+    if (dist < best.distance || (dist == best.distance && i < best.segment)) {
+      best.distance = dist;
+      best.point = c;
+      best.segment = i;
+      best.s = sv[i] + t * (sv[i + 1] - sv[i]);
+    }
+  };
+  const int nc = static_cast<int>(chunk_center_.size());
+  auto scan_chunk = [&](int c) {
+    for (int i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) try_segment(i);
+  };
+  // The end segments are extended to infinity: always test them (outside any sphere).
+  try_segment(0);
+  if (n > 1) try_segment(n - 1);
+  int nearest = 0;
+  Real dmin = std::numeric_limits<Real>::infinity();
+  for (int c = 0; c < nc; ++c) {
+    const Real d = (x - chunk_center_[c]).norm();
+    if (d < dmin) {
+      dmin = d;
+      nearest = c;
+    }
+  }
+  scan_chunk(nearest);
+  for (int c = 0; c < nc; ++c)
+    if (c != nearest && (x - chunk_center_[c]).norm() - chunk_radius_[c] <= best.distance) scan_chunk(c);
+  return best;
 }
 
 bool TubeWall::sample(const Vec3& x, Real t, WallSample& out) const {
-  const Centerline::Projection pr = c_.project(x, true);
+  const Centerline::Projection pr = project(x);
   if (pr.s < m_.s_lo(t) || pr.s > m_.s_hi(t)) return false;
   const Vec3 tangent = c_.tangent(pr.s);
   // Exact normal of the polyline tube: from the closest centerline point to x.

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "core/centerline.h"
 #include "core/sdf_grid.h"
@@ -65,18 +66,25 @@ struct TubeMotion {
 
 /// Free inside a tube of radius r(t) around a centerline; acts only where the node's
 /// projection s onto the centerline lies in [s_lo(t), s_hi(t)] (sample() returns false
-/// elsewhere).  distance = r - rho (rho = distance to the centerline), normal towards the
-/// centerline, wall velocity = dr/dt * (radial outward) + axial_speed * tangent(s).
+/// elsewhere).  distance = r - rho (rho = distance to the centerline, ends extended
+/// linearly), normal towards the centerline, wall velocity = dr/dt * (radial outward) +
+/// axial_speed * tangent(s).
+/// The projection equals Centerline::project(x, true) but prunes segments with bounding
+/// spheres of chunks of 8 segments (cost ~ M/4 + a few chunks instead of M).
 class TubeWall : public Wall {
  public:
   TubeWall(Centerline centerline, TubeMotion motion);
   bool sample(const Vec3& x, Real t, WallSample& out) const override;
   const Centerline& centerline() const { return c_; }
   const TubeMotion& motion() const { return m_; }
+  /// Closest point on the (end-extended) centerline.
+  Centerline::Projection project(const Vec3& x) const;
 
  private:
   Centerline c_;
   TubeMotion m_;
+  std::vector<Vec3> chunk_center_;
+  std::vector<Real> chunk_radius_;
 };
 
 /// A unit vector perpendicular to a (|a| > 0).

@@ -64,6 +64,29 @@ TEST(Walls, TubeRadiusRangeAndVelocity) {
   EXPECT_NEAR(s.velocity.y(), 7.0, 1e-12);
 }
 
+// The pruned projection of TubeWall equals Centerline::project on a long curved polyline.
+TEST(Walls, TubeProjectionMatchesCenterline) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i <= 300; ++i) {
+    const Real a = i * 0.01;
+    pts.emplace_back(10e-3 * std::sin(a), 2e-3 * std::sin(3 * a), 10e-3 * (1 - std::cos(a)) + 1e-4 * i);
+  }
+  Centerline c(pts, -15e-3);
+  TubeMotion m;
+  m.radius = [](Real) { return 2e-3; };
+  m.s_lo = [](Real) { return -1.0; };
+  m.s_hi = [](Real) { return 1.0; };
+  TubeWall w(c, m);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 x = c.point(-20e-3 + 0.05 * (k / 3000.0)) + 3e-3 * Vec3(u(rng), u(rng), u(rng));
+    const auto a = w.project(x), b = c.project(x, true);
+    EXPECT_EQ(a.distance, b.distance);
+    EXPECT_EQ(a.s, b.s);
+  }
+}
+
 namespace {
 
 // Curved tube: centre circle of radius Rc in the x-z plane, lumen radius R (SDF > 0 inside).
