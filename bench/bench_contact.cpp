@@ -17,6 +17,7 @@
 
 #include "core/broad_phase.h"
 #include "core/segment_distance.h"
+#include "core/walls.h"
 #include "core/wire_contact.h"
 
 using namespace braid;
@@ -172,6 +173,41 @@ void BM_WireContactStepExpanding(benchmark::State& st) {
       benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_WireContactStepExpanding)->Unit(benchmark::kMicrosecond)->Iterations(8005);
+
+// Catheter tube sampling per node: 200-segment centerline, pruned projection vs the
+// plain Centerline::project.
+Centerline bench_centerline() {
+  std::vector<Vec3> pts;
+  for (int i = 0; i <= 200; ++i) pts.emplace_back(0.02 * (1 - std::cos(i * 0.002)), 0, 0.02 * std::sin(i * 0.002));
+  return Centerline(pts, 0.0);
+}
+
+void BM_TubeWallSample(benchmark::State& st) {
+  Braid b = crimped_braid();
+  TubeMotion m;
+  m.radius = [](Real) { return 0.4e-3; };
+  m.s_lo = [](Real) { return -1.0; };
+  m.s_hi = [](Real) { return 1.0; };
+  TubeWall w(bench_centerline(), m);
+  const bool plain = st.range(0) == 1;
+  Real acc = 0;
+  for (auto _ : st) {
+    for (const Vec3& x : b.state.x) {
+      if (plain) {
+        acc += w.centerline().project(x, true).distance;
+      } else {
+        WallSample s;
+        w.sample(x, 0, s);
+        acc += s.distance;
+      }
+    }
+  }
+  benchmark::DoNotOptimize(acc);
+  st.SetLabel(plain ? "Centerline::project" : "TubeWall::sample");
+  st.counters["ns_per_node"] =
+      benchmark::Counter(double(st.iterations()) * b.state.x.size(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TubeWallSample)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
