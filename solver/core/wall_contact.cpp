@@ -147,6 +147,7 @@ void WallContact::load_state(const std::vector<Real>& in) {
     w.friction = in[k++];
     w.external = in[k++];
     w.elastic = in[k++];
+    w.elastic_staged = w.elastic;
     w.d_damping = w.d_friction = w.d_external = 0;
     for (Vec3& x : w.xi) {
       x = Vec3(in[k], in[k + 1], in[k + 2]);

@@ -129,9 +129,12 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   elastic_staged_ = el;
   d_damping_ = dd;
   d_friction_ = df;
+  staged_ = true;
 }
 
 void WireContact::commit() {
+  if (!staged_) return;  // nothing evaluated since the last commit or restart
+  staged_ = false;
   Real released = 0;
   if (p_.contact.has_friction()) {
     std::vector<Hist> next;
@@ -186,6 +189,7 @@ void WireContact::load_state(const std::vector<Real>& in) {
   }
   slots_.clear();
   staged_pairs_.clear();
+  staged_ = false;
 }
 
 }  // namespace braid

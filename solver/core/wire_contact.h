@@ -106,6 +106,7 @@ class WireContact : public ForceTerm {
   std::vector<Hist> hist_;  // committed, sorted by key
   Real damping_ = 0, friction_ = 0, elastic_ = 0;
   Real d_damping_ = 0, d_friction_ = 0, elastic_staged_ = 0;
+  bool staged_ = false;  // an accumulate() since the last commit()/load_state()
 };
 
 }  // namespace braid

@@ -255,6 +255,8 @@ TEST(WireContact, CheckpointRoundTripIsBitwise) {
   a.save_state(st);
   WireContact b(sc.model, WireContactParams());
   b.load_state(st);
+  b.commit();  // a commit without an evaluation must not lose the restored history
+  EXPECT_EQ(b.history_size(), a.history_size());
   NodalForces fa, fb;
   fa.reset(sc.model.num_nodes());
   fb.reset(sc.model.num_nodes());
