@@ -170,16 +170,43 @@ ArteryData read_user_artery_config(const Config& cfg, TriangleMesh& mesh, std::s
   for (Real s : c0.s()) a.s.push_back(s - shift);
   const Centerline c(pl.points, a.s);
   for (Real s : a.s) a.tangent.push_back(c.tangent(s));
-  for (size_t i = 0; i < pl.points.size(); ++i) {
-    const Real d = dist.signed_distance(pl.points[i]);
-    if (!(d > 0)) {
+  // Every centerline point must lie inside the lumen (mesh SDF > 0); the two end points
+  // may lie on the surface (the inlet/outlet caps, within 1 um), their radius is then
+  // taken from the neighbouring point.
+  const size_t M = pl.points.size();
+  std::vector<Real> d(M);
+  for (size_t i = 0; i < M; ++i) {
+    d[i] = dist.signed_distance(pl.points[i]);
+    const bool end = i == 0 || i + 1 == M;
+    if (!(d[i] > 0) && !(end && d[i] > -1e-6)) {
       std::ostringstream m;
       m << cfg.where("centerline") << ": centerline point " << i << " at ("
         << pl.points[i].x() / kMm << ", " << pl.points[i].y() / kMm << ", " << pl.points[i].z() / kMm
-        << ") mm is not inside the lumen of " << mesh_path << " (signed distance " << d / kMm << " mm)";
+        << ") mm is not inside the lumen of " << mesh_path << " (signed distance " << d[i] / kMm << " mm)";
       throw InputError(m.str());
     }
-    a.radius.push_back(has_d ? 0.5 * diameter : (pl.radii.empty() ? d : pl.radii[i]));
+  }
+  for (size_t i = 0; i < M; ++i) {
+    Real r = has_d ? 0.5 * diameter : (pl.radii.empty() ? 0 : pl.radii[i]);
+    if (!(r > 0)) {
+      // Radius estimate: mean distance to the wall along 16 rays in the plane normal to the
+      // tangent (sphere tracing on the mesh SDF), so the end caps do not bias it.
+      const size_t j = (d[i] > 1e-6) ? i : (i == 0 ? 1 : M - 2);
+      const Vec3 t = a.tangent[j];
+      const Vec3 u = t.unitOrthogonal(), v = t.cross(u);
+      for (int k = 0; k < 16; ++k) {
+        const Vec3 dir = std::cos(kPi * k / 8) * u + std::sin(kPi * k / 8) * v;
+        Real rho = 0;
+        for (int it = 0; it < 200; ++it) {
+          const Real step = dist.signed_distance(pl.points[j] + rho * dir);
+          if (step < 1e-8) break;
+          rho += step;
+        }
+        r += rho / 16;
+      }
+    }
+    if (!(r > 0)) throw InputError(cfg.where("centerline") + ": cannot estimate the lumen radius at point " + std::to_string(i));
+    a.radius.push_back(r);
   }
   Real rsum = 0;
   for (Real r : a.radius) rsum += r;

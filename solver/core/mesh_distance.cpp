@@ -129,45 +129,60 @@ MeshDistance::MeshDistance(const TriangleMesh& mesh) : mesh_(mesh) {
     i = j;
   }
   tree_ = AabbTree(lo, hi);
+  tri_.resize(nf);
+  slot_of_face_.resize(nf);
+  for (int k = 0; k < nf; ++k) {
+    const auto& t = mesh_.faces[tree_.order()[k]];
+    tri_[k] = {{V[t[0]], V[t[1]], V[t[2]]}};
+    slot_of_face_[tree_.order()[k]] = k;
+  }
 }
 
-Real MeshDistance::query(const Vec3& x, Real bound, Vec3& c, int& face, TriFeature& feat) const {
-  const auto& V = mesh_.vertices;
-  Real b2 = bound > 0 ? bound * bound * (1 + 1e-9) + 1e-300 : std::numeric_limits<Real>::infinity();
-  face = -1;
-  const Real best = tree_.nearest(x, b2, [&](int f, Real cur) {
-    const auto& t = mesh_.faces[f];
+Real MeshDistance::query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature& feat) const {
+  Real b2 = std::numeric_limits<Real>::infinity();
+  int slot = -1;
+  if (hint >= 0 && hint < mesh_.num_faces()) {
+    const auto& t = tri_[slot_of_face_[hint]];
+    c = closest_point_on_triangle(x, t[0], t[1], t[2], feat);
+    b2 = (x - c).squaredNorm();
+    slot = slot_of_face_[hint];
+  }
+  const Real best = tree_.nearest(x, b2, [&](int k, Real cur) {
+    const auto& t = tri_[k];
+    // cheap reject: the triangle's box is farther than the current best
+    const Vec3 lo = t[0].cwiseMin(t[1]).cwiseMin(t[2]), hi = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
+    if ((lo - x).cwiseMax(x - hi).cwiseMax(0).squaredNorm() >= cur) return cur;
     TriFeature fe;
-    const Vec3 p = closest_point_on_triangle(x, V[t[0]], V[t[1]], V[t[2]], fe);
+    const Vec3 p = closest_point_on_triangle(x, t[0], t[1], t[2], fe);
     const Real d2 = (x - p).squaredNorm();
     if (d2 < cur) {
       c = p;
-      face = f;
+      slot = k;
       feat = fe;
     }
     return d2;
   });
-  if (face < 0) {  // the bound was too tight (it must not be): search again without it
-    if (bound > 0) return query(x, -1, c, face, feat);
-    throw RuntimeError("mesh distance query found no triangle");
-  }
+  if (slot < 0) throw RuntimeError("mesh distance query found no triangle");
+  face = tree_.order()[slot];
   return std::sqrt(best);
 }
 
-Real MeshDistance::distance(const Vec3& x, Vec3* closest, Real bound) const {
+Real MeshDistance::distance(const Vec3& x, Vec3* closest, int* hint) const {
   Vec3 c;
   int f;
   TriFeature fe;
-  const Real d = query(x, bound, c, f, fe);
+  const Real d = query(x, hint ? *hint : -1, c, f, fe);
   if (closest) *closest = c;
+  if (hint) *hint = f;
   return d;
 }
 
-Real MeshDistance::signed_distance(const Vec3& x, Real bound) const {
+Real MeshDistance::signed_distance(const Vec3& x, int* hint) const {
   Vec3 c;
   int f;
   TriFeature fe = TriFeature::kFace;
-  const Real d = query(x, bound, c, f, fe);
+  const Real d = query(x, hint ? *hint : -1, c, f, fe);
+  if (hint) *hint = f;
   if (d == 0) return 0;
   const auto& t = mesh_.faces[f];
   Vec3 n = face_normal_[f];

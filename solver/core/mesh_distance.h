@@ -43,8 +43,9 @@ class AabbTree {
   /// lo, hi  #P boxes.
   AabbTree(const std::vector<Vec3>& lo, const std::vector<Vec3>& hi, int leaf_size = 4);
 
-  /// Smallest leaf_d2(x, primitive) below `bound2` (squared); `leaf_d2` returns a squared
-  /// distance and may record the argmin.  Returns bound2 if nothing is closer.
+  /// Smallest leaf_d2(slot, best2) below `bound2` (squared); `slot` indexes order() (the
+  /// primitive is order()[slot]); `leaf_d2` returns a squared distance and may record the
+  /// argmin.  Returns bound2 if nothing is closer.
   template <class F> Real nearest(const Vec3& x, Real bound2, F&& leaf_d2) const;
 
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -66,17 +67,20 @@ class MeshDistance {
   /// signed_volume > 0); the mesh is copied.
   explicit MeshDistance(const TriangleMesh& mesh);
 
-  /// Signed distance [m], > 0 inside.  `bound` (optional) is a known upper bound on the
-  /// unsigned distance (e.g. a neighbour's distance plus the spacing); it speeds the search.
-  Real signed_distance(const Vec3& x, Real bound = -1) const;
+  /// Signed distance [m], > 0 inside.  `hint` (in/out, optional): a face likely to be
+  /// near x (e.g. the neighbouring grid node's closest face), -1 if none; its distance
+  /// starts the search as an upper bound.  On return it is the closest face.
+  Real signed_distance(const Vec3& x, int* hint = nullptr) const;
   /// Unsigned distance and closest point.
-  Real distance(const Vec3& x, Vec3* closest = nullptr, Real bound = -1) const;
+  Real distance(const Vec3& x, Vec3* closest = nullptr, int* hint = nullptr) const;
 
   const TriangleMesh& mesh() const { return mesh_; }
 
  private:
-  Real query(const Vec3& x, Real bound, Vec3& c, int& face, TriFeature& feat) const;
+  Real query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature& feat) const;
   TriangleMesh mesh_;
+  std::vector<std::array<Vec3, 3>> tri_;          ///< triangle corners in tree slot order
+  std::vector<int> slot_of_face_;
   AabbTree tree_;
   std::vector<Vec3> face_normal_;                 ///< #F unit normals
   std::vector<std::array<Vec3, 3>> edge_normal_;  ///< #F pseudonormals of edges 01, 12, 20
@@ -88,14 +92,17 @@ template <class F> Real AabbTree::nearest(const Vec3& x, Real bound2, F&& leaf_d
   if (nodes_.empty()) return bound2;
   Real best = bound2;
   int stack[128];
+  Real sd2[128];  // box distance of the stacked node (not recomputed when popped)
   int top = 0;
-  stack[top++] = 0;
+  stack[top] = 0;
+  sd2[top++] = box_d2(x, nodes_[0].lo, nodes_[0].hi);
   while (top) {
-    const Node& n = nodes_[stack[--top]];
-    if (box_d2(x, n.lo, n.hi) >= best) continue;
+    --top;
+    if (sd2[top] >= best) continue;
+    const Node& n = nodes_[stack[top]];
     if (n.left < 0) {
       for (int k = n.first; k < n.first + n.count; ++k) {
-        const Real d2 = leaf_d2(order_[k], best);
+        const Real d2 = leaf_d2(k, best);
         if (d2 < best) best = d2;
       }
       continue;
@@ -103,13 +110,11 @@ template <class F> Real AabbTree::nearest(const Vec3& x, Real bound2, F&& leaf_d
     const Real dl = box_d2(x, nodes_[n.left].lo, nodes_[n.left].hi);
     const Real dr = box_d2(x, nodes_[n.right].lo, nodes_[n.right].hi);
     // push the farther child first so the nearer one is popped next
-    if (dl < dr) {
-      if (dr < best) stack[top++] = n.right;
-      if (dl < best) stack[top++] = n.left;
-    } else {
-      if (dl < best) stack[top++] = n.left;
-      if (dr < best) stack[top++] = n.right;
-    }
+    const bool left_first = dl < dr;
+    const int a = left_first ? n.right : n.left, b = left_first ? n.left : n.right;
+    const Real da = left_first ? dr : dl, db = left_first ? dl : dr;
+    if (da < best) { stack[top] = a; sd2[top++] = da; }
+    if (db < best) { stack[top] = b; sd2[top++] = db; }
   }
   return best;
 }

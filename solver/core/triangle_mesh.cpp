@@ -105,8 +105,8 @@ TriangleMesh tube_mesh(const std::vector<Vec3>& points, const std::vector<Vec3>&
   const int last = (M - 1) * n_around;
   for (int k = 0; k < n_around; ++k) {
     const int k1 = (k + 1) % n_around;
-    m.faces.push_back({{c0, k1, k}});
-    m.faces.push_back({{c1, last + k, last + k1}});
+    m.faces.push_back({{c0, k, k1}});
+    m.faces.push_back({{c1, last + k1, last + k}});
   }
   if (signed_volume(m) < 0) flip_orientation(m);
   return m;
