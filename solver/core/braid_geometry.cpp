@@ -111,7 +111,7 @@ BraidGeometry braided_stent(const BraidParams& p) {
     for (int k = 0; k <= ne; ++k) {
       const Real u = k * du;
       const Real z = -0.5 * p.length + u * ca;
-      const Real th = phi + dth_du * u;
+      const Real th = phi + dth_du * (u - 0.5 * Lw);  // phase phi at z = 0
       const Vec3 er = e_r(th), et = e_theta(th), ez(0, 0, 1);
       // Reference: perfect helix and its Frenet triad.
       const Vec3 t0 = hand * sa * et + ca * ez;

@@ -7,7 +7,7 @@
 //   the outer diameter OD with its outer surface).  Wire w of hand h (+1 / -1), phase
 //   phi_w, arc length u in [0, L / cos(alpha)]:
 //
-//     z(u) = -L/2 + u cos(alpha),   theta(u) = phi_w + h u sin(alpha) / R
+//     z(u) = -L/2 + u cos(alpha),   theta(u) = phi_w + h z(u) tan(alpha) / R
 //     x    = (R + A w(z)) (cos theta, sin theta, z)       (A w(z): interlacing undulation)
 //
 //   The reference (stress-free) configuration is the perfect helix (A = 0); its Frenet
