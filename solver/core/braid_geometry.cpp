@@ -1,5 +1,6 @@
 #include "core/braid_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -108,6 +109,50 @@ BraidGeometry braided_stent(const BraidParams& p) {
     g.wire_first_element.push_back(static_cast<int>(g.element_nodes.size()));
     g.wire_hand.push_back(hand);
     const int n0 = static_cast<int>(g.position.size());
+    // Initial (interlaced) curve, parametrised by the helix arc length u:
+    //   r(u) = R + A w(z(u)),  theta'(u) = h sin(alpha) / r(u)   (the circumferential path
+    //   length per du is that of the helix), z(u) = -L/2 + u cos(alpha).
+    // Its length exceeds the helix's by the radial slope, O((A pi / du_wave)^2) ~ 0.1 %:
+    // the nodes are placed at the reference spacing along its arc length, symmetric about
+    // the wire midpoint, so the initial elements are unstretched (the interlaced braid is
+    // axially a little shorter, as real braids are).
+    const int nd = 16 * ne;
+    const Real hd = Lw / nd;
+    std::vector<Real> th_tab(nd + 1), s_tab(nd + 1);
+    auto r_at = [&](Real u, Real& drdu) {
+      Real dwdz;
+      const Real wv = undulation(-0.5 * p.length + u * ca, dwdz);
+      drdu = p.undulation * dwdz * ca;
+      return R + p.undulation * wv;
+    };
+    auto x_at = [&](Real u, Real th) {
+      Real drdu;
+      const Real r = r_at(u, drdu);
+      return Vec3(r * e_r(th) + (-0.5 * p.length + u * ca) * Vec3::UnitZ());
+    };
+    th_tab[0] = 0;
+    s_tab[0] = 0;
+    for (int j = 1; j <= nd; ++j) {
+      Real d0, d1;
+      const Real r0 = r_at((j - 1) * hd, d0), r1 = r_at(j * hd, d1);
+      th_tab[j] = th_tab[j - 1] + 0.5 * hd * hand * sa * (1 / r0 + 1 / r1);
+    }
+    {  // phase phi at the wire midpoint (z = 0)
+      const Real shift = phi - th_tab[nd / 2];
+      for (auto& t : th_tab) t += shift;
+    }
+    for (int j = 1; j <= nd; ++j) s_tab[j] = s_tab[j - 1] + (x_at(j * hd, th_tab[j]) - x_at((j - 1) * hd, th_tab[j - 1])).norm();
+    auto u_of_s = [&](Real sv) {  // inverse of s_tab, linear
+      if (sv <= 0) return Real(0);
+      if (sv >= s_tab[nd]) return Lw;
+      const int j = static_cast<int>(std::upper_bound(s_tab.begin(), s_tab.end(), sv) - s_tab.begin()) - 1;
+      return hd * (j + (sv - s_tab[j]) / (s_tab[j + 1] - s_tab[j]));
+    };
+    auto th_of_u = [&](Real u) {
+      const int j = std::min(static_cast<int>(u / hd), nd - 1);
+      const Real t = u / hd - j;
+      return (1 - t) * th_tab[j] + t * th_tab[j + 1];
+    };
     for (int k = 0; k <= ne; ++k) {
       const Real u = k * du;
       const Real z = -0.5 * p.length + u * ca;
@@ -122,20 +167,21 @@ BraidGeometry braided_stent(const BraidParams& p) {
       F.col(2) = t0.cross(n0v);
       g.ref_position.push_back(R * er + z * ez);
       g.ref_triad.push_back(F);
-      // Initial: radial undulation, tangent-aligned triad (d2 = inward normal made
-      // orthogonal to the tangent).
-      Real dwdz;
-      const Real wv = undulation(z, dwdz);
-      const Real r = R + p.undulation * wv;
-      const Vec3 dx = p.undulation * dwdz * ca * er + r * dth_du * et + ca * ez;
-      const Vec3 t = dx.normalized();
-      Vec3 d2 = -er - (-er).dot(t) * t;
+      // Initial: the interlaced curve at the same arc-length spacing; tangent-aligned triad
+      // (d2 = inward radial direction made orthogonal to the tangent).
+      const Real ui = u_of_s(s_tab[nd / 2] + (k - 0.5 * ne) * du);
+      const Real thi = th_of_u(ui);
+      Real drdu;
+      const Real r = r_at(ui, drdu);
+      const Vec3 eri = e_r(thi), eti = e_theta(thi);
+      const Vec3 t = (drdu * eri + hand * sa * eti + ca * ez).normalized();
+      Vec3 d2 = -eri - (-eri).dot(t) * t;
       d2.normalize();
       Mat3 T;
       T.col(0) = t;
       T.col(1) = d2;
       T.col(2) = t.cross(d2);
-      g.position.push_back(r * er + z * ez);
+      g.position.push_back(r * eri + (-0.5 * p.length + ui * ca) * ez);
       g.triad.push_back(T);
       g.node_wire.push_back(w);
     }

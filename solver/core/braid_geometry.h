@@ -8,7 +8,13 @@
 //   phi_w, arc length u in [0, L / cos(alpha)]:
 //
 //     z(u) = -L/2 + u cos(alpha),   theta(u) = phi_w + h z(u) tan(alpha) / R
-//     x    = (R + A w(z)) (cos theta, sin theta, z)       (A w(z): interlacing undulation)
+//     x    = (R cos theta, R sin theta, z)
+//
+//   The initial configuration adds the interlacing: r = R + A w(z), w = +1 at the wire's
+//   "over" crossings, -1 at its "under" ones, blended by (1 - cos(pi t))/2 between
+//   crossing levels; theta' = h sin(alpha)/r keeps the circumferential path length, and the
+//   nodes are re-spaced along this curve at the reference spacing (no initial stretch;
+//   the interlaced braid is ~0.1 % shorter axially).
 //
 //   The reference (stress-free) configuration is the perfect helix (A = 0); its Frenet
 //   triad (d1 = tangent, d2 = principal normal towards the axis, d3 = binormal) has the

@@ -64,6 +64,8 @@ TEST(BraidGeometry, TriadsOrthonormalAndTangentAligned) {
     }
   for (size_t e = 0; e < g.element_nodes.size(); ++e) {
     const auto [a, b] = g.element_nodes[e];
+    // the interlaced initial wire is placed at the reference spacing: unstretched
+    EXPECT_NEAR((g.position[b] - g.position[a]).norm(), g.rest_length[e], 3e-4 * g.rest_length[e]);  // chord vs arc of the bump
     const Vec3 chord = (g.position[b] - g.position[a]).normalized();
     EXPECT_GT(chord.dot(g.triad[a].col(0)), 0.999);
     EXPECT_GT(chord.dot(g.triad[b].col(0)), 0.999);
@@ -206,4 +208,59 @@ TEST(BraidGeometry, RejectsImpossibleInput) {
   p = paper();
   p.outer_diameter = 0.05e-3;
   EXPECT_THROW(braided_stent(p), InputError);
+}
+
+// ---- with the rod mechanics (beam_element.h, rod_builder.h) -----------------------------
+#include "core/beam_element.h"
+#include "core/rod_builder.h"
+
+namespace {
+RodModel stent_model(const BraidGeometry& g, bool reference_as_current, RodState& state) {
+  std::vector<WireInput> wires;
+  for (size_t w = 0; w < g.wire_hand.size(); ++w) {
+    WireInput in;
+    for (int n = g.wire_first_node[w]; n < g.wire_first_node[w] + g.wire_node_count[w]; ++n) {
+      in.reference.x.push_back(g.ref_position[n]);
+      in.reference.R.push_back(g.ref_triad[n]);
+      in.current.x.push_back(reference_as_current ? g.ref_position[n] : g.position[n]);
+      in.current.R.push_back(reference_as_current ? g.ref_triad[n] : g.triad[n]);
+    }
+    in.hand = g.wire_hand[w];
+    wires.push_back(in);
+  }
+  return rod_model({circular_section(40e-6, 225e9, 98e9, 9130)}, wires, {}, state);
+}
+}  // namespace
+
+// The stress-free configuration written to stent.h5 has zero elastic energy in the
+// simulator's element, and the element's kappa0 (theta0_b - theta0_a)/l0 is the helix's.
+TEST(BraidGeometry, ReferenceShapeHasZeroElasticEnergy) {
+  const BraidGeometry g = braided_stent(paper());
+  RodState s;
+  const RodModel m = stent_model(g, true, s);
+  ASSERT_EQ(m.num_elements(), static_cast<int>(g.element_nodes.size()));
+  Real total = 0, worst_k = 0;
+  for (int e = 0; e < m.num_elements(); ++e) {
+    const Element& el = m.elements[e];
+    total += beam_energy(m.sections[0], el, s.x[el.nodes[0]], s.x[el.nodes[1]], s.q[el.nodes[0]], s.q[el.nodes[1]]);
+    worst_k = std::max(worst_k, (element_kappa0(el) - g.kappa0[e]).norm() / g.kappa0[e].norm());
+  }
+  // scale: bending energy of the helix curvature, EI kappa^2 L / 2, is ~1e-5 J
+  EXPECT_LT(std::abs(total), 1e-18) << "reference energy [J]";
+  EXPECT_LT(worst_k, 1e-3) << "element kappa0 vs the analytic helix values";
+  // the undulated initial configuration is slightly strained
+  RodState s1;
+  const RodModel m1 = stent_model(g, false, s1);
+  Real e1 = 0, st = 0, be = 0, tw = 0;
+  for (const Element& el : m1.elements) {
+    ElementForces f;
+    beam_forces(m1.sections[0], el, s1.x[el.nodes[0]], s1.x[el.nodes[1]], s1.q[el.nodes[0]], s1.q[el.nodes[1]], f);
+    st += f.stretch;
+    be += f.bend;
+    tw += f.twist;
+    e1 += f.stretch + f.bend + f.twist;
+  }
+  EXPECT_GT(e1, 1e-12);
+  std::printf("stent reference energy %.3g J; initial (undulated) energy %.3g J (stretch %.3g, bend %.3g, "
+              "twist %.3g); kappa0 mismatch %.2g\n", total, e1, st, be, tw, worst_k);
 }
