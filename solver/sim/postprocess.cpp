@@ -17,6 +17,8 @@ namespace braid {
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+/// A wire spans a station if its s-range extends beyond it by more than this [m].
+constexpr Real kSpanTol = 1e-9;
 
 std::vector<double> flatten(const std::vector<Vec3>& v) {
   std::vector<double> out;
@@ -173,9 +175,25 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     FramePost& fp = r.frames[f];
     const SimFrame& fr = frames[f];
     fp.stations.assign(static_cast<size_t>(nk), SectionShape{});
+    // s-range of each wire: a station only sees the wires that span it (by more than
+    // kSpanTol), so a plane through the wire ends gives no partial, biased section.
+    std::map<int64_t, std::pair<Real, Real>> span;
+    for (size_t i = 0; i < fp.node_s.size(); ++i) {
+      auto it = span.emplace(topo.node_wire[i], std::make_pair(fp.node_s[i], fp.node_s[i])).first;
+      it->second.first = std::min(it->second.first, fp.node_s[i]);
+      it->second.second = std::max(it->second.second, fp.node_s[i]);
+    }
+    std::vector<std::pair<Real, Real>> el_span(ne);
+    for (size_t e = 0; e < ne; ++e) el_span[e] = span.at(topo.element_wire[e]);
 #pragma omp parallel for schedule(dynamic)
     for (long k = 0; k < nk; ++k) {
-      const auto pts = plane_crossings(fr.position, topo.elements, r.station_point[k],
+      const Real sk = r.station_s[k];
+      std::vector<std::array<int64_t, 2>> els;
+      els.reserve(ne);
+      for (size_t e = 0; e < ne; ++e)
+        if (el_span[e].first < sk - kSpanTol && el_span[e].second > sk + kSpanTol)
+          els.push_back(topo.elements[e]);
+      const auto pts = plane_crossings(fr.position, els, r.station_point[k],
                                        r.station_tangent[k], r.station_search_radius[k]);
       fp.stations[k] = section_shape(pts, r.station_tangent[k], ps.min_points);
     }

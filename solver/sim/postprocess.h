@@ -8,7 +8,9 @@
 //    covering [min, max] of the node s over all frames; one grid for all frames.
 //    Station k is the plane through centerline point(s_k) normal to tangent(s_k);
 //    crossings farther than search_radius_factor × lumen radius(s_k) from that point
-//    are ignored.  Fewer than min_points crossings: NaN (absent).
+//    are ignored, and so are wires whose node-s range does not extend past s_k on both
+//    sides (by 1 nm): a plane through the wire ends gives no partial, biased section.
+//    Fewer than min_points crossings: NaN (absent).
 //  * Energy bins: [j·w, (j+1)·w) in s (w = bin_width) covering every element's s, so
 //    the bins of a frame sum exactly to its totals.  Sums in J; density = sum / w.
 //  * Stent extent of a frame: [s_min, s_max] = range of its node s.

@@ -150,8 +150,10 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
   const std::string st = slurp(d / "tables/000001_final_stations.csv");
   EXPECT_EQ(st.substr(0, st.find('\n')), "s_mm,a_mm,b_mm,phi,diameter_mm,n_points");
   EXPECT_NE(st.find("\n0,2,2,"), std::string::npos) << st;
-  EXPECT_NE(st.find("\n-5,2,2,"), std::string::npos) << "end station through the wire ends\n" << st;
-  EXPECT_NE(st.find(",4,24\n5,2,2,"), std::string::npos) << st;
+  // Stations through the wire ends are absent (no wire spans them), at both ends alike.
+  EXPECT_NE(st.find("\n-5,nan,nan,nan,nan,0\n"), std::string::npos) << st;
+  EXPECT_NE(st.find("\n5,nan,nan,nan,nan,0\n"), std::string::npos) << st;
+  EXPECT_NE(st.find("\n-4.5,2,2,"), std::string::npos) << st;
   EXPECT_TRUE(fs::exists(d / "tables/000000_deploy_000_energy.csv"));
   // Reruns are byte-identical.
   ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post2.h5" + " -q"), 0);
