@@ -190,6 +190,7 @@ def fig_snapshots_3d(case: Case, stem, deployments=(0, 50, 75, 100)) -> List[Pat
                 ax.grid(False)
             sm = plt.cm.ScalarMappable(norm=norm, cmap="viridis")
             cax = fig.add_axes([0.92, 0.55 - 0.45 * row, 0.012, 0.33])
+            cax.grid(False)
             fig.colorbar(sm, cax=cax, label=f"{name} energy [µJ/mm]")
         fig.suptitle(f"Deployment snapshots, {case.label}")
         return save_figure(fig, stem)

@@ -61,7 +61,8 @@ def save_figure(fig, stem) -> List[Path]:
     """Write stem.pdf and stem.png (byte-identical on rerun); close the figure."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
-    pdf, png = stem.with_suffix(".pdf"), stem.with_suffix(".png")
+    # not with_suffix: a stem like "fig6_k0.025" has no suffix to replace
+    pdf, png = stem.parent / (stem.name + ".pdf"), stem.parent / (stem.name + ".png")
     fig.savefig(pdf, metadata={"CreationDate": None, "Creator": None, "Producer": None})
     fig.savefig(png, metadata={"Software": None})
     plt.close(fig)
