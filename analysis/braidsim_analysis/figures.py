@@ -12,7 +12,8 @@ representative cases) and is what the workflow calls.
     6 fig_snapshots_3d               wires coloured by bending / torsion energy, 0/50/75/100 %
 
 Units on the axes: s and diameters in mm, energies in mJ, densities in µJ/mm; element
-colours in the snapshots are energy per rest length [µJ/mm].  Missing frames (e.g. no
+colours in the snapshots are energy per rest length [µJ/mm] (axes hidden, with a
+scale bar).  Missing frames (e.g. no
 75 % frame) are left out of a plot and named in a text note, never interpolated.
 """
 from __future__ import annotations
@@ -130,7 +131,7 @@ def fig_energy_density_along_s(cases: Sequence[Case], stem, deployments=(0, 75, 
                     continue
                 for row, e in enumerate((f.bin_bend, f.bin_twist)):
                     # J per bin -> µJ/mm, drawn as steps over the bins
-                    axes[row][col].stairs(e * 1e6 / w_mm, post.bin_edges * MM, color=colors()[i],
+                    axes[row][col].stairs(e * 1e6 / w_mm, post.bin_edges * MM, baseline=None, color=colors()[i],
                                           ls=LINESTYLES[i], label=f"{d:g} %")
             _note_missing(axes[1][col], missing)
             axes[0][col].set_title(c.label)
@@ -183,17 +184,28 @@ def fig_snapshots_3d(case: Case, stem, deployments=(0, 50, 75, 100)) -> List[Pat
                     setlim(c0 - half, c0 + half)
                 ax.set_box_aspect((1, 1, 1))
                 ax.view_init(elev=15, azim=-60)
-                ax.set_xlabel("x [mm]", labelpad=-8)
-                ax.set_ylabel("y [mm]", labelpad=-8)
-                ax.set_zlabel("z [mm]", labelpad=-8)
-                ax.tick_params(labelsize=5, pad=-3)
-                ax.grid(False)
+                ax.set_proj_type("ortho")  # so the scale bar holds everywhere
+                ax.set_axis_off()
+                # scale bar along z at the cube's corner (axes are off: less clutter)
+                bar = _scale_bar_mm(2 * half)
+                x0, y0, z0 = centre - half
+                ax.plot([x0, x0], [y0, y0], [z0, z0 + bar], color="k", lw=1.5)
+                ax.text(x0, y0, z0 + 0.5 * bar, f" {bar:g} mm", fontsize=6, va="center")
             sm = plt.cm.ScalarMappable(norm=norm, cmap="viridis")
             cax = fig.add_axes([0.92, 0.55 - 0.45 * row, 0.012, 0.33])
             cax.grid(False)
             fig.colorbar(sm, cax=cax, label=f"{name} energy [µJ/mm]")
         fig.suptitle(f"Deployment snapshots, {case.label}")
-        return save_figure(fig, stem)
+        fig.subplots_adjust(left=0.02, right=0.9, bottom=0.03, top=0.9, wspace=0.05, hspace=0.1)
+        return save_figure(fig, stem, tight=False)
+
+
+def _scale_bar_mm(extent_mm: float) -> float:
+    """A round scale-bar length, about a fifth of the extent [mm]."""
+    for b in (0.5, 1, 2, 5, 10, 20, 50):
+        if b >= 0.2 * extent_mm:
+            return b
+    return 100.0
 
 
 def sweep_figures(cases: Sequence[Case], outdir) -> List[Path]:

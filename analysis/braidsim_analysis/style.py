@@ -57,13 +57,15 @@ def colors() -> List[str]:
     return plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 
-def save_figure(fig, stem) -> List[Path]:
-    """Write stem.pdf and stem.png (byte-identical on rerun); close the figure."""
+def save_figure(fig, stem, tight: bool = True) -> List[Path]:
+    """Write stem.pdf and stem.png (byte-identical on rerun); close the figure.
+    `tight=False` keeps the figure's own layout (saves a second draw: 3-D figures)."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     # not with_suffix: a stem like "fig6_k0.025" has no suffix to replace
     pdf, png = stem.parent / (stem.name + ".pdf"), stem.parent / (stem.name + ".png")
-    fig.savefig(pdf, metadata={"CreationDate": None, "Creator": None, "Producer": None})
-    fig.savefig(png, metadata={"Software": None})
+    bbox = "tight" if tight else None
+    fig.savefig(pdf, metadata={"CreationDate": None, "Creator": None, "Producer": None}, bbox_inches=bbox)
+    fig.savefig(png, metadata={"Software": None}, bbox_inches=bbox)
     plt.close(fig)
     return [pdf, png]
