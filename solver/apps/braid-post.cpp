@@ -10,6 +10,7 @@
 //
 // Exit codes: 0 success, 1 runtime/I/O error, 2 usage or input error (the message names
 // the file and dataset).  Nothing is written unless every frame was read and processed.
+#include <cmath>
 #include <iostream>
 
 #include "io/cli.h"
@@ -57,6 +58,8 @@ int main(int argc, char** argv) {
     // 3. Compute everything before writing anything.
     PostResult r = postprocess(sim, artery, ps);
     r.artery_path = cli.inputs[1];
+    // A user-mesh artery may carry no curvature: report null rather than 0.
+    if (!H5Reader(cli.inputs[1]).has_attr("/", "curvature")) r.curvature = std::nan("");
     r.sim_sha256 = file_sha256(cli.inputs[0]);
     r.artery_sha256 = file_sha256(cli.inputs[1]);
     // 4. Write.

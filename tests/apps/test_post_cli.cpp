@@ -175,6 +175,20 @@ TEST(BraidPostCli, BadInputExits2NamingTheDatasetAndLeavesNoOutput) {
   EXPECT_EQ(run(d / "artery.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5", &err), 2);
   EXPECT_NE(err.find("expected a simulation file"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(d / "post.h5"));
+  // An artery file without its radius dataset.
+  {
+    H5Writer w(d / "bad_artery.h5", "artery");
+    w.write("/centerline/position", std::vector<double>{0, 0, 0, 0, 0, 1e-3}, {2, 3});
+    w.write("/centerline/s", std::vector<double>{0, 1e-3});
+    w.write("/centerline/tangent", std::vector<double>{0, 0, 1, 0, 0, 1}, {2, 3});
+    w.attr("/", "kind", "user-mesh");
+    w.finish();
+  }
+  write_sim(d / "sim.h5");
+  EXPECT_EQ(run(d / "sim.h5" + " " + d / "bad_artery.h5" + " -o " + d / "post.h5", &err), 2);
+  EXPECT_NE(err.find("/centerline/radius"), std::string::npos) << err;
+  EXPECT_NE(err.find("bad_artery.h5"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d / "post.h5"));
   // A missing file.
   EXPECT_EQ(run(d / "nope.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5", &err), 2);
   EXPECT_NE(err.find("nope.h5"), std::string::npos) << err;
