@@ -11,7 +11,8 @@ Per VTU (coordinates in metres, as in the simulation file):
                 energy_bend_per_length, energy_twist_per_length [J/m],
                 phi [-] (flatness of the station nearest to the element's s; NaN where
                 that station had too few crossings), s [m] (element midpoint)
-    field data  time [s], deployment [%]
+The .pvd gives each frame's time; its label and deployment % are in an XML comment
+(meshio 7.0's VTU writer drops field data).
 
     export_paraview("results/k0.094/sim.h5", "results/k0.094/paraview",
                     post="results/k0.094/post.h5")   # -> .../paraview/frames.pvd
@@ -72,9 +73,7 @@ def export_paraview(sim_path, outdir, post: Optional[str] = None, name: str = "f
             point_data["s"] = f.node_s
             cell_data["s"] = [f.element_s]
             cell_data["phi"] = [element_phi(p.station_s, f.station_phi, f.element_s)]
-        mesh = meshio.Mesh(x, cells, point_data=point_data, cell_data=cell_data,
-                           field_data={"time": np.array([fi.time]),
-                                       "deployment": np.array([fi.deployment])})
+        mesh = meshio.Mesh(x, cells, point_data=point_data, cell_data=cell_data)
         fname = f"{name}_{fi.name}.vtu"
         meshio.write(outdir / fname, mesh, file_format="vtu")
         # ParaView needs increasing timesteps; fall back to the frame index otherwise.
