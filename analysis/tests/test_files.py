@@ -100,3 +100,16 @@ def test_post_layout_matches_docs(sweep):
             assert name in g, name
         for a in ("time", "deployment", "label", "proximal_ratio", "distal_ratio", "phi_max"):
             assert a in g.attrs, a
+
+
+def test_without_history_energies_come_from_the_frames(braid_post, tmp_path):
+    case = synthetic.run_braid_post(synthetic.write_case(tmp_path, 0.05, with_history=False), exe=braid_post)
+    s = load_summary(case["summary"])
+    assert s["energy_source"] == "frames"
+    e = Sim(case["sim"]).energies("000000")
+    assert s["energy_initial_J"]["bend"] == pytest.approx(e["bend"].sum(), rel=1e-10)
+    assert s["energy_initial_J"]["kinetic"] is None
+    post = load_post(case["post"])
+    assert post.history == {}
+    d, *_ = post.elastic_energy_vs_deployment()
+    assert list(d) == [0, 25, 50, 75, 100]

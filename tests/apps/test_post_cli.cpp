@@ -156,8 +156,10 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
   EXPECT_NE(st.find("\n-4.5,2,2,"), std::string::npos) << st;
   EXPECT_TRUE(fs::exists(d / "tables/000000_deploy_000_energy.csv"));
   // Reruns are byte-identical.
-  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post2.h5" + " -q"), 0);
+  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post2.h5" + " --summary " +
+                d / "summary2.json" + " -q"), 0);
   EXPECT_TRUE(slurp(d / "post.h5") == slurp(d / "post2.h5"));
+  EXPECT_EQ(slurp(d / "summary.json"), slurp(d / "summary2.json"));
 }
 
 TEST(BraidPostCli, BadInputExits2NamingTheDatasetAndLeavesNoOutput) {
