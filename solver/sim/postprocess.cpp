@@ -120,9 +120,8 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   const auto& topo = r.topology;
   const size_t ne = topo.element_count();
 
-  // 1. Per frame: read, s of nodes and element midpoints, energy totals.
-  std::vector<SimFrame> frames;
-  frames.reserve(sim.frames().size());
+  // 1. Per frame: read, s of nodes and element midpoints, energy totals.  Frames are
+  //    not kept (a run may write many); pass 3 reads each again.
   Real gmin = std::numeric_limits<Real>::infinity(), gmax = -gmin;
   Real emin = gmin, emax = -gmin;
   for (size_t f = 0; f < sim.frames().size(); ++f) {
@@ -149,7 +148,6 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     fp.total_bend = std::accumulate(fr.energy_bend.begin(), fr.energy_bend.end(), 0.0);
     fp.total_twist = std::accumulate(fr.energy_twist.begin(), fr.energy_twist.end(), 0.0);
     r.frames.push_back(std::move(fp));
-    frames.push_back(std::move(fr));
   }
 
   // 2. One station grid and one bin grid for all frames.
@@ -173,7 +171,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   const long nk = static_cast<long>(r.station_s.size());
   for (size_t f = 0; f < r.frames.size(); ++f) {
     FramePost& fp = r.frames[f];
-    const SimFrame& fr = frames[f];
+    const SimFrame fr = sim.read_frame(f);
     fp.stations.assign(static_cast<size_t>(nk), SectionShape{});
     // s-range of each wire: a station only sees the wires that span it (by more than
     // kSpanTol), so a plane through the wire ends gives no partial, biased section.
