@@ -128,10 +128,13 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     SimFrame fr = sim.read_frame(f);
     FramePost fp;
     fp.info = fr.info;
+    const long nn = static_cast<long>(fr.position.size());
     fp.node_s.resize(fr.position.size());
-    for (size_t i = 0; i < fr.position.size(); ++i) fp.node_s[i] = cl.project(fr.position[i]).s;
+#pragma omp parallel for
+    for (long i = 0; i < nn; ++i) fp.node_s[i] = cl.project(fr.position[i]).s;
     fp.element_s.resize(ne);
-    for (size_t e = 0; e < ne; ++e) {
+#pragma omp parallel for
+    for (long e = 0; e < static_cast<long>(ne); ++e) {
       const auto& el = topo.elements[e];
       const Vec3 mid = 0.5 * (fr.position[el[0]] + fr.position[el[1]]);
       fp.element_s[e] = cl.project(mid).s;
