@@ -85,13 +85,18 @@ struct RelaxResult {
 
 class Integrator {
  public:
-  /// The model must outlive the integrator; `state` is advanced in place.
+  /// The model must outlive the integrator; `state` is advanced in place (its vectors
+  /// are swapped with internal buffers on every accepted step: do not cache .data()).
   Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings = {});
 
   /// Force terms (not owned) and the prescribed motion (not owned, may be null).
   void add_term(ForceTerm* term);
   void set_kinematics(const Kinematics* kinematics);
 
+  /// Evaluate the forces at the current state, the stability bound and the initial
+  /// accelerations.  step() calls it on first use; call it earlier to query energies(),
+  /// forces() or stable_dt() before stepping.  Add terms and kinematics first.
+  void initialize();
   /// One accepted step, at most `dt_limit` long; returns its size [s].
   Real step(Real dt_limit = std::numeric_limits<Real>::infinity());
   /// Steps until state.time == t_end (the last step is shortened to land on it).
@@ -120,7 +125,6 @@ class Integrator {
   void load_state(const std::vector<Real>& in);
 
  private:
-  void initialize();
   void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies);
   Real cap() const;
 
@@ -131,7 +135,7 @@ class Integrator {
   const Kinematics* kinematics_ = nullptr;
   std::vector<char> fixed_x_, fixed_r_;
   std::vector<Real> length_scale_;
-  std::vector<Vec3> a_, alpha_;
+  std::vector<Vec3> a_, alpha_, a_next_, alpha_next_;
   NodalForces force_, trial_force_;
   ElementEnergies element_energies_, trial_energies_;
   InternalForceWorkspace workspace_;

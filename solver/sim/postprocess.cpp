@@ -17,6 +17,8 @@ namespace braid {
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+/// A wire spans a station if its s-range extends beyond it by more than this [m].
+constexpr Real kSpanTol = 1e-9;
 
 std::vector<double> flatten(const std::vector<Vec3>& v) {
   std::vector<double> out;
@@ -118,19 +120,21 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   const auto& topo = r.topology;
   const size_t ne = topo.element_count();
 
-  // 1. Per frame: read, s of nodes and element midpoints, energy totals.
-  std::vector<SimFrame> frames;
-  frames.reserve(sim.frames().size());
+  // 1. Per frame: read, s of nodes and element midpoints, energy totals.  Frames are
+  //    not kept (a run may write many); pass 3 reads each again.
   Real gmin = std::numeric_limits<Real>::infinity(), gmax = -gmin;
   Real emin = gmin, emax = -gmin;
   for (size_t f = 0; f < sim.frames().size(); ++f) {
     SimFrame fr = sim.read_frame(f);
     FramePost fp;
     fp.info = fr.info;
+    const long nn = static_cast<long>(fr.position.size());
     fp.node_s.resize(fr.position.size());
-    for (size_t i = 0; i < fr.position.size(); ++i) fp.node_s[i] = cl.project(fr.position[i]).s;
+#pragma omp parallel for
+    for (long i = 0; i < nn; ++i) fp.node_s[i] = cl.project(fr.position[i]).s;
     fp.element_s.resize(ne);
-    for (size_t e = 0; e < ne; ++e) {
+#pragma omp parallel for
+    for (long e = 0; e < static_cast<long>(ne); ++e) {
       const auto& el = topo.elements[e];
       const Vec3 mid = 0.5 * (fr.position[el[0]] + fr.position[el[1]]);
       fp.element_s[e] = cl.project(mid).s;
@@ -147,7 +151,6 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     fp.total_bend = std::accumulate(fr.energy_bend.begin(), fr.energy_bend.end(), 0.0);
     fp.total_twist = std::accumulate(fr.energy_twist.begin(), fr.energy_twist.end(), 0.0);
     r.frames.push_back(std::move(fp));
-    frames.push_back(std::move(fr));
   }
 
   // 2. One station grid and one bin grid for all frames.
@@ -171,11 +174,27 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   const long nk = static_cast<long>(r.station_s.size());
   for (size_t f = 0; f < r.frames.size(); ++f) {
     FramePost& fp = r.frames[f];
-    const SimFrame& fr = frames[f];
+    const SimFrame fr = sim.read_frame(f);
     fp.stations.assign(static_cast<size_t>(nk), SectionShape{});
+    // s-range of each wire: a station only sees the wires that span it (by more than
+    // kSpanTol), so a plane through the wire ends gives no partial, biased section.
+    std::map<int64_t, std::pair<Real, Real>> span;
+    for (size_t i = 0; i < fp.node_s.size(); ++i) {
+      auto it = span.emplace(topo.node_wire[i], std::make_pair(fp.node_s[i], fp.node_s[i])).first;
+      it->second.first = std::min(it->second.first, fp.node_s[i]);
+      it->second.second = std::max(it->second.second, fp.node_s[i]);
+    }
+    std::vector<std::pair<Real, Real>> el_span(ne);
+    for (size_t e = 0; e < ne; ++e) el_span[e] = span.at(topo.element_wire[e]);
 #pragma omp parallel for schedule(dynamic)
     for (long k = 0; k < nk; ++k) {
-      const auto pts = plane_crossings(fr.position, topo.elements, r.station_point[k],
+      const Real sk = r.station_s[k];
+      std::vector<std::array<int64_t, 2>> els;
+      els.reserve(ne);
+      for (size_t e = 0; e < ne; ++e)
+        if (el_span[e].first < sk - kSpanTol && el_span[e].second > sk + kSpanTol)
+          els.push_back(topo.elements[e]);
+      const auto pts = plane_crossings(fr.position, els, r.station_point[k],
                                        r.station_tangent[k], r.station_search_radius[k]);
       fp.stations[k] = section_shape(pts, r.station_tangent[k], ps.min_points);
     }
