@@ -31,7 +31,8 @@ constexpr Real kMm = 1e-3;
 const char* kExamples =
     "  braid-sdf results/x/artery.h5 -o results/x/sdf.h5 --cell-mm 1.0\n"
     "  braid-sdf results/x/artery.h5 -o sdf_mesh.h5 --cell-mm 0.25 --source mesh\n"
-    "  braid-sdf configs/arteries/user_example/vessel.stl -o sdf.h5 --cell-mm 0.2 --padding-mm 1\n";
+    "  braid-sdf configs/arteries/user_example/vessel.stl -o sdf.h5 --cell-mm 0.2 --padding-mm 1\n"
+    "  braid-sdf big_mesh.stl -o sdf.h5 --cell-mm 0.1 --band-mm 0.5 --threads 2   # narrow band\n";
 
 TriangleMesh load_closed_mesh(const std::string& path) {
   TriangleMesh m = read_mesh(path);
@@ -52,8 +53,13 @@ int main(int argc, char** argv) {
   cli.add_threads();
   double cell_mm = 0, padding_mm = -1;
   std::string source;
+  double band_mm = 0;
   cli.app.add_option("--cell-mm", cell_mm, "grid cell size [mm]")->required()->check(CLI::PositiveNumber);
   cli.app.add_option("--padding-mm", padding_mm, "margin around the bounds [mm] (default max(2 mm, 2 cells))")
+      ->check(CLI::NonNegativeNumber);
+  cli.app.add_option("--band-mm", band_mm,
+                     "mesh source: exact distance only within this band [mm], +-band beyond "
+                     "(0 = exact everywhere; raised to 2 cells)")
       ->check(CLI::NonNegativeNumber);
   cli.app.add_option("--source", source, "tube (default for an artery file) or mesh")
       ->check(CLI::IsMember({"tube", "mesh"}));
@@ -73,6 +79,8 @@ int main(int argc, char** argv) {
     prov.input_file = in;
     prov.input_sha256 = file_sha256(in);
     prov.padding = pad;
+    if (band_mm > 0 && !use_mesh) throw InputError("--band-mm applies to the mesh source only");
+    prov.band = band_mm > 0 ? std::max(kMm * band_mm, 2 * h) : 0;
     prov.source = use_mesh ? "mesh" : "analytic-tube";
     std::unique_ptr<MeshDistance> mesh;
     std::unique_ptr<TubeDistance> tube;
@@ -114,7 +122,7 @@ int main(int argc, char** argv) {
                 << (mesh ? ", " + std::to_string(mesh->mesh().num_faces()) + " triangles" : "") << "\n";
     // 4. fill
     const auto t0 = std::chrono::steady_clock::now();
-    if (mesh) fill_sdf(grid, *mesh);
+    if (mesh) fill_sdf(grid, *mesh, prov.band);
     else fill_sdf(grid, *tube);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // 5. write

@@ -138,10 +138,10 @@ MeshDistance::MeshDistance(const TriangleMesh& mesh) : mesh_(mesh) {
   }
 }
 
-Real MeshDistance::query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature& feat) const {
-  Real b2 = std::numeric_limits<Real>::infinity();
+Real MeshDistance::query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature& feat, Real bound2) const {
+  Real b2 = bound2 > 0 ? bound2 : std::numeric_limits<Real>::infinity();
   int slot = -1;
-  if (hint >= 0 && hint < mesh_.num_faces()) {
+  if (bound2 <= 0 && hint >= 0 && hint < mesh_.num_faces()) {
     const auto& t = tri_[slot_of_face_[hint]];
     c = closest_point_on_triangle(x, t[0], t[1], t[2], feat);
     b2 = (x - c).squaredNorm();
@@ -162,7 +162,10 @@ Real MeshDistance::query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature
     }
     return d2;
   });
-  if (slot < 0) throw RuntimeError("mesh distance query found no triangle");
+  if (slot < 0) {
+    if (bound2 > 0) return -1;  // nothing closer than the bound
+    throw RuntimeError("mesh distance query found no triangle");
+  }
   face = tree_.order()[slot];
   return std::sqrt(best);
 }
@@ -177,17 +180,12 @@ Real MeshDistance::distance(const Vec3& x, Vec3* closest, int* hint) const {
   return d;
 }
 
-Real MeshDistance::signed_distance(const Vec3& x, int* hint) const {
-  Vec3 c;
-  int f;
-  TriFeature fe = TriFeature::kFace;
-  const Real d = query(x, hint ? *hint : -1, c, f, fe);
-  if (hint) *hint = f;
+Real MeshDistance::sign_of(const Vec3& x, const Vec3& c, int f, TriFeature fe, Real d) const {
   if (d == 0) return 0;
   const auto& t = mesh_.faces[f];
   Vec3 n = face_normal_[f];
   switch (fe) {
-    case TriFeature::kFace: n = face_normal_[f]; break;
+    case TriFeature::kFace: break;
     case TriFeature::kVertex0: n = vertex_normal_[t[0]]; break;
     case TriFeature::kVertex1: n = vertex_normal_[t[1]]; break;
     case TriFeature::kVertex2: n = vertex_normal_[t[2]]; break;
@@ -196,6 +194,26 @@ Real MeshDistance::signed_distance(const Vec3& x, int* hint) const {
     case TriFeature::kEdge20: n = edge_normal_[f][2]; break;
   }
   return (x - c).dot(n) > 0 ? -d : d;
+}
+
+Real MeshDistance::signed_distance(const Vec3& x, int* hint) const {
+  Vec3 c;
+  int f;
+  TriFeature fe = TriFeature::kFace;
+  const Real d = query(x, hint ? *hint : -1, c, f, fe);
+  if (hint) *hint = f;
+  return sign_of(x, c, f, fe, d);
+}
+
+bool MeshDistance::signed_distance_within(const Vec3& x, Real band, Real& value, int* hint) const {
+  Vec3 c;
+  int f = -1;
+  TriFeature fe = TriFeature::kFace;
+  const Real d = query(x, -1, c, f, fe, band * band);
+  if (d < 0) return false;
+  if (hint) *hint = f;
+  value = sign_of(x, c, f, fe, d);
+  return true;
 }
 
 }  // namespace braid

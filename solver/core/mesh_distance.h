@@ -71,13 +71,17 @@ class MeshDistance {
   /// near x (e.g. the neighbouring grid node's closest face), -1 if none; its distance
   /// starts the search as an upper bound.  On return it is the closest face.
   Real signed_distance(const Vec3& x, int* hint = nullptr) const;
+  /// Narrow-band query: if some triangle lies closer than `band`, set `value` to the
+  /// signed distance and return true; otherwise return false (|distance| >= band).
+  bool signed_distance_within(const Vec3& x, Real band, Real& value, int* hint = nullptr) const;
   /// Unsigned distance and closest point.
   Real distance(const Vec3& x, Vec3* closest = nullptr, int* hint = nullptr) const;
 
   const TriangleMesh& mesh() const { return mesh_; }
 
  private:
-  Real query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature& feat) const;
+  Real query(const Vec3& x, int hint, Vec3& c, int& face, TriFeature& feat, Real bound2 = -1) const;
+  Real sign_of(const Vec3& x, const Vec3& c, int f, TriFeature fe, Real d) const;
   TriangleMesh mesh_;
   std::vector<std::array<Vec3, 3>> tri_;          ///< triangle corners in tree slot order
   std::vector<int> slot_of_face_;

@@ -83,8 +83,33 @@ void fill_sdf(SdfGrid& g, const TubeDistance& tube) {
   fill_sdf(g, [&](const Vec3& x, int& h) { return tube.signed_distance(x, h); });
 }
 
-void fill_sdf(SdfGrid& g, const MeshDistance& mesh) {
-  fill_sdf(g, [&](const Vec3& x, int& h) { return mesh.signed_distance(x, &h); });
+void fill_sdf(SdfGrid& g, const MeshDistance& mesh, Real band) {
+  if (!(band > 0)) {
+    fill_sdf(g, [&](const Vec3& x, int& h) { return mesh.signed_distance(x, &h); });
+    return;
+  }
+  band = std::max(band, 2 * g.spacing);
+  const int nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  const long lines = static_cast<long>(nx) * ny;
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long line = 0; line < lines; ++line) {
+    const int i = static_cast<int>(line / ny), j = static_cast<int>(line % ny);
+    int hint = -1;
+    Real prev = 0;
+    for (int k = 0; k < nz; ++k) {
+      const Vec3 x = g.node(i, j, k);
+      Real v;
+      if (k == 0) {
+        v = mesh.signed_distance(x, &hint);
+        v = std::clamp(v, -band, band);
+      } else if (!mesh.signed_distance_within(x, band, v, &hint)) {
+        // |d| >= band >= 2h here, so |d(prev)| > h: no surface between the two nodes
+        v = prev >= 0 ? band : -band;
+      }
+      g.values[g.index(i, j, k)] = v;
+      prev = v;
+    }
+  }
 }
 
 }  // namespace braid

@@ -46,6 +46,10 @@ using DistanceFn = std::function<Real(const Vec3& x, int& hint)>;
 /// Fill every node of `grid` (dims, origin, spacing set) in parallel.
 void fill_sdf(SdfGrid& grid, const DistanceFn& f);
 void fill_sdf(SdfGrid& grid, const TubeDistance& tube);
-void fill_sdf(SdfGrid& grid, const MeshDistance& mesh);
+/// `band` > 0: narrow band.  Nodes closer than `band` to the surface get the exact signed
+/// distance; farther nodes get +-band (the sign carried along the grid line: a node more
+/// than one cell from the surface has the sign of its neighbour).  band is raised to at
+/// least 2 cells.  0 = exact everywhere.
+void fill_sdf(SdfGrid& grid, const MeshDistance& mesh, Real band = 0);
 
 }  // namespace braid

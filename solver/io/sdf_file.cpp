@@ -21,6 +21,7 @@ void write_sdf(const std::string& path, const SdfGrid& g, const SdfProvenance& p
   w.attr("/sdf", "input_sha256", p.input_sha256);
   w.attr("/sdf", "mesh_file", p.mesh_file);
   w.attr("/sdf", "padding", p.padding);
+  w.attr("/sdf", "band", p.band);
   w.finish();
 }
 
@@ -52,6 +53,7 @@ SdfGrid read_sdf(const std::string& path, SdfProvenance* prov) {
     prov->input_sha256 = str("input_sha256");
     prov->mesh_file = str("mesh_file");
     prov->padding = r.has_attr("/sdf", "padding") ? r.attr_double("/sdf", "padding") : 0;
+    prov->band = r.has_attr("/sdf", "band") ? r.attr_double("/sdf", "band") : 0;
   }
   return g;
 }

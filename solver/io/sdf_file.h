@@ -17,6 +17,7 @@ struct SdfProvenance {
   std::string input_sha256;  ///< hash of input_file
   std::string mesh_file;     ///< mesh actually used (source "mesh" via an artery file), else ""
   Real padding = 0;          ///< [m]
+  Real band = 0;             ///< narrow band [m] (values clamped to +-band); 0 = exact everywhere
 };
 
 /// Read and validate; InputError naming the file and dataset otherwise.

@@ -136,3 +136,30 @@ TEST(SdfFill, GridBoxCoversBoundsPlusPadding) {
   EXPECT_GE(g.upper().z(), 3.5e-3 - 1e-12);
   EXPECT_EQ(g.values.size(), size_t(g.dims[0]) * g.dims[1] * g.dims[2]);
 }
+
+TEST(SdfFill, NarrowBandAgreesWithExactInsideTheBand) {
+  ArteryParams p;
+  p.curvature = 94;
+  p.proximal_length = p.distal_length = 3e-3;
+  p.sample_spacing = 0.3e-3;
+  const CenterlineSamples c = artery_centerline(p);
+  const TriangleMesh m = tube_mesh(c.point, c.tangent, std::vector<Real>(c.s.size(), 2e-3), 24);
+  const MeshDistance md(m);
+  Vec3 lo, hi;
+  bounds(m, lo, hi);
+  SdfGrid exact = sdf_grid_box(lo, hi, 0.4e-3, 2e-3), band = exact;
+  fill_sdf(exact, md);
+  const Real B = 1e-3;
+  fill_sdf(band, md, B);
+  int in_band = 0;
+  for (size_t n = 0; n < exact.values.size(); ++n) {
+    const Real e = exact.values[n], b = band.values[n];
+    if (std::abs(e) < B) {
+      ASSERT_EQ(b, e);
+      ++in_band;
+    } else {
+      ASSERT_EQ(b, e > 0 ? B : -B) << n;
+    }
+  }
+  EXPECT_GT(in_band, 1000);
+}
