@@ -154,6 +154,12 @@ TEST_F(GeometryCli, BadArteryAndMeshInputsExit2) {
   // missing input, wrong kind
   r = run(kBin + "/braid-sdf " + at("nothing.h5") + " -o " + at("sdf.h5") + " --cell-mm 0.5");
   EXPECT_EQ(r.code, 2);
+  r = run(kBin + "/braid-geometry " + kSrc + "/configs/stents/quick.yaml -o " + at("stent.h5"));
+  ASSERT_EQ(r.code, 0);
+  r = run(kBin + "/braid-sdf " + at("stent.h5") + " -o " + at("sdf.h5") + " --cell-mm 0.5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("stent.h5"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(at("sdf.h5")));
   r = run(kBin + "/braid-geometry --help");
   EXPECT_EQ(r.code, 0);
 }

@@ -163,3 +163,42 @@ TEST(TriangleMesh, TubeIsClosedAndOutward) {
   EXPECT_GT(signed_volume(m), 0);
   EXPECT_NEAR(signed_volume(m), exact, 0.01 * exact);  // 32-gon area deficit 0.64 %
 }
+
+// Sign robustness near the surface: pseudonormal sign vs the generalized winding number
+// (Jacobson et al. 2013; solid angles by Van Oosterom & Strackee 1983) of the same mesh,
+// at points within 20 um of a coarse non-convex mesh (many closest points on edges and
+// vertices).
+TEST(MeshDistance, SignMatchesWindingNumberNearTheSurface) {
+  const TriangleMesh m = u_tube(12);
+  const MeshDistance md(m);
+  auto winding = [&](const Vec3& x) {
+    Real w = 0;
+    for (const auto& f : m.faces) {
+      const Vec3 a = m.vertices[f[0]] - x, b = m.vertices[f[1]] - x, c = m.vertices[f[2]] - x;
+      const Real la = a.norm(), lb = b.norm(), lc = c.norm();
+      const Real num = a.dot(b.cross(c));
+      const Real den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+      w += 2 * std::atan2(num, den);
+    }
+    return w / (4 * M_PI);
+  };
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<size_t> uf(0, m.faces.size() - 1);
+  std::uniform_real_distribution<Real> u(0, 1), un(-20e-6, 20e-6);
+  int checked = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const auto& f = m.faces[uf(rng)];
+    Real b1 = u(rng), b2 = u(rng);
+    if (trial % 3 == 0) b2 = 0;                 // on an edge
+    if (trial % 5 == 0) b1 = b2 = 0;            // at a vertex
+    if (b1 + b2 > 1) { b1 = 1 - b1; b2 = 1 - b2; }
+    const Vec3 p = m.vertices[f[0]] + b1 * (m.vertices[f[1]] - m.vertices[f[0]]) + b2 * (m.vertices[f[2]] - m.vertices[f[0]]);
+    const Vec3 x = p + Vec3(un(rng), un(rng), un(rng));
+    const Real sd = md.signed_distance(x);
+    if (std::abs(sd) < 1e-9) continue;
+    const Real w = winding(x);
+    EXPECT_EQ(sd > 0, w > 0.5) << "sd " << sd << " winding " << w;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1400);
+}
