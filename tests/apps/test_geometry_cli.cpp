@@ -3,6 +3,7 @@
 // file and key and leave no output behind.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -66,6 +67,19 @@ TEST_F(GeometryCli, StentQuickConfig) {
   const StentData s = read_stent(at("stent.h5"));
   EXPECT_EQ(s.n_wires, 12);
   EXPECT_EQ(s.geometry.crossings.size(), 102u);
+  // the file's geometry matches quick.yaml: OD 5 mm, length 22.7 mm, 45 deg, d 0.04 mm
+  EXPECT_DOUBLE_EQ(s.outer_diameter, 5e-3);
+  EXPECT_DOUBLE_EQ(s.wire_diameter, 0.04e-3);
+  EXPECT_NEAR(s.braid_angle, M_PI / 4, 1e-15);
+  Real rmax = 0, zmin = 1, zmax = -1;
+  for (const auto& x : s.geometry.ref_position) {
+    rmax = std::max(rmax, x.head<2>().norm());
+    zmin = std::min(zmin, x.z());
+    zmax = std::max(zmax, x.z());
+  }
+  EXPECT_NEAR(2 * (rmax + 0.5 * s.wire_diameter), 5e-3, 1e-12);
+  EXPECT_NEAR(zmax - zmin, 22.7e-3, 1e-12);
+  EXPECT_EQ(s.geometry.wire_node_count[0], 81);  // 32.1 mm / 0.4 mm
 }
 
 TEST_F(GeometryCli, PaperConfigs) {
