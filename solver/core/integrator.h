@@ -85,7 +85,8 @@ struct RelaxResult {
 
 class Integrator {
  public:
-  /// The model must outlive the integrator; `state` is advanced in place.
+  /// The model must outlive the integrator; `state` is advanced in place (its vectors
+  /// are swapped with internal buffers on every accepted step: do not cache .data()).
   Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings = {});
 
   /// Force terms (not owned) and the prescribed motion (not owned, may be null).
@@ -134,7 +135,7 @@ class Integrator {
   const Kinematics* kinematics_ = nullptr;
   std::vector<char> fixed_x_, fixed_r_;
   std::vector<Real> length_scale_;
-  std::vector<Vec3> a_, alpha_;
+  std::vector<Vec3> a_, alpha_, a_next_, alpha_next_;
   NodalForces force_, trial_force_;
   ElementEnergies element_energies_, trial_energies_;
   InternalForceWorkspace workspace_;
