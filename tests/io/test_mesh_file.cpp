@@ -120,3 +120,14 @@ TEST(SdfFile, RoundTripWithProvenance) {
   EXPECT_THROW(read_sdf("test_sdf_kind.h5"), InputError);
   std::remove("test_sdf_kind.h5");
 }
+
+TEST(CenterlineFile, UserExampleCsvAndVtpAgree) {
+  const std::string dir = std::string(BRAID_SOURCE_DIR) + "/configs/arteries/user_example/";
+  const CenterlinePolyline a = read_centerline(dir + "centerline.csv");
+  const CenterlinePolyline b = read_centerline(dir + "centerline.vtp");
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (size_t i = 0; i < a.points.size(); ++i) EXPECT_LT((a.points[i] - b.points[i]).norm(), 1e-12);
+  const TriangleMesh m = read_mesh(dir + "vessel.stl");
+  check_closed_manifold(m, "vessel.stl");
+  EXPECT_GT(signed_volume(m), 0);
+}
