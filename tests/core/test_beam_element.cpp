@@ -105,7 +105,7 @@ TEST(BeamElement, TransformationMatrixMatchesKernel) {
     const Section s = test_section(1.0);
     const Mat3 Ra = c.qa.toRotationMatrix(), Rb = c.qb.toRotationMatrix();
     const auto loc = local_deformations(e, c.xa, c.xb, Ra, Rb);
-    const auto fg = transformation_matrix(e, c.xa, c.xb, Ra, Rb) * local_forces(s, e.rest_length, loc);
+    const Eigen::Matrix<Real, 12, 1> fg = transformation_matrix(e, c.xa, c.xb, Ra, Rb) * local_forces(s, e.rest_length, loc);
     ElementForces f;
     beam_forces(s, e, c.xa, c.xb, c.qa, c.qb, f);
     Eigen::Matrix<Real, 12, 1> force;
@@ -173,7 +173,9 @@ TEST(BeamElement, HelixNaturalCurvatureAndTwist) {
                                  {WireInput{helix_wire(Vec3::Zero(), r, pitch, 1.0, n), {}, 0, 1}}, {}, st);
     Real err = 0;
     for (const Element& e : m.elements) err = std::max(err, (element_kappa0(e) - exact).norm() / exact.norm());
-    if (prev > 0) EXPECT_GT(std::log2(prev / err), 1.9);
+    if (prev > 0) {
+      EXPECT_GT(std::log2(prev / err), 1.9);
+    }
     EXPECT_LT(err, 2e-3);
     prev = err;
   }
