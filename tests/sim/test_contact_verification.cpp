@@ -219,3 +219,65 @@ TEST(ContactVerification, EnergyBalanceOfFrictionalScene) {
   EXPECT_GT(t.contact_damping_dissipated, 0.01 * t0.kinetic);
   EXPECT_LT(worst, 0.01 * scale);
 }
+
+namespace {
+// The frictional scene of the energy test, N steps; optionally checkpointed after `split`
+// steps into a fresh integrator + fresh terms.  Returns positions and the energy tally.
+std::vector<Real> contact_run(int steps, int split) {
+  const Real theta = 15 * M_PI / 180;
+  const Vec3 n(-std::sin(theta), 0, std::cos(theta));
+  auto build = [&](Rods& r) {
+    r = straight_rods({{n * kR + Vec3(0, -10 * kL, 0), Vec3::UnitY()},
+                       {n * (3 * kR + 2e-7) - 10 * kL * Vec3(std::cos(theta), 0.3, std::sin(theta)).normalized(),
+                        Vec3(std::cos(theta), 0.3, std::sin(theta))}},
+                      20);
+    for (int i = r.model.wires[0].node_count; i < r.model.num_nodes(); ++i) r.state.v[i] = -0.05 * n;
+  };
+  struct Run {
+    Rods r;
+    std::unique_ptr<WallContact> wc;
+    std::unique_ptr<WireContact> ww;
+    std::unique_ptr<Gravity> grav;
+    std::unique_ptr<Integrator> integ;
+  };
+  auto make = [&](Run& run) {
+    build(run.r);
+    run.wc = std::make_unique<WallContact>(run.r.model);
+    run.wc->add_wall(std::make_shared<PlaneWall>(Vec3::Zero(), n), default_artery_contact());
+    run.ww = std::make_unique<WireContact>(run.r.model, WireContactParams());
+    run.grav = std::make_unique<Gravity>(run.r.state, Vec3(0, 0, -9.81));
+    run.integ = std::make_unique<Integrator>(run.r.model, run.r.state, IntegratorSettings{});
+    run.integ->add_term(run.wc.get());
+    run.integ->add_term(run.ww.get());
+    run.integ->add_term(run.grav.get());
+  };
+  Run a;
+  make(a);
+  for (int k = 0; k < split; ++k) a.integ->step();
+  Run* cur = &a;
+  Run b;
+  if (split < steps) {
+    std::vector<Real> ck;
+    a.integ->save_state(ck);
+    make(b);
+    b.integ->load_state(ck);
+    cur = &b;
+  }
+  for (int k = split; k < steps; ++k) cur->integ->step();
+  std::vector<Real> out;
+  for (const Vec3& x : cur->r.state.x) out.insert(out.end(), {x.x(), x.y(), x.z()});
+  const EnergyTally t = cur->integ->energies();
+  out.insert(out.end(), {t.contact, t.friction_dissipated, t.contact_damping_dissipated, t.external_work});
+  out.push_back(Real(cur->ww->history_size()));
+  return out;
+}
+}  // namespace
+
+// Checkpoint-restart through the Integrator with both contact terms is bitwise exact,
+// with the split in the middle of the impact (friction springs live).
+TEST(ContactVerification, CheckpointRestartWithContactIsBitwise) {
+  const auto whole = contact_run(600, 600);
+  const auto split = contact_run(600, 350);
+  ASSERT_GT(whole.back(), 0);  // wire-wire springs alive at the end
+  EXPECT_EQ(whole, split);
+}
