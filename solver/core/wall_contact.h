@@ -29,7 +29,8 @@ namespace braid {
 
 class WallContact : public ForceTerm {
  public:
-  /// The model fixes the node count, masses, radii and default stiffnesses.
+  /// The model fixes the node count, masses, radii and default stiffnesses (copied here:
+  /// build the term after any mass scaling).
   explicit WallContact(const RodModel& model);
 
   /// Add a wall with its parameters (validated); returns its index.

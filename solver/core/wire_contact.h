@@ -65,6 +65,8 @@ struct WireContactPoint {
 
 class WireContact : public ForceTerm {
  public:
+  /// The model must outlive the term (the broad phase keeps a pointer to it); element
+  /// stiffnesses are read here, masses and radii at every evaluation.
   WireContact(const RodModel& model, const WireContactParams& params);
 
   std::string name() const override { return "wire-wire contact"; }
