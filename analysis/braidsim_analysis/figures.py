@@ -24,7 +24,7 @@ from typing import List, Sequence
 import numpy as np
 
 from .style import LINESTYLES, WIDTH_1COL, WIDTH_2COL, colors, figure_style, save_figure
-from .sweep import Case, representative_cases, straight_case
+from .sweep import Case, as_cases, representative_cases, straight_case
 
 import matplotlib.pyplot as plt  # noqa: E402  (Agg selected in .style)
 from matplotlib.colors import Normalize  # noqa: E402
@@ -211,7 +211,9 @@ def _scale_bar_mm(extent_mm: float) -> float:
 def sweep_figures(cases: Sequence[Case], outdir) -> List[Path]:
     """All six figures of a sweep into `outdir`: fig1_diameter, fig2_flatness,
     fig3_elastic_energy, fig4_energy_components, fig5_energy_density and
-    fig6_snapshots_<case name> for each representative case that has a sim file."""
+    fig6_snapshots_<case name> for each representative case that has a sim file.
+    `cases`: Case objects or dicts with the sweep-JSON keys."""
+    cases = as_cases(cases)
     outdir = Path(outdir)
     out = []
     out += fig_diameter_along_s(straight_case(cases), outdir / "fig1_diameter")

@@ -72,6 +72,14 @@ def load_sweep(path) -> List[Case]:
     return sorted(cases, key=lambda c: c.curvature_per_mm)
 
 
+def as_cases(items) -> List[Case]:
+    """Cases from Case objects or dicts with the JSON keys (curvature_per_mm, post,
+    summary, sim, name), sorted by curvature."""
+    out = [c if isinstance(c, Case) else Case(float(c["curvature_per_mm"]), c["post"], c.get("summary"),
+                                               c.get("sim"), c.get("name", "")) for c in items]
+    return sorted(out, key=lambda c: c.curvature_per_mm)
+
+
 def representative_cases(cases: Sequence[Case]) -> List[Case]:
     """κ = 0 (the smallest curvature), a low one (the smallest non-zero) and the highest
     curvature, without repeats: the three cases of figures 4-6 (SPEC.md)."""

@@ -7,7 +7,7 @@ import pytest
 
 from braidsim_analysis import synthetic
 from braidsim_analysis.files import Sim, load_post, load_summary
-from braidsim_analysis.sweep import load_sweep, representative_cases, straight_case
+from braidsim_analysis.sweep import as_cases, load_sweep, representative_cases, straight_case
 
 
 def test_flatness_and_diameter_match_the_synthetic_shape(sweep):
@@ -84,6 +84,8 @@ def test_sweep_json_and_representative_cases(sweep, tmp_path):
     assert cases[2].post == tmp_path / "rel/post.h5"
     assert [c.curvature_per_mm for c in representative_cases(cases)] == [0.0, 0.025, 0.094]
     assert straight_case(cases).curvature_per_mm == 0.0
+    dicts = as_cases([{"curvature_per_mm": 0.1, "post": "p.h5"}, {"curvature_per_mm": 0.0, "post": "q.h5"}])
+    assert [c.name for c in dicts] == ["k0", "k0.1"] and dicts[0].sim is None
 
 
 def test_post_layout_matches_docs(sweep):
