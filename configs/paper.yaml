@@ -1,0 +1,23 @@
+# The paper's sweep: 24-wire stent at the paper's resolution, the seven curvatures of
+# the paper, SDF cell 1 mm.  `make paper` runs it into results/paper/.
+# Keys: workflow/schemas/config.schema.json.  Guide: docs/workflow.md.
+sweep: paper
+bin_dir: build/bin
+analysis_dir: analysis
+stent: configs/stents/paper.yaml
+artery: configs/arteries/curved.yaml
+curvatures_per_mm: [0.0, 0.025, 0.05, 0.063, 0.076, 0.087, 0.094]
+cases: []
+sdf:
+  cell_mm: 1.0
+  padding_mm: 3.0
+  source_generated: tube
+  source_user: mesh
+scene: configs/scenes/deploy_paper.yaml
+scene_overrides: {}
+post:
+  station_spacing_mm: 0.5
+  bin_mm: 0.5
+figures:
+  energy_cases: [k0, k0.025, k0.094]      # SPEC figures 4-5: straight, low, highest
+  snapshot_cases: [k0, k0.094]

@@ -1,0 +1,192 @@
+#!/usr/bin/env bash
+# The workflow test tier (make test-workflow).  From the repository root or anywhere:
+#
+#   tests/workflow/run.sh
+#
+#  1. lint: `snakemake --lint json` of every config is clean except the advice to give
+#     each rule a conda environment or container (no conda here: docs/workflow.md).
+#  2. dry run of configs/paper.yaml: the seven curvature cases are all scheduled.
+#  3. plumbing: the quick sweep end to end with stand-in stages (tests/workflow/mock),
+#     then reruns: nothing to do when nothing changed; a post setting reruns only post
+#     and what follows; an added curvature adds only that case.
+#  4. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
+#     when build/bin/braid-sim does not run deployment scenes yet.
+#  5. the new-case example configs/examples/new_cases.yaml: dry run always, real run
+#     with the real stages (set BRAID_WORKFLOW_EXAMPLE_REAL=0 to skip the real run).
+#
+# Every run happens in a temporary copy of workflow/ and configs/ (results/ of the
+# checkout are never touched).  Where a config file of another stage is not in the
+# checkout yet, the dry runs use a placeholder from tests/workflow/mock/configs and say
+# so; the real runs never do.  CORES (default 2) sets -c.
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+HERE="$ROOT/tests/workflow"
+PY=/usr/bin/python3
+CORES=${CORES:-2}
+MOCK="$HERE/mock"
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/braid-workflow-test.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+failures=0
+
+say() { printf '== %s\n' "$*"; }
+fail() { printf 'FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+ok() { printf 'ok: %s\n' "$*"; }
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f s", b - a }'; }
+
+# sandbox NAME [placeholders]: a copy of workflow/ and configs/ in $TMP/NAME; with
+# "placeholders", missing stage configs are filled from the mock and listed.
+sandbox() {
+  local dir="$TMP/$1"
+  mkdir -p "$dir"
+  cp -r "$ROOT/workflow" "$ROOT/configs" "$dir/"
+  if [ "${2:-}" = placeholders ]; then
+    local filled=""
+    for f in $(cd "$MOCK/configs" && find . -type f | sort); do
+      if [ ! -e "$dir/configs/$f" ]; then
+        mkdir -p "$(dirname "$dir/configs/$f")"
+        cp "$MOCK/configs/$f" "$dir/configs/$f"
+        filled="$filled ${f#./}"
+      fi
+    done
+    [ -z "$filled" ] || echo "   ($1: placeholders for configs not in the checkout yet:$filled)" >&2
+  fi
+  echo "$dir"
+}
+
+snake() { "$PY" -m snakemake -s workflow/Snakefile -c "$CORES" "$@"; }
+MOCK_CONFIG=(bin_dir="$MOCK/bin" analysis_dir="$MOCK/analysis")
+
+# ---- 1. lint ---------------------------------------------------------------------------
+say "1. lint (--lint json; only the conda/container advice allowed)"
+for cfg in "$ROOT"/configs/quick.yaml "$ROOT"/configs/paper.yaml "$ROOT"/configs/examples/*.yaml; do
+  [ -f "$cfg" ] || continue
+  grep -q '^sweep:' "$cfg" || continue  # a stent/artery YAML of an example, not a sweep config
+  rel=${cfg#"$ROOT"/}
+  start=$(now)
+  # --lint exits 1 whenever a rule lacks a conda env: the JSON decides, not the exit code.
+  (cd "$ROOT" && snake --configfile "$rel" --lint json >"$TMP/lint.json" 2>"$TMP/lint.err") || true
+  if "$PY" "$HERE/lint_check.py" "$TMP/lint.json"; then
+    ok "lint $rel ($(since "$start"))"
+  else
+    tail -5 "$TMP/lint.err"; fail "lint $rel"
+  fi
+done
+
+# ---- 2. dry run of the paper sweep -------------------------------------------------------
+say "2. dry run of configs/paper.yaml lists the seven cases"
+dir=$(sandbox dry-paper placeholders)
+start=$(now)
+if (cd "$dir" && snake --configfile configs/paper.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/dry.txt" 2>&1); then
+  missing=""
+  for c in k0 k0.025 k0.05 k0.063 k0.076 k0.087 k0.094; do
+    for r in artery sdf sim post paraview; do
+      grep -q "results/paper/cases/$c/$( case $r in artery) echo artery.h5;; sdf) echo sdf.h5;; sim) echo sim.h5;; post) echo summary.json;; paraview) echo paraview;; esac)" "$TMP/dry.txt" \
+        || missing="$missing $c/$r"
+    done
+  done
+  ncases=$(grep -o 'case=k[0-9.]*' "$TMP/dry.txt" | sort -u | wc -l || true)
+  if [ -z "$missing" ] && [ "$ncases" -eq 7 ]; then
+    ok "paper dry run: 7 cases ($(grep -o 'case=k[0-9.]*' "$TMP/dry.txt" | sort -u | cut -d= -f2 | tr '\n' ' ')) in $(since "$start")"
+  else
+    fail "paper dry run: $ncases distinct cases, missing jobs:$missing"
+  fi
+else
+  tail -20 "$TMP/dry.txt"; fail "paper dry run"
+fi
+# the same against the checkout itself, to say what is still missing for `make paper`
+if (cd "$ROOT" && snake --configfile configs/paper.yaml -n -q >"$TMP/dry-repo.txt" 2>&1); then
+  ok "paper dry run in the checkout itself (every input present)"
+else
+  echo "   note: in the checkout itself the paper dry run does not start yet (first missing inputs):"
+  sed -n '/affected files/,/^$/p' "$TMP/dry-repo.txt" | grep -v 'affected files' | sort -u | head -12 | sed 's/^ */   | missing: /'
+fi
+
+# ---- 3. plumbing with stand-in stages -------------------------------------------------------
+say "3. quick sweep end to end with stand-in stages, then reruns"
+dir=$(sandbox mock-quick placeholders)
+start=$(now)
+if (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@]}" -q >"$TMP/mock.txt" 2>&1); then
+  ok "mock quick sweep ran ($(since "$start"))"
+  for f in report.html manifest.json figures; do
+    [ -e "$dir/results/quick/$f" ] || fail "mock: results/quick/$f missing"
+  done
+  for c in k0 k0.05 k0.094; do
+    for f in artery.h5 artery.stl sdf.h5 scene.yaml sim.h5 post.h5 summary.json tables paraview; do
+      [ -e "$dir/results/quick/cases/$c/$f" ] || fail "mock: cases/$c/$f missing"
+    done
+    for r in artery sdf scene sim post paraview; do
+      [ -e "$dir/results/quick/logs/$r/$c.log" ] || fail "mock: logs/$r/$c.log missing"
+    done
+  done
+  grep -q 'summary.json of each case' "$dir/results/quick/report.html" || fail "mock: report has no summary table"
+  grep -q 'data:image/png;base64' "$dir/results/quick/report.html" || fail "mock: report has no figure"
+  (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "mock: summary check"
+  # rerun with nothing changed
+  (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/re0.txt" 2>&1) || true
+  grep -q 'Nothing to be done' "$TMP/re0.txt" && ok "rerun: nothing to be done" || { tail -20 "$TMP/re0.txt"; fail "rerun after a complete run is not empty"; }
+  # a post setting changed: post and what follows, no geometry/sdf/sim
+  printf 'post:\n  bin_mm: 1.0\n' >"$TMP/post.yaml"
+  (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/post.yaml" --config "${MOCK_CONFIG[@]}" -n >"$TMP/re1.txt" 2>&1) || true
+  jobs=$(awk '/^job +count/{f=1;next} f&&/^total/{f=0} f&&NF==4{print $1}' "$TMP/re1.txt" | grep -v -- '---' | sort -u | tr '\n' ' ' || true)
+  [ "$jobs" = "all figures manifest paraview post report " ] && ok "rerun after a post setting: $jobs" || fail "rerun after a post setting ran: $jobs"
+  # one more curvature: only that case (and the sweep-level rules)
+  printf 'curvatures_per_mm: [0.0, 0.05, 0.094, 0.07]\n' >"$TMP/k.yaml"
+  (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/k.yaml" --config "${MOCK_CONFIG[@]}" -n >"$TMP/re2.txt" 2>&1) || true
+  cases=$(grep -o 'case=k[0-9.]*' "$TMP/re2.txt" | sort -u | tr '\n' ' ' || true)
+  [ "$cases" = "case=k0.07 " ] && ok "added curvature: only $cases" || fail "added curvature reran: $cases"
+else
+  tail -30 "$TMP/mock.txt"; fail "mock quick sweep"
+fi
+
+# ---- 4. the quick sweep for real ---------------------------------------------------------------
+say "4. quick sweep with the real stages"
+real=0
+if "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment; then real=1; fi
+REAL_CONFIG=(bin_dir="$ROOT/build/bin" analysis_dir="$ROOT/analysis")
+if [ "$real" = 1 ]; then
+  dir=$(sandbox real-quick)
+  start=$(now)
+  if (cd "$dir" && timeout 1800 "$PY" -m snakemake -s workflow/Snakefile -c "$CORES" \
+        --configfile configs/quick.yaml --config "${REAL_CONFIG[@]}" -q >"$TMP/real.txt" 2>&1); then
+    ok "real quick sweep ($(since "$start"))"
+    (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "real quick: summary.json values"
+    [ -s "$dir/results/quick/report.html" ] || fail "real quick: no report.html"
+  else
+    tail -30 "$TMP/real.txt"
+    for l in "$dir"/results/quick/logs/*/*.log; do [ -s "$l" ] && { echo "--- $l"; tail -5 "$l"; }; done 2>/dev/null | tail -40
+    fail "real quick sweep"
+  fi
+else
+  echo "SKIP: real quick sweep: build/bin/braid-sim --help does not mention deployment (stage not built yet)"
+fi
+
+# ---- 5. the new-case example -------------------------------------------------------------------
+say "5. new-case example configs/examples/new_cases.yaml"
+dir=$(sandbox dry-example placeholders)
+if (cd "$dir" && snake --configfile configs/examples/new_cases.yaml --config "${MOCK_CONFIG[@]}" -q >"$TMP/ex.txt" 2>&1); then
+  (cd "$dir" && "$PY" "$HERE/check_summary.py" results/example/manifest.json) >/dev/null || fail "example (mock): summary check"
+  ok "example through config alone, stand-in stages: $(ls "$dir/results/example/cases" | tr '\n' ' ')"
+else
+  tail -20 "$TMP/ex.txt"; fail "example with stand-in stages"
+fi
+if [ "$real" = 1 ] && [ "${BRAID_WORKFLOW_EXAMPLE_REAL:-1}" != 0 ]; then
+  dir=$(sandbox real-example)
+  start=$(now)
+  if (cd "$dir" && timeout 1800 "$PY" -m snakemake -s workflow/Snakefile -c "$CORES" \
+        --configfile configs/examples/new_cases.yaml --config "${REAL_CONFIG[@]}" -q >"$TMP/exr.txt" 2>&1); then
+    ok "real example sweep ($(since "$start"))"
+    (cd "$dir" && "$PY" "$HERE/check_summary.py" results/example/manifest.json) || fail "real example: summary.json values"
+  else
+    tail -30 "$TMP/exr.txt"; fail "real example sweep"
+  fi
+else
+  echo "SKIP: real example sweep (real stages not available, or BRAID_WORKFLOW_EXAMPLE_REAL=0)"
+fi
+
+if [ "$failures" -gt 0 ]; then
+  echo "workflow tests: $failures FAILED"
+  exit 1
+fi
+echo "workflow tests: all passed"

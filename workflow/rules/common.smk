@@ -1,0 +1,204 @@
+# Helpers shared by the rules: the case table built from the validated config, paths
+# of every output, and the input functions.  No rules here.
+#
+# A case is one deployment: a stent, an artery, an SDF of its wall, a simulation and
+# its postprocessing.  Case ids: k<curvature> for the curvature sweep (k0, k0.05,
+# k0.094), the given name for the extra cases of config["cases"].
+
+import json
+import re
+import sys
+from pathlib import Path
+
+import yaml
+
+REPO = Path(workflow.basedir).parent
+SWEEP = config["sweep"]
+OUT = f"results/{SWEEP}"
+LOGS = f"{OUT}/logs"
+BIN = config["bin_dir"].rstrip("/")
+ANALYSIS = config["analysis_dir"].rstrip("/")
+# The interpreter running Snakemake is Debian's (/usr/bin/python3: the one with numpy,
+# h5py, meshio); `python3` on PATH may not be.  Rules call scripts with it.
+PY = sys.executable
+
+
+def exe(name):
+    """Path of a braidsim executable, e.g. exe("braid-sim") -> build/bin/braid-sim."""
+    return f"{BIN}/{name}"
+
+
+def analysis_script(name):
+    return f"{ANALYSIS}/scripts/{name}"
+
+
+def curvature_id(k):
+    """Case id of a curvature [1/mm]: 0 -> k0, 0.05 -> k0.05, 0.094 -> k0.094."""
+    return f"k{float(k):g}"
+
+
+def yaml_kind(path):
+    """Top-level `kind` of a stent/artery YAML ('' when the file is not there yet)."""
+    p = REPO / path
+    if not p.exists():
+        return ""
+    with open(p) as f:
+        data = yaml.safe_load(f) or {}
+    return str(data.get("kind", "")) if isinstance(data, dict) else ""
+
+
+def referenced_files(path):
+    """The YAML file plus every file its string values name (a user artery's surface
+    mesh and centerline, relative to the YAML's folder or to the repository root), so
+    that editing a mesh reruns its case."""
+    files = [path]
+    p = REPO / path
+    if not p.exists():
+        return files
+
+    def walk(node):
+        if isinstance(node, dict):
+            for v in node.values():
+                yield from walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                yield from walk(v)
+        elif isinstance(node, str):
+            yield node
+
+    with open(p) as f:
+        data = yaml.safe_load(f)
+    for value in walk(data):
+        for base in (p.parent, REPO):
+            candidate = (base / value).resolve()
+            if candidate.is_file():
+                try:
+                    rel = candidate.relative_to(REPO.resolve())
+                except ValueError:
+                    rel = candidate  # outside the repository: keep it absolute
+                files.append(str(rel))
+                break
+    return sorted(set(files), key=files.index)
+
+
+def stent_name(path):
+    return Path(path).stem
+
+
+def build_cases():
+    cases = {}
+    sdf = config["sdf"]
+    for k in config["curvatures_per_mm"]:
+        cases[curvature_id(k)] = dict(
+            kind="curvature",
+            artery=config["artery"],
+            curvature_per_mm=float(k),
+            stent=config["stent"],
+            sdf_source=sdf["source_generated"],
+        )
+    for c in config["cases"]:
+        name = c["name"]
+        if name in cases or re.fullmatch(r"k[0-9.eE+-]+", name):
+            raise ValueError(f"config cases: name {name!r} clashes with a curvature id")
+        artery = c.get("artery", config["artery"])
+        user = yaml_kind(artery) == "user-artery"
+        if user and "curvature_per_mm" in c:
+            raise ValueError(f"config cases: {name}: curvature_per_mm is for generated arteries only")
+        cases[name] = dict(
+            kind="user" if user else "generated",
+            artery=artery,
+            curvature_per_mm=c.get("curvature_per_mm"),
+            stent=c.get("stent", config["stent"]),
+            sdf_source=c.get("sdf_source", sdf["source_user"] if user else sdf["source_generated"]),
+        )
+    if not cases:
+        raise ValueError("config: no cases (curvatures_per_mm and cases are both empty)")
+    return cases
+
+
+def build_stents():
+    stents = {}
+    for case in CASES.values():
+        name = stent_name(case["stent"])
+        if stents.setdefault(name, case["stent"]) != case["stent"]:
+            raise ValueError(
+                f"config: stents {stents[name]} and {case['stent']} share the name {name!r}; rename one"
+            )
+    return stents
+
+
+CASES = build_cases()
+STENTS = build_stents()
+
+
+def one_of(names):
+    return "|".join(re.escape(n) for n in names)
+
+
+wildcard_constraints:
+    case=one_of(CASES),
+    stent=one_of(STENTS),
+
+
+# ---- paths ---------------------------------------------------------------------------
+def case_dir(case):
+    return f"{OUT}/cases/{case}"
+
+
+def stent_h5(stent):
+    return f"{OUT}/stents/{stent}/stent.h5"
+
+
+def case_stent_h5(wildcards):
+    return stent_h5(stent_name(CASES[wildcards.case]["stent"]))
+
+
+def case_artery_inputs(wildcards):
+    return referenced_files(CASES[wildcards.case]["artery"])
+
+
+def stent_inputs(wildcards):
+    return referenced_files(STENTS[wildcards.stent])
+
+
+def curvature_option(wildcards):
+    k = CASES[wildcards.case]["curvature_per_mm"]
+    return "" if k is None else f"--curvature-per-mm {k:g}"
+
+
+def sdf_source(wildcards):
+    return CASES[wildcards.case]["sdf_source"]
+
+
+def case_files(name):
+    """Every per-case output path, one name per file (used by figures and the report)."""
+    return [f"{case_dir(c)}/{name}" for c in CASES]
+
+
+def default_energy_cases():
+    ks = sorted(config["curvatures_per_mm"])
+    if not ks:
+        return list(CASES)[:3]
+    picks = [ks[0], ks[1] if len(ks) > 2 else ks[0], ks[-1]]
+    return list(dict.fromkeys(curvature_id(k) for k in picks))
+
+
+def figure_selection():
+    sel = config["figures"]
+    energy = sel["energy_cases"] or default_energy_cases()
+    ks = config["curvatures_per_mm"]
+    snap = sel["snapshot_cases"] or ([curvature_id(max(ks))] if ks else list(CASES)[:1])
+    for c in energy + snap:
+        if c not in CASES:
+            raise ValueError(f"config figures: unknown case id {c!r} (cases: {', '.join(CASES)})")
+    return dict(energy_cases=energy, snapshot_cases=snap)
+
+
+FIGURES = figure_selection()
+
+
+def max_threads():
+    """Threads of one simulation: every core given with -c (a case stays on one node);
+    lower it per rule with --set-threads sim=N to run cases side by side."""
+    return max(1, workflow.cores if isinstance(workflow.cores, int) else 1)
+
