@@ -9,6 +9,8 @@
 #  3. plumbing: the quick sweep end to end with stand-in stages (tests/workflow/mock),
 #     then reruns: nothing to do when nothing changed; a post setting reruns only post
 #     and what follows; an added curvature adds only that case.
+#  3b. the SLURM profile, with stand-in sbatch/sacct (tests/workflow/mock/slurm) that run
+#     the jobs on this machine: one node per job, 16 threads for sim, local rules local.
 #  4. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
 #     when build/bin/braid-sim does not run deployment scenes yet.
 #  5. the new-case example configs/examples/new_cases.yaml: dry run always, real run
@@ -138,6 +140,25 @@ if (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@
   [ "$cases" = "case=k0.07 " ] && ok "added curvature: only $cases" || fail "added curvature reran: $cases"
 else
   tail -30 "$TMP/mock.txt"; fail "mock quick sweep"
+fi
+
+# ---- 3b. the SLURM profile, with stand-in sbatch/sacct that run the jobs here ------------------
+say "3b. SLURM profile (workflow/profiles/slurm) with stand-in sbatch/sacct, one case"
+dir=$(sandbox mock-slurm placeholders)
+printf 'curvatures_per_mm: [0.05]\nfigures: {energy_cases: [k0.05], snapshot_cases: [k0.05]}\n' >"$TMP/one.yaml"
+start=$(now)
+if (cd "$dir" && FAKE_SLURM_DIR="$TMP/slurm" PATH="$MOCK/slurm:$PATH" "$PY" -m snakemake -s workflow/Snakefile \
+      --configfile configs/quick.yaml "$TMP/one.yaml" --config "${MOCK_CONFIG[@]}" \
+      --profile workflow/profiles/slurm -q >"$TMP/slurm.txt" 2>&1); then
+  calls="$TMP/slurm/sbatch_calls"
+  [ -s "$dir/results/quick/report.html" ] || fail "slurm: no report.html"
+  grep -q -- '--job-name=braid-sim-case=k0.05' "$calls" || fail "slurm: no sim job submitted"
+  grep -- '--job-name=braid-sim-' "$calls" | grep -q -- '--nodes=1 --ntasks=1 --cpus-per-task=16' \
+    || fail "slurm: the sim job is not one node with 16 threads"
+  grep -q -- '--job-name=braid-report' "$calls" && fail "slurm: report went to the cluster (a local rule)"
+  ok "slurm profile: $(grep -c . "$calls") jobs submitted, sim on one node with 16 threads ($(since "$start"))"
+else
+  tail -20 "$TMP/slurm.txt"; fail "slurm profile run"
 fi
 
 # ---- 4. the quick sweep for real ---------------------------------------------------------------
