@@ -18,6 +18,3 @@ scene_overrides: {}
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5
-figures:
-  energy_cases: [k0, k0.025, k0.094]      # SPEC figures 4-5: straight, low, highest
-  snapshot_cases: [k0, k0.094]

@@ -18,6 +18,3 @@ scene_overrides: {}
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5
-figures:
-  energy_cases: [k0, k0.05, k0.094]
-  snapshot_cases: [k0.094]

@@ -30,6 +30,3 @@ scene_overrides: {}
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5
-figures:
-  energy_cases: [user_artery, stent16]
-  snapshot_cases: [user_artery]

@@ -145,7 +145,7 @@ fi
 # ---- 3b. the SLURM profile, with stand-in sbatch/sacct that run the jobs here ------------------
 say "3b. SLURM profile (workflow/profiles/slurm) with stand-in sbatch/sacct, one case"
 dir=$(sandbox mock-slurm placeholders)
-printf 'curvatures_per_mm: [0.05]\nfigures: {energy_cases: [k0.05], snapshot_cases: [k0.05]}\n' >"$TMP/one.yaml"
+printf 'curvatures_per_mm: [0.05]\n' >"$TMP/one.yaml"
 start=$(now)
 if (cd "$dir" && FAKE_SLURM_DIR="$TMP/slurm" PATH="$MOCK/slurm:$PATH" "$PY" -m snakemake -s workflow/Snakefile \
       --configfile configs/quick.yaml "$TMP/one.yaml" --config "${MOCK_CONFIG[@]}" \

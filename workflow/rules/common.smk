@@ -175,28 +175,6 @@ def case_files(name):
     return [f"{case_dir(c)}/{name}" for c in CASES]
 
 
-def default_energy_cases():
-    ks = sorted(config["curvatures_per_mm"])
-    if not ks:
-        return list(CASES)[:3]
-    picks = [ks[0], ks[1] if len(ks) > 2 else ks[0], ks[-1]]
-    return list(dict.fromkeys(curvature_id(k) for k in picks))
-
-
-def figure_selection():
-    sel = config["figures"]
-    energy = sel["energy_cases"] or default_energy_cases()
-    ks = config["curvatures_per_mm"]
-    snap = sel["snapshot_cases"] or ([curvature_id(max(ks))] if ks else list(CASES)[:1])
-    for c in energy + snap:
-        if c not in CASES:
-            raise ValueError(f"config figures: unknown case id {c!r} (cases: {', '.join(CASES)})")
-    return dict(energy_cases=energy, snapshot_cases=snap)
-
-
-FIGURES = figure_selection()
-
-
 def max_threads():
     """Threads of one simulation: every core given with -c (a case stays on one node);
     lower it per rule with --set-threads sim=N to run cases side by side."""

@@ -1,15 +1,17 @@
 # The sweep's figures (SPEC.md "Figures" 1-6), drawn by the analysis package's script
-# from a manifest that lists every case and its files.
+# (analysis/scripts/sweep_figures.py, docs/postprocessing.md) from sweep.json: the cases
+# that have a curvature (the figures are curves over curvature).  manifest.json lists
+# every case with its files, for the report and the tests (docs/workflow.md).
 
 
 rule manifest:
     output:
         json=f"{OUT}/manifest.json",
+        sweep=f"{OUT}/sweep.json",
     params:
         sweep=SWEEP,
         cases=CASES,
         stents=STENTS,
-        figures=FIGURES,
         post=config["post"],
     log:
         f"{LOGS}/manifest.log",
@@ -19,7 +21,7 @@ rule manifest:
 
 rule figures:
     input:
-        manifest=f"{OUT}/manifest.json",
+        sweep=f"{OUT}/sweep.json",
         summaries=case_files("summary.json"),
         posts=case_files("post.h5"),
         sims=case_files("sim.h5"),
@@ -30,6 +32,7 @@ rule figures:
     log:
         f"{LOGS}/figures.log",
     shell:
-        f"PYTHONPATH={ANALYSIS} {PY} {{input.script}}"
-        " {input.manifest}"
-        " -o {output} > {log} 2>&1"
+        # a sweep of user arteries only has no curvature series: an empty figures folder
+        "mkdir -p {output} && if grep -q '\"post\"' {input.sweep}; then"
+        f" PYTHONPATH={ANALYSIS} {PY} {{input.script}} --sweep {{input.sweep}} -o {{output}};"
+        " else echo 'no case with a curvature: no sweep figures'; fi > {log} 2>&1"

@@ -1,5 +1,6 @@
 # Stage 4, braid-post (docs/pipeline.md): cross-sections, flatness, diameters, energy
-# bins and summary.json per case; and the ParaView files of every frame.
+# bins and summary.json per case; and the ParaView files of every frame (a VTU per frame
+# and a .pvd series; the artery wall is the case's artery.stl, which ParaView opens).
 
 
 rule post:
@@ -26,8 +27,6 @@ rule paraview:
     input:
         sim=f"{OUT}/cases/{{case}}/sim.h5",
         post=f"{OUT}/cases/{{case}}/post.h5",
-        artery=f"{OUT}/cases/{{case}}/artery.h5",
-        mesh=f"{OUT}/cases/{{case}}/artery.stl",
         script=analysis_script("export_paraview.py"),
     output:
         directory(f"{OUT}/cases/{{case}}/paraview"),
@@ -35,6 +34,4 @@ rule paraview:
         f"{LOGS}/paraview/{{case}}.log",
     shell:
         f"PYTHONPATH={ANALYSIS} {PY} {{input.script}}"
-        " {input.sim}"
-        " --post {input.post} --artery {input.artery} --mesh {input.mesh}"
-        " -o {output} > {log} 2>&1"
+        " {input.sim} --post {input.post} -o {output} > {log} 2>&1"

@@ -1,5 +1,8 @@
-"""Write results/<sweep>/manifest.json: the sweep's cases and their files, the input of
-the figure script (analysis/scripts/sweep_figures.py).  Format: docs/workflow.md.
+"""Write results/<sweep>/manifest.json (every case and its files, paths relative to the
+repository root; read by the report and the tests; format: docs/workflow.md) and
+results/<sweep>/sweep.json (the cases with a curvature, in the format of
+braidsim_analysis.sweep: paths relative to the JSON's folder; read by
+analysis/scripts/sweep_figures.py).
 
 Run by Snakemake (rule manifest).
 """
@@ -9,7 +12,7 @@ import os
 import sys
 
 
-def manifest(sweep, out, cases, stents, figures, post):
+def manifest(sweep, out, cases, stents, post):
     rows = []
     for cid, case in cases.items():
         d = f"{out}/cases/{cid}"
@@ -34,19 +37,33 @@ def manifest(sweep, out, cases, stents, figures, post):
         sweep=sweep,
         out_dir=out,
         stents={name: f"{out}/stents/{name}/stent.h5" for name in stents},
-        energy_cases=list(figures["energy_cases"]),
-        snapshot_cases=list(figures["snapshot_cases"]),
         post=dict(post),
         cases=rows,
+    )
+
+
+def figure_sweep(m):
+    """The cases with a curvature, as braidsim_analysis.sweep.load_sweep reads them."""
+    rel = lambda p: os.path.relpath(p, m["out_dir"])
+    return dict(
+        cases=[
+            dict(name=c["id"], curvature_per_mm=c["curvature_per_mm"], post=rel(c["post"]),
+                 summary=rel(c["summary"]), sim=rel(c["sim"]))
+            for c in m["cases"]
+            if c["curvature_per_mm"] is not None
+        ]
     )
 
 
 def main(smk):
     p = smk.params
     out = os.path.dirname(smk.output.json)  # results/<sweep>
-    m = manifest(p.sweep, out, dict(p.cases), dict(p.stents), dict(p.figures), dict(p.post))
+    m = manifest(p.sweep, out, dict(p.cases), dict(p.stents), dict(p.post))
     with open(smk.output.json, "w") as f:
         json.dump(m, f, indent=2)
+        f.write("\n")
+    with open(smk.output.sweep, "w") as f:
+        json.dump(figure_sweep(m), f, indent=2)
         f.write("\n")
     with open(smk.log[0], "w") as log:
         print(f"{len(m['cases'])} cases: {', '.join(c['id'] for c in m['cases'])}", file=log)

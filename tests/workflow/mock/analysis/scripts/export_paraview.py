@@ -1,15 +1,18 @@
-"""Stand-in for the analysis package's ParaView export (workflow tests only)."""
+"""Stand-in for analysis/scripts/export_paraview.py (workflow tests only), same command
+line (SIM.h5 --post POST.h5 -o DIR): writes an empty .pvd series."""
 
 import argparse
 import os
 
 p = argparse.ArgumentParser()
 p.add_argument("sim")
-p.add_argument("--post", required=True)
-p.add_argument("--artery", required=True)
-p.add_argument("--mesh", required=True)
-p.add_argument("-o", "--output", required=True)
+p.add_argument("--post")
+p.add_argument("-o", "--outdir", required=True)
 a = p.parse_args()
-os.makedirs(a.output, exist_ok=True)
-with open(os.path.join(a.output, "frames.pvd"), "w") as f:
+for f in (a.sim, a.post):
+    assert f is None or os.path.exists(f), f
+os.makedirs(a.outdir, exist_ok=True)
+path = os.path.join(a.outdir, "frames.pvd")
+with open(path, "w") as f:
     f.write('<?xml version="1.0"?>\n<VTKFile type="Collection"><Collection/></VTKFile>\n')
+print(path)
