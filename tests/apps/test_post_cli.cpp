@@ -150,8 +150,10 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
   const std::string st = slurp(d / "tables/000001_final_stations.csv");
   EXPECT_EQ(st.substr(0, st.find('\n')), "s_mm,a_mm,b_mm,phi,diameter_mm,n_points");
   EXPECT_NE(st.find("\n0,2,2,"), std::string::npos) << st;
-  EXPECT_NE(st.find("\n-5,2,2,"), std::string::npos) << "end station through the wire ends\n" << st;
-  EXPECT_NE(st.find(",4,24\n5,2,2,"), std::string::npos) << st;
+  // Stations through the wire ends are absent (no wire spans them), at both ends alike.
+  EXPECT_NE(st.find("\n-5,nan,nan,nan,nan,0\n"), std::string::npos) << st;
+  EXPECT_NE(st.find("\n5,nan,nan,nan,nan,0\n"), std::string::npos) << st;
+  EXPECT_NE(st.find("\n-4.5,2,2,"), std::string::npos) << st;
   EXPECT_TRUE(fs::exists(d / "tables/000000_deploy_000_energy.csv"));
   // Reruns are byte-identical.
   ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post2.h5" + " -q"), 0);
@@ -172,6 +174,20 @@ TEST(BraidPostCli, BadInputExits2NamingTheDatasetAndLeavesNoOutput) {
   // The artery file where the simulation is expected: wrong kind.
   EXPECT_EQ(run(d / "artery.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5", &err), 2);
   EXPECT_NE(err.find("expected a simulation file"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d / "post.h5"));
+  // An artery file without its radius dataset.
+  {
+    H5Writer w(d / "bad_artery.h5", "artery");
+    w.write("/centerline/position", std::vector<double>{0, 0, 0, 0, 0, 1e-3}, {2, 3});
+    w.write("/centerline/s", std::vector<double>{0, 1e-3});
+    w.write("/centerline/tangent", std::vector<double>{0, 0, 1, 0, 0, 1}, {2, 3});
+    w.attr("/", "kind", "user-mesh");
+    w.finish();
+  }
+  write_sim(d / "sim.h5");
+  EXPECT_EQ(run(d / "sim.h5" + " " + d / "bad_artery.h5" + " -o " + d / "post.h5", &err), 2);
+  EXPECT_NE(err.find("/centerline/radius"), std::string::npos) << err;
+  EXPECT_NE(err.find("bad_artery.h5"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(d / "post.h5"));
   // A missing file.
   EXPECT_EQ(run(d / "nope.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5", &err), 2);
