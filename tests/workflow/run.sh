@@ -11,9 +11,11 @@
 #     and what follows; an added curvature adds only that case.
 #  3b. the SLURM profile, with stand-in sbatch/sacct (tests/workflow/mock/slurm) that run
 #     the jobs on this machine: one node per job, 16 threads for sim, local rules local.
+#  4a. the real braid-geometry and braid-sdf through the workflow (stent, artery and SDF
+#     files of the quick sweep and of the example); SKIP while they are stubs.
 #  4. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
 #     when build/bin/braid-sim does not run deployment scenes yet.
-#  5. the new-case example configs/examples/new_cases.yaml: dry run always, real run
+#  5. the new-case example configs/examples/new_cases.yaml: with stand-in stages always, real run
 #     with the real stages (set BRAID_WORKFLOW_EXAMPLE_REAL=0 to skip the real run).
 #
 # Every run happens in a temporary copy of workflow/ and configs/ (results/ of the
@@ -161,11 +163,35 @@ else
   tail -20 "$TMP/slurm.txt"; fail "slurm profile run"
 fi
 
+# ---- 4a. the real geometry and SDF stages, as far as they go without braid-sim ------------------
+say "4a. real braid-geometry and braid-sdf for the quick sweep and the new-case example"
+REAL_CONFIG=(bin_dir="$ROOT/build/bin" analysis_dir="$ROOT/analysis")
+stub() { ! "$ROOT/build/bin/$1" --help >/dev/null 2>&1 || "$ROOT/build/bin/$1" --help 2>&1 | grep -q 'not implemented'; }
+if stub braid-geometry || stub braid-sdf; then
+  echo "SKIP: real geometry/SDF: build/bin/braid-geometry or braid-sdf not built, or still a stub"
+else
+  dir=$(sandbox real-geometry)
+  start=$(now)
+  quick=(results/quick/stents/quick/stent.h5)
+  for c in k0 k0.05 k0.094; do quick+=("results/quick/cases/$c/sdf.h5"); done
+  example=(results/example/stents/stent_16wires/stent.h5
+           results/example/cases/user_artery/sdf.h5 results/example/cases/stent16/sdf.h5)
+  if (cd "$dir" && snake "${quick[@]}" --configfile configs/quick.yaml \
+        --config "${REAL_CONFIG[@]}" -q >"$TMP/geo.txt" 2>&1 \
+      && snake "${example[@]}" --configfile configs/examples/new_cases.yaml \
+        --config "${REAL_CONFIG[@]}" -q >>"$TMP/geo.txt" 2>&1); then
+    ok "real stent, artery and SDF files: quick k0 k0.05 k0.094, example user_artery stent16 ($(since "$start"))"
+  else
+    tail -20 "$TMP/geo.txt"; cat "$dir"/results/*/logs/{stent,artery,sdf}/*.log 2>/dev/null | tail -20
+    fail "real geometry/SDF stages through the workflow"
+  fi
+fi
+
 # ---- 4. the quick sweep for real ---------------------------------------------------------------
 say "4. quick sweep with the real stages"
 real=0
-if "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment; then real=1; fi
-REAL_CONFIG=(bin_dir="$ROOT/build/bin" analysis_dir="$ROOT/analysis")
+if "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment \
+   && [ -f "$ROOT/configs/scenes/deploy_quick.yaml" ]; then real=1; fi
 if [ "$real" = 1 ]; then
   dir=$(sandbox real-quick)
   start=$(now)
