@@ -13,6 +13,8 @@
 #     the jobs on this machine: one node per job, 16 threads for sim, local rules local.
 #  4a. the real braid-geometry and braid-sdf through the workflow (stent, artery and SDF
 #     files of the quick sweep and of the example); SKIP while they are stubs.
+#  4b. the quick sweep with every real stage and script except braid-sim, whose stand-in
+#     writes the synthetic deployment of braidsim_analysis.synthetic (known phi).
 #  4. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
 #     when build/bin/braid-sim does not run deployment scenes yet.
 #  5. the new-case example configs/examples/new_cases.yaml: with stand-in stages always, real run
@@ -184,6 +186,32 @@ else
   else
     tail -20 "$TMP/geo.txt"; cat "$dir"/results/*/logs/{stent,artery,sdf}/*.log 2>/dev/null | tail -20
     fail "real geometry/SDF stages through the workflow"
+  fi
+fi
+
+# ---- 4b. everything real except braid-sim ---------------------------------------------------------
+say "4b. quick sweep: real geometry, SDF, post, figures, ParaView, report; synthetic braid-sim"
+if stub braid-geometry || stub braid-sdf || stub braid-post || [ ! -f "$ROOT/analysis/scripts/sweep_figures.py" ]; then
+  echo "SKIP: real stages other than braid-sim not all there yet"
+else
+  mkdir -p "$TMP/bin-synthetic"
+  for x in braid-geometry braid-sdf braid-post; do ln -sf "$ROOT/build/bin/$x" "$TMP/bin-synthetic/$x"; done
+  ln -sf "$MOCK/synthetic/braid-sim" "$TMP/bin-synthetic/braid-sim"
+  dir=$(sandbox synthetic-quick placeholders)
+  start=$(now)
+  if (cd "$dir" && snake --configfile configs/quick.yaml --config bin_dir="$TMP/bin-synthetic" \
+        analysis_dir="$ROOT/analysis" -q >"$TMP/syn.txt" 2>&1); then
+    ok "quick sweep with synthetic frames ($(since "$start")): $(ls "$dir/results/quick/figures" | grep -c png) PNG figures"
+    (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "synthetic quick: summary.json values"
+    for c in k0 k0.05 k0.094; do
+      [ -s "$dir/results/quick/cases/$c/paraview/frames.pvd" ] || fail "synthetic quick: no ParaView series for $c"
+    done
+    grep -q 'data:image/png;base64' "$dir/results/quick/report.html" || fail "synthetic quick: report without figures"
+  else
+    tail -20 "$TMP/syn.txt"
+    for l in "$dir"/results/quick/logs/*/*.log "$dir"/results/quick/logs/*.log; do
+      [ -s "$l" ] && { echo "--- $l"; tail -5 "$l"; }; done 2>/dev/null | tail -40
+    fail "quick sweep with synthetic frames"
   fi
 fi
 
