@@ -77,27 +77,58 @@ def fmt(value):
     return str(value)
 
 
-def summary_table(cases):
-    rows, keys = [], []
+# The headline quantities of summary.json (docs/postprocessing.md), shown first.
+KEY_QUANTITIES = (
+    ("curvature_per_mm", "curvature [1/mm]"),
+    ("final_phi_max", "max flatness phi after deployment"),
+    ("final_phi_max_s_mm", "s of max phi [mm]"),
+    ("fish_mouth.mid_diameter_mm", "mid-section diameter [mm]"),
+    ("fish_mouth.proximal_ratio", "fish-mouth ratio, proximal end"),
+    ("fish_mouth.distal_ratio", "fish-mouth ratio, distal end"),
+    ("mesh.wires", "wires"),
+    ("mesh.elements", "elements"),
+    ("steps", "steps"),
+    ("wall_time_s", "wall time [s]"),
+    ("max_kinetic_strain_ratio", "max kinetic/strain energy"),
+)
+
+
+def load_flat(cases):
+    rows = []
     for case in cases:
         try:
             with open(case["summary"]) as f:
-                flat = flatten(json.load(f))
+                rows.append((case["id"], flatten(json.load(f))))
         except (OSError, ValueError) as err:
-            flat = {"error": str(err)}
+            rows.append((case["id"], {"error": str(err)}))
+    return rows
+
+
+def cell(v):
+    bad = isinstance(v, float) and not math.isfinite(v)
+    return f'<td{" class=bad" if bad else ""}>{esc(fmt(v))}</td>'
+
+
+def key_table(rows):
+    head = "".join(f"<th>{esc(cid)}</th>" for cid, _ in rows)
+    body = "".join(
+        f'<tr><td class="key">{esc(label)}</td>{"".join(cell(flat.get(k, "")) for _, flat in rows)}</tr>'
+        for k, label in KEY_QUANTITIES
+    )
+    return f'<table><tr><th class="key">quantity</th>{head}</tr>{body}</table>'
+
+
+def summary_table(cases):
+    rows, keys = load_flat(cases), []
+    for _, flat in rows:
         for k in flat:
             if k not in keys:
                 keys.append(k)
-        rows.append((case["id"], flat))
     # transposed: one row per quantity, one column per case (cases are few, keys many)
     head = "".join(f"<th>{esc(cid)}</th>" for cid, _ in rows)
     body = []
     for k in keys:
-        cells = []
-        for _, flat in rows:
-            v = flat.get(k, "")
-            bad = isinstance(v, float) and not math.isfinite(v)
-            cells.append(f'<td{" class=bad" if bad else ""}>{esc(fmt(v))}</td>')
+        cells = [cell(flat.get(k, "")) for _, flat in rows]
         body.append(f'<tr><td class="key">{esc(k)}</td>{"".join(cells)}</tr>')
     return f'<table><tr><th class="key">quantity</th>{head}</tr>{"".join(body)}</table>'
 
@@ -213,9 +244,13 @@ Outputs in <code>{esc(out_dir)}/</code>.</p>
 <th class="key">artery config</th><th class="key">stent config</th></tr>{case_rows}</table>
 <h2>Figures</h2>
 {figures_html(fig_dir, out_dir)}
+<h2>Results</h2>
+{key_table(load_flat(cases))}
 <h2>Summary (summary.json of each case)</h2>
-<p>Lists are shown by their maximum, minimum and length; non-finite values are red.</p>
+<details><summary>Every value of summary.json (lists shown by their maximum, minimum
+and length; null entries left out; non-finite values red)</summary>
 {summary_table(cases)}
+</details>
 <h2>Cost</h2>
 {benchmark_table(cases, bench_files)}
 <h2>ParaView files</h2>
