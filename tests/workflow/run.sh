@@ -3,6 +3,7 @@
 #
 #   tests/workflow/run.sh
 #
+#  0. unit tests of the helper scripts (scene merge, manifest, summary checks, report).
 #  1. lint: `snakemake --lint json` of every config is clean except the advice to give
 #     each rule a conda environment or container (no conda here: docs/workflow.md).
 #  2. dry run of configs/paper.yaml: the seven curvature cases are all scheduled.
@@ -63,6 +64,14 @@ sandbox() {
 
 snake() { "$PY" -m snakemake -s workflow/Snakefile -c "$CORES" "$@"; }
 MOCK_CONFIG=(bin_dir="$MOCK/bin" analysis_dir="$MOCK/analysis")
+
+# ---- 0. the helper scripts ------------------------------------------------------------------
+say "0. unit tests of the workflow scripts (tests/workflow/test_scripts.py)"
+if "$PY" -m pytest -q -p no:cacheprovider "$HERE/test_scripts.py" >"$TMP/pytest.txt" 2>&1; then
+  ok "$(tail -1 "$TMP/pytest.txt")"
+else
+  tail -30 "$TMP/pytest.txt"; fail "workflow script unit tests"
+fi
 
 # ---- 1. lint ---------------------------------------------------------------------------
 say "1. lint (--lint json; only the conda/container advice allowed)"
