@@ -1,5 +1,5 @@
 # New cases through config alone (docs/workflow.md "Adding cases"): no C++ changes, no
-# workflow changes.  CI runs this sweep (tests/workflow/run.sh, step 5):
+# workflow changes.  CI runs this sweep (tests/workflow/run.sh, step 8):
 #
 #   /usr/bin/python3 -m snakemake -s workflow/Snakefile --configfile configs/examples/new_cases.yaml -c 2
 #

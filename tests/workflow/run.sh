@@ -10,15 +10,15 @@
 #  3. plumbing: the quick sweep end to end with stand-in stages (tests/workflow/mock),
 #     then reruns: nothing to do when nothing changed; a post setting reruns only post
 #     and what follows; an added curvature adds only that case.
-#  3b. the SLURM profile, with stand-in sbatch/sacct (tests/workflow/mock/slurm) that run
+#  4. the SLURM profile, with stand-in sbatch/sacct (tests/workflow/mock/slurm) that run
 #     the jobs on this machine: one node per job, 16 threads for sim, local rules local.
-#  4a. the real braid-geometry and braid-sdf through the workflow (stent, artery and SDF
+#  5. the real braid-geometry and braid-sdf through the workflow (stent, artery and SDF
 #     files of the quick sweep and of the example); SKIP while they are stubs.
-#  4b. the quick sweep with every real stage and script except braid-sim, whose stand-in
+#  6. the quick sweep with every real stage and script except braid-sim, whose stand-in
 #     writes the synthetic deployment of braidsim_analysis.synthetic (known phi).
-#  4. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
+#  7. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
 #     when build/bin/braid-sim does not run deployment scenes yet.
-#  5. the new-case example configs/examples/new_cases.yaml: with stand-in stages always, real run
+#  8. the new-case example configs/examples/new_cases.yaml: with stand-in stages always, real run
 #     with the real stages (set BRAID_WORKFLOW_EXAMPLE_REAL=0 to skip the real run).
 #
 # Every run happens in a temporary copy of workflow/ and configs/ (results/ of the
@@ -155,8 +155,8 @@ else
   tail -30 "$TMP/mock.txt"; fail "mock quick sweep"
 fi
 
-# ---- 3b. the SLURM profile, with stand-in sbatch/sacct that run the jobs here ------------------
-say "3b. SLURM profile (workflow/profiles/slurm) with stand-in sbatch/sacct, one case"
+# ---- 4. the SLURM profile, with stand-in sbatch/sacct that run the jobs here ------------------
+say "4. SLURM profile (workflow/profiles/slurm) with stand-in sbatch/sacct, one case"
 dir=$(sandbox mock-slurm placeholders)
 printf 'curvatures_per_mm: [0.05]\n' >"$TMP/one.yaml"
 start=$(now)
@@ -174,8 +174,8 @@ else
   tail -20 "$TMP/slurm.txt"; fail "slurm profile run"
 fi
 
-# ---- 4a. the real geometry and SDF stages, as far as they go without braid-sim ------------------
-say "4a. real braid-geometry and braid-sdf for the quick sweep and the new-case example"
+# ---- 5. the real geometry and SDF stages, as far as they go without braid-sim ------------------
+say "5. real braid-geometry and braid-sdf for the quick sweep and the new-case example"
 REAL_CONFIG=(bin_dir="$ROOT/build/bin" analysis_dir="$ROOT/analysis")
 stub() { ! "$ROOT/build/bin/$1" --help >/dev/null 2>&1 || "$ROOT/build/bin/$1" --help 2>&1 | grep -q 'not implemented'; }
 if stub braid-geometry || stub braid-sdf; then
@@ -198,8 +198,8 @@ else
   fi
 fi
 
-# ---- 4b. everything real except braid-sim ---------------------------------------------------------
-say "4b. quick sweep: real geometry, SDF, post, figures, ParaView, report; synthetic braid-sim"
+# ---- 6. everything real except braid-sim ---------------------------------------------------------
+say "6. quick sweep: real geometry, SDF, post, figures, ParaView, report; synthetic braid-sim"
 if stub braid-geometry || stub braid-sdf || stub braid-post || [ ! -f "$ROOT/analysis/scripts/sweep_figures.py" ]; then
   echo "SKIP: real stages other than braid-sim not all there yet"
 else
@@ -224,8 +224,8 @@ else
   fi
 fi
 
-# ---- 4. the quick sweep for real ---------------------------------------------------------------
-say "4. quick sweep with the real stages"
+# ---- 7. the quick sweep for real ---------------------------------------------------------------
+say "7. quick sweep with the real stages"
 real=0
 if "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment \
    && [ -f "$ROOT/configs/scenes/deploy_quick.yaml" ]; then real=1; fi
@@ -246,8 +246,8 @@ else
   echo "SKIP: real quick sweep: build/bin/braid-sim --help does not mention deployment (stage not built yet)"
 fi
 
-# ---- 5. the new-case example -------------------------------------------------------------------
-say "5. new-case example configs/examples/new_cases.yaml"
+# ---- 8. the new-case example -------------------------------------------------------------------
+say "8. new-case example configs/examples/new_cases.yaml"
 dir=$(sandbox dry-example placeholders)
 if (cd "$dir" && snake --configfile configs/examples/new_cases.yaml --config "${MOCK_CONFIG[@]}" -q >"$TMP/ex.txt" 2>&1); then
   (cd "$dir" && "$PY" "$HERE/check_summary.py" results/example/manifest.json) >/dev/null || fail "example (mock): summary check"
