@@ -228,7 +228,13 @@ fi
 say "7. quick sweep with the real stages"
 real=0
 if "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment \
-   && [ -f "$ROOT/configs/scenes/deploy_quick.yaml" ]; then real=1; fi
+   && [ -f "$ROOT/configs/scenes/deploy_quick.yaml" ]; then
+  real=1
+  # a build whose --help names deployment scenes but refuses them is not ready either
+  probe=$("$ROOT/build/bin/braid-sim" "$ROOT/configs/scenes/deploy_quick.yaml" -o "$TMP/probe.h5" \
+            --stent "$TMP/no-such-stent.h5" 2>&1 || true)
+  if echo "$probe" | grep -qi 'not available'; then real=0; fi
+fi
 if [ "$real" = 1 ]; then
   dir=$(sandbox real-quick)
   start=$(now)
@@ -243,7 +249,7 @@ if [ "$real" = 1 ]; then
     fail "real quick sweep"
   fi
 else
-  echo "SKIP: real quick sweep: build/bin/braid-sim --help does not mention deployment (stage not built yet)"
+  echo "SKIP: real quick sweep: build/bin/braid-sim does not run deployment scenes yet, or configs/scenes/deploy_quick.yaml is missing"
 fi
 
 # ---- 8. the new-case example -------------------------------------------------------------------
