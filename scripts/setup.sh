@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install the Debian packages braidsim needs, only those that are missing.
 # Idempotent and non-interactive; runs apt-get as root, or through sudo otherwise.
-# Usage: scripts/setup.sh [--with-paraview]
+# Usage: scripts/setup.sh
 set -euo pipefail
 
 packages=(
@@ -10,10 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   snakemake python3-jsonschema
   python3-meshio python3-matplotlib python3-h5py python3-numpy python3-pytest python3-yaml
+  paraview python3-paraview   # pvpython smoke test of the ParaView export
 )
-if [[ "${1:-}" == "--with-paraview" ]]; then
-  packages+=(paraview)
-fi
 
 missing=()
 for p in "${packages[@]}"; do

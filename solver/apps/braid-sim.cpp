@@ -4,7 +4,7 @@
 //   scene: rods        generic rod scenes (wires from polylines or straight/arc/helix,
 //                      clamps/drivers, nodal forces/moments, gravity), e.g. the
 //                      verification cases in configs/verification/
-//   scene: deployment  crimp -> bend -> deploy of a stent (added by the deployment stage)
+//   scene: deployment  crimp -> bend -> deploy of a stent into an artery (docs/deployment.md)
 // Output: the simulation HDF5 of docs/formats.md, written as <out>.part and renamed.
 //
 //   braid-sim configs/verification/end_moment.yaml -o results/verification/end_moment.h5
@@ -17,6 +17,7 @@
 
 #include "io/cli.h"
 #include "io/config.h"
+#include "sim/deploy_scene.h"
 #include "sim/progress.h"
 #include "sim/rod_scene.h"
 #include "sim/sim_writer.h"
@@ -84,6 +85,13 @@ int main(int argc, char** argv) {
     const braid::Config cfg = braid::Config::load(cli.inputs[0]);
     const std::string kind = cfg.choice("scene", {"rods", "deployment"});
     if (kind == "rods") return run_rods(cfg, cli, opt);
-    throw braid::InputError(cfg.where("scene") + ": 'deployment' is not available in this build yet");
+    // scene: deployment — 1. strict config, 2. effective parameters printed by the run,
+    // 3. crimp, bend, deploy, relax with frames/history/checkpoints
+    const braid::DeploySettings s = braid::read_deploy_settings(cfg, opt.stent, opt.artery, opt.sdf);
+    braid::DeployOptions o;
+    o.output = cli.output;
+    o.restart = opt.restart;
+    o.quiet = cli.quiet;
+    return braid::run_deployment(s, o);
   });
 }

@@ -336,6 +336,7 @@ std::string H5Reader::attr_string(const std::string& object, const std::string& 
     char* p = nullptr;
     hid_t mt = H5Tcopy(H5T_C_S1);
     H5Tset_size(mt, H5T_VARIABLE);
+    H5Tset_cset(mt, H5Tget_cset(t));  // h5py writes UTF-8; HDF5 1.10 will not convert
     if (H5Aread(a, mt, &p) >= 0 && p) {
       out = p;
       H5free_memory(p);

@@ -84,7 +84,10 @@ Ramp read_ramp(const Config& c) {
   return r;
 }
 
-void read_integrator(const Config& c, IntegratorSettings& s) {
+
+}  // namespace
+
+void read_integrator_settings(const Config& c, IntegratorSettings& s) {
   s.mode = c.choice_or("mode", {"adaptive", "fixed"}, "adaptive") == "fixed" ? IntegratorSettings::Mode::kFixed
                                                                            : IntegratorSettings::Mode::kAdaptive;
   s.dt = c.positive_or("dt_s", s.dt);
@@ -98,8 +101,6 @@ void read_integrator(const Config& c, IntegratorSettings& s) {
   s.allow_unstable = c.get_or<bool>("allow_unstable", false);
   if (s.dt_min > s.dt_max) c.fail("dt_min_s", "must not exceed dt_max_s");
 }
-
-}  // namespace
 
 int RodScene::node_index(int rod, int node) const {
   if (rod < 0 || rod >= static_cast<int>(model.wires.size())) return -1;
@@ -170,7 +171,7 @@ RodScene read_rod_scene(const Config& cfg) {
     }
   sc.gravity = vec3_or(cfg, "gravity_m_s2", Vec3::Zero());
   // 4. integrator and run
-  if (cfg.has("integrator")) read_integrator(cfg.child("integrator"), sc.integrator);
+  if (cfg.has("integrator")) read_integrator_settings(cfg.child("integrator"), sc.integrator);
   const Config run = cfg.child("run");
   sc.run = run.choice("type", {"dynamic", "relax"}) == "relax" ? RodScene::Run::kRelax : RodScene::Run::kDynamic;
   Real ramp_end = 0;

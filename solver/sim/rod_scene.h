@@ -42,6 +42,10 @@ struct RodScene {
   int node_index(int rod, int node) const;
 };
 
+/// Integrator keys of a scene (mode, dt_s, dt_min_s, dt_max_s, tolerance, safety,
+/// growth_max, stability_factor, psi_per_s, allow_unstable) into `s`; shared by all scenes.
+void read_integrator_settings(const Config& c, IntegratorSettings& s);
+
 /// Read and validate a `scene: rods` config (the `scene` key is consumed here).
 RodScene read_rod_scene(const Config& cfg);
 

@@ -1,0 +1,632 @@
+#include "sim/deploy_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/catheter_path.h"
+#include "core/internal_forces.h"
+#include "core/rod_builder.h"
+#include "core/wall_contact.h"
+#include "core/walls.h"
+#include "io/artery_file.h"
+#include "io/config.h"
+#include "io/h5.h"
+#include "io/sdf_file.h"
+#include "io/stent_file.h"
+#include "sim/catheter.h"
+#include "sim/progress.h"
+#include "sim/rod_scene.h"
+#include "sim/sim_writer.h"
+
+namespace braid {
+
+namespace {
+
+constexpr Real kMm = 1e-3;
+
+// ------------------------------------------------------------------ config
+
+void read_contact(const Config& c, ContactParams& p) {
+  p.mu_stick = c.non_negative_or("mu_stick", p.mu_stick);
+  p.slip_ratio = c.in_range_or("slip_ratio", 0.0, 1.0, p.slip_ratio);
+  p.restitution = c.in_range_or("restitution", 1e-6, 1.0, p.restitution);
+  p.stiffness_fraction = c.positive_or("stiffness_fraction", p.stiffness_fraction);
+  p.k_n = c.positive_or("stiffness_N_per_m", 0.0);
+  p.tangential_stiffness_ratio = c.non_negative_or("tangential_stiffness_ratio", p.tangential_stiffness_ratio);
+  p.tangential_damping_ratio = c.non_negative_or("tangential_damping_ratio", p.tangential_damping_ratio);
+  p.eps_t = c.positive_or("eps_t_m_per_s", p.eps_t);
+  try {
+    p.validate();
+  } catch (const InputError& e) {
+    c.fail("", e.what());
+  }
+}
+
+// ------------------------------------------------------------------ signals
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_signal(int sig) { g_stop = sig; }
+
+// A force term that can be switched off for whole phases and that prepares a moving wall
+// before the node queries of every force evaluation.
+class PhaseTerm : public ForceTerm {
+ public:
+  PhaseTerm(std::unique_ptr<ForceTerm> inner, CatheterWall* wall) : inner_(std::move(inner)), wall_(wall) {}
+  std::string name() const override { return inner_->name(); }
+  void accumulate(const RodModel& m, const RodState& s, Real dt, NodalForces& out) override {
+    if (!enabled) return;
+    if (wall_) wall_->update(s.time);
+    inner_->accumulate(m, s, dt, out);
+  }
+  void commit() override {
+    if (enabled) inner_->commit();
+  }
+  void add_energies(EnergyTally& t) const override { inner_->add_energies(t); }
+  void save_state(std::vector<Real>& out) const override { inner_->save_state(out); }
+  void load_state(const std::vector<Real>& in) override { inner_->load_state(in); }
+  bool enabled = true;
+
+ private:
+  std::unique_ptr<ForceTerm> inner_;
+  CatheterWall* wall_;
+};
+
+struct FrameRecord {
+  RodState state;
+  ElementEnergies energies;
+  int64_t step = 0;
+  Real deployment = -1;
+  std::string label;
+};
+
+const char* kPhaseNames[] = {"crimp", "bend", "deploy", "relax", "done"};
+
+}  // namespace
+
+DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_override,
+                                    const std::string& artery_override, const std::string& sdf_override) {
+  DeploySettings s;
+  std::ifstream in(cfg.file());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  s.scene_text = ss.str();
+  cfg.choice("scene", {"deployment"});
+  auto file = [&](const std::string& key, const std::string& override_path) {
+    std::string p = override_path.empty() ? cfg.path(key) : override_path;
+    if (override_path.empty() && !std::ifstream(p)) cfg.fail(key, "file not found: " + p);
+    if (!override_path.empty()) {
+      if (cfg.has(key)) cfg.get<std::string>(key);  // the command line wins
+      if (!std::ifstream(p)) throw InputError("--" + key + ": file not found: " + p);
+    }
+    return p;
+  };
+  s.stent_file = file("stent", stent_override);
+  s.artery_file = file("artery", artery_override);
+  s.sdf_file = file("sdf", sdf_override);
+
+  const Config cat = cfg.child("catheter");
+  s.initial_diameter = kMm * cat.positive_or("initial_diameter_mm", 5.0);
+  s.crimped_diameter = kMm * cat.positive_or("crimped_diameter_mm", 0.7);
+  s.tip_flare_length = kMm * cat.positive_or("tip_flare_length_mm", 1.0);
+  s.tip_margin = kMm * cat.non_negative_or("tip_margin_mm", 0.2);
+  if (s.crimped_diameter >= s.initial_diameter)
+    cat.fail("crimped_diameter_mm", "must be smaller than initial_diameter_mm");
+
+  const Config proc = cfg.child("procedure");
+  s.crimp_duration = proc.positive("crimp_duration_s");
+  s.bend_duration = proc.positive("bend_duration_s");
+  s.deploy_duration = proc.positive("deploy_duration_s");
+  s.relax_max = proc.non_negative_or("relax_max_s", 0.0);
+  s.relax_kinetic_ratio = proc.positive_or("relax_kinetic_ratio", s.relax_kinetic_ratio);
+
+  if (cfg.has("contact")) {
+    const Config c = cfg.child("contact");
+    if (c.has("wire_wire")) {
+      const Config w = c.child("wire_wire");
+      s.wire_wire = w.get_or<bool>("enabled", true);
+      read_contact(w, s.wire_contact.contact);
+      s.wire_contact.skin = kMm * w.non_negative_or("skin_mm", 0.0);
+      s.wire_contact.exclude_neighbours = w.get_or<int>("exclude_neighbours", s.wire_contact.exclude_neighbours);
+      if (s.wire_contact.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
+    }
+    if (c.has("artery")) read_contact(c.child("artery"), s.artery_contact);
+    if (c.has("catheter")) read_contact(c.child("catheter"), s.catheter_contact);
+  }
+
+  if (cfg.has("solver")) {
+    const Config sol = cfg.child("solver");
+    s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
+    s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
+    s.kinetic_ratio_warning = sol.positive_or("kinetic_ratio_warning", s.kinetic_ratio_warning);
+    if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
+  }
+
+  if (cfg.has("output")) {
+    const Config o = cfg.child("output");
+    if (o.has("frames_at_deployment_percent")) {
+      s.frame_percent = o.numbers("frames_at_deployment_percent");
+      for (Real p : s.frame_percent)
+        if (!(p >= 0 && p <= 100)) o.fail("frames_at_deployment_percent", "values must lie in [0, 100]");
+      std::sort(s.frame_percent.begin(), s.frame_percent.end());
+    }
+    s.frame_every_steps = o.get_or<int>("frame_every_steps", 0);
+    s.history_every_steps = o.get_or<int>("history_every_steps", 200);
+    s.checkpoint_every_wall_s = o.positive_or("checkpoint_every_wall_s", 300.0);
+    if (s.frame_every_steps < 0) o.fail("frame_every_steps", "must be >= 0");
+    if (s.history_every_steps < 1) o.fail("history_every_steps", "must be >= 1");
+  }
+  cfg.check_unused();
+  return s;
+}
+
+std::string describe(const DeploySettings& s) {
+  std::ostringstream os;
+  os << "deployment scene (SI units)\n"
+     << "  stent " << s.stent_file << "\n  artery " << s.artery_file << "\n  sdf " << s.sdf_file << "\n"
+     << "  catheter: diameter " << s.initial_diameter << " -> " << s.crimped_diameter << " m, tip flare "
+     << s.tip_flare_length << " m, tip margin " << s.tip_margin << " m\n"
+     << "  procedure: crimp " << s.crimp_duration << " s, bend " << s.bend_duration << " s, deploy "
+     << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until kinetic/strain < "
+     << s.relax_kinetic_ratio << ")\n"
+     << "  wire-wire contact: " << (s.wire_wire ? "on" : "off") << ", mu_stick " << s.wire_contact.contact.mu_stick
+     << ", e " << s.wire_contact.contact.restitution << ", k_n "
+     << (s.wire_contact.contact.k_n > 0 ? std::to_string(s.wire_contact.contact.k_n) + " N/m"
+                                        : std::to_string(s.wire_contact.contact.stiffness_fraction) + " EA/l_e")
+     << "\n  artery contact: mu_stick " << s.artery_contact.mu_stick << ", e " << s.artery_contact.restitution
+     << "\n  catheter contact: mu_stick " << s.catheter_contact.mu_stick << ", e " << s.catheter_contact.restitution
+     << "\n  mass scaling " << s.mass_scaling << ", sphere radius "
+     << (s.sphere_radius > 0 ? std::to_string(s.sphere_radius) + " m" : std::string("= wire radius")) << "\n"
+     << "  integrator " << (s.integrator.mode == IntegratorSettings::Mode::kFixed ? "fixed" : "adaptive")
+     << ": tolerance " << s.integrator.tolerance << ", psi " << s.integrator.psi << " 1/s, dt_max "
+     << s.integrator.dt_max << " s, stability factor " << s.integrator.stability_factor << "\n"
+     << "  output: frames at deployment %";
+  for (Real p : s.frame_percent) os << " " << p;
+  os << ", history every " << s.history_every_steps << " steps, checkpoint every " << s.checkpoint_every_wall_s
+     << " s wall\n";
+  return os.str();
+}
+
+// ------------------------------------------------------------------ the run
+
+namespace {
+
+class Deployment {
+ public:
+  Deployment(const DeploySettings& s, const DeployOptions& o) : s_(s), o_(o) {}
+  int run();
+
+ private:
+  void build();
+  void record_history();
+  void write_frame(Real deployment, const std::string& label);
+  void save_checkpoint();
+  void load_checkpoint();
+  Real deployment_percent(Real tip) const;
+  void set_phase(int phase);
+  void monitor();
+  void status();
+  bool interrupted();
+
+  const DeploySettings& s_;
+  const DeployOptions& o_;
+  RodModel model_;
+  RodState state_;
+  std::unique_ptr<Integrator> integ_;
+  std::unique_ptr<CatheterWall> catheter_;
+  std::unique_ptr<WireContact> wire_;
+  std::unique_ptr<PhaseTerm> catheter_term_, artery_term_;
+  std::unique_ptr<SimWriter> writer_;
+  std::unique_ptr<Progress> progress_;
+  ArteryData artery_;
+  CatheterSchedule sched_;
+  // scene progress (checkpointed)
+  int phase_ = 0;
+  Real s_distal_ = 0, s_proximal_ = 0;  // stent ends on the bent path at deployment start
+  size_t next_frame_ = 0;
+  long last_history_step_ = -1, last_frame_step_ = 0;
+  Real max_ratio_phase_ = 0;
+  std::vector<HistoryRow> rows_;
+  std::vector<FrameRecord> frames_;
+  double wall_before_ = 0;  // wall time of the run before a restart
+  std::string checkpoint_;
+  double last_checkpoint_ = 0;
+  bool warned_ = false;
+};
+
+void Deployment::build() {
+  // 1. the stent, placed with its axis on the catheter's straight initial path
+  const StentData stent = read_stent(s_.stent_file);
+  artery_ = read_artery(s_.artery_file);
+  const Centerline artery_line = artery_.centerline();
+  const CatheterPath path(artery_line, 0.0);
+  const Quat rot = Quat::FromTwoVectors(Vec3::UnitZ(), path.anchor_tangent());
+  const Vec3 shift = path.anchor_point();
+  const BraidGeometry& g = stent.geometry;
+  std::vector<WireInput> wires(g.wire_first_node.size());
+  Real rho_max = 0;
+  for (size_t w = 0; w < wires.size(); ++w) {
+    const int first = g.wire_first_node[w], n = g.wire_node_count[w];
+    WireInput& in = wires[w];
+    in.hand = g.wire_hand[w];
+    for (int i = first; i < first + n; ++i) {
+      rho_max = std::max(rho_max, std::hypot(g.position[i].x(), g.position[i].y()));
+      in.current.x.push_back(rot * g.position[i] + shift);
+      in.current.R.push_back(rot.toRotationMatrix() * g.triad[i]);
+      in.reference.x.push_back(rot * g.ref_position[i] + shift);
+      in.reference.R.push_back(rot.toRotationMatrix() * g.ref_triad[i]);
+    }
+  }
+  const Section sec = circular_section(stent.wire_diameter, stent.youngs_modulus, stent.shear_modulus, stent.density);
+  MassOptions mass;
+  mass.mass_scaling = s_.mass_scaling;
+  mass.sphere_radius = s_.sphere_radius;
+  model_ = rod_model({sec}, wires, mass, state_);
+
+  // 2. the SDF must cover the artery part the stent can reach
+  auto grid = std::make_shared<SdfGrid>(read_sdf(s_.sdf_file));
+  for (Real sq = -0.5 * artery_.arc_length; sq <= 0.5 * artery_.arc_length; sq += 0.5e-3) {
+    const Vec3 c = artery_line.point(sq);
+    if (!grid->contains(c))
+      throw InputError(s_.sdf_file + ": the SDF grid does not contain the artery centerline at s = " +
+                       std::to_string(sq * 1e3) + " mm (point " + std::to_string(c.x() * 1e3) + ", " +
+                       std::to_string(c.y() * 1e3) + ", " + std::to_string(c.z() * 1e3) + " mm)");
+  }
+
+  // 3. the catheter
+  const Real rw = 0.5 * stent.wire_diameter;
+  sched_.crimp_end = s_.crimp_duration;
+  sched_.bend_end = s_.crimp_duration + s_.bend_duration;
+  sched_.deploy_end = sched_.bend_end + s_.deploy_duration;
+  sched_.r_initial = std::max(0.5 * s_.initial_diameter, rho_max + rw);  // no initial impulse
+  sched_.r_crimped = 0.5 * s_.crimped_diameter;
+  Real r_artery = 0;
+  for (Real r : artery_.radius) r_artery = std::max(r_artery, r);
+  sched_.r_open = std::max(sched_.r_initial, r_artery + 2 * rw);
+  sched_.flare = s_.tip_flare_length;
+  sched_.tip_start = sched_.tip_end = artery_line.s_end() + 1.0;  // closed over the whole stent
+  if (sched_.r_crimped <= 2 * rw) throw InputError("catheter.crimped_diameter_mm: smaller than two wire diameters");
+  catheter_ = std::make_unique<CatheterWall>(path, sched_);
+
+  // 4. force terms
+  integ_ = std::make_unique<Integrator>(model_, state_, s_.integrator);
+  if (s_.wire_wire) {
+    wire_ = std::make_unique<WireContact>(model_, s_.wire_contact);
+    integ_->add_term(wire_.get());
+  }
+  auto cat = std::make_unique<WallContact>(model_);
+  std::shared_ptr<const Wall> cat_wall(catheter_.get(), [](const Wall*) {});
+  cat->add_wall(cat_wall, s_.catheter_contact, "catheter");
+  catheter_term_ = std::make_unique<PhaseTerm>(std::move(cat), catheter_.get());
+  integ_->add_term(catheter_term_.get());
+  auto art = std::make_unique<WallContact>(model_);
+  art->add_wall(std::make_shared<SdfWall>(grid), s_.artery_contact, "artery");
+  artery_term_ = std::make_unique<PhaseTerm>(std::move(art), nullptr);
+  integ_->add_term(artery_term_.get());
+  set_phase(0);
+}
+
+void Deployment::set_phase(int phase) {
+  phase_ = phase;
+  // Catheter while any wire is inside it; artery once wires are released (inside the
+  // crimped catheter the wires are > 1.5 mm from the artery wall and cannot reach it).
+  catheter_term_->enabled = phase <= 2;
+  artery_term_->enabled = phase >= 2;
+  max_ratio_phase_ = 0;
+  warned_ = false;
+}
+
+Real Deployment::deployment_percent(Real tip) const {
+  if (phase_ < 2) return -1;
+  const Real p = 100 * (s_distal_ - tip) / (s_distal_ - s_proximal_);
+  return std::clamp(p, Real(0), Real(100));
+}
+
+void Deployment::record_history() {
+  if (integ_->steps() == last_history_step_) return;
+  last_history_step_ = integ_->steps();
+  HistoryRow r;
+  r.time = state_.time;
+  r.deployment = phase_ == 2 ? deployment_percent(catheter_->tip(state_.time)) : (phase_ > 2 ? 100 : -1);
+  r.phase = phase_;
+  r.dt = integ_->next_dt();
+  r.energy = integ_->energies();
+  r.steps = integ_->steps();
+  rows_.push_back(r);
+  writer_->history(r);
+  monitor();
+}
+
+void Deployment::monitor() {
+  const EnergyTally& e = rows_.back().energy;
+  const Real strain = e.strain();
+  for (int i = 0; i < static_cast<int>(state_.x.size()); ++i)
+    if (!state_.x[i].allFinite())
+      throw InstabilityError("node " + std::to_string(i) + " position is not finite at t = " +
+                             std::to_string(state_.time) + " s (phase " + kPhaseNames[phase_] + ")");
+  if (!std::isfinite(strain) || !std::isfinite(e.kinetic))
+    throw InstabilityError("energy is not finite at t = " + std::to_string(state_.time) + " s");
+  if (strain <= 0) return;
+  const Real ratio = e.kinetic / strain;
+  max_ratio_phase_ = std::max(max_ratio_phase_, ratio);
+  if (ratio > s_.kinetic_ratio_warning && !warned_ && phase_ <= 2) {
+    warned_ = true;
+    std::cerr << "braid-sim: warning: kinetic/strain energy ratio " << ratio << " > "
+              << s_.kinetic_ratio_warning << " at t = " << state_.time << " s (phase " << kPhaseNames[phase_]
+              << "): not quasi-static; slow the procedure or raise the damping\n";
+  }
+}
+
+void Deployment::write_frame(Real deployment, const std::string& label) {
+  FrameRecord f;
+  f.state = state_;
+  f.energies = integ_->element_energies();
+  f.step = integ_->steps();
+  f.deployment = deployment;
+  f.label = label;
+  writer_->frame(f.state, f.energies, f.step, f.deployment, f.label);
+  frames_.push_back(std::move(f));
+  last_frame_step_ = integ_->steps();
+}
+
+void Deployment::status() {
+  if (!progress_) return;
+  const Real total = sched_.deploy_end + s_.relax_max;
+  char buf[160];
+  const Real dep = phase_ == 2 ? deployment_percent(catheter_->tip(state_.time)) : (phase_ > 2 ? 100 : 0);
+  std::snprintf(buf, sizeof buf, "%s | deployment %5.1f %% | t %.4g s | dt %.3g s | steps %ld",
+                kPhaseNames[phase_], dep, state_.time, integ_->next_dt(), integ_->steps());
+  progress_->update(std::min(state_.time / total, Real(1)), buf);
+}
+
+bool Deployment::interrupted() {
+  if (!g_stop) return false;
+  save_checkpoint();
+  std::cerr << "braid-sim: interrupted by signal " << int(g_stop) << " at t = " << state_.time
+            << " s; checkpoint written to " << checkpoint_ << " (continue with --restart)\n";
+  return true;
+}
+
+// Checkpoint: integrator state (with every term's history), scene progress, the history
+// rows and the frames written so far; restart replays rows and frames into a new file.
+void Deployment::save_checkpoint() {
+  H5Writer w(checkpoint_, "checkpoint");
+  std::vector<Real> st;
+  integ_->save_state(st);
+  w.write("/integrator", st);
+  w.write("/scene", std::vector<double>{double(phase_), s_distal_, s_proximal_, double(next_frame_),
+                                        double(last_history_step_), double(last_frame_step_),
+                                        wall_before_ + progress_->elapsed(), max_ratio_phase_,
+                                        sched_.tip_start, sched_.tip_end});
+  std::vector<double> rows;
+  for (const auto& r : rows_) {
+    const EnergyTally& e = r.energy;
+    rows.insert(rows.end(), {r.time, r.deployment, double(r.phase), r.dt, e.stretch, e.bend, e.twist, e.kinetic,
+                             e.contact, e.friction_dissipated, e.contact_damping_dissipated,
+                             e.damping_dissipated, e.external_work, double(r.steps)});
+  }
+  w.write("/history", rows, {rows_.size(), 14});
+  for (size_t k = 0; k < frames_.size(); ++k) {
+    const FrameRecord& f = frames_[k];
+    const std::string g = "/frames/" + std::to_string(k);
+    std::vector<double> x, q, v, wv;
+    for (size_t i = 0; i < f.state.x.size(); ++i) {
+      x.insert(x.end(), {f.state.x[i].x(), f.state.x[i].y(), f.state.x[i].z()});
+      q.insert(q.end(), {f.state.q[i].w(), f.state.q[i].x(), f.state.q[i].y(), f.state.q[i].z()});
+    }
+    w.write(g + "/x", x, {f.state.x.size(), 3});
+    w.write(g + "/q", q, {f.state.q.size(), 4});
+    w.write(g + "/stretch", f.energies.stretch);
+    w.write(g + "/bend", f.energies.bend);
+    w.write(g + "/twist", f.energies.twist);
+    w.attr(g, "time", f.state.time);
+    w.attr(g, "deployment", f.deployment);
+    w.attr(g, "step", int64_t(f.step));
+    w.attr(g, "label", f.label);
+  }
+  w.finish();
+  last_checkpoint_ = progress_->elapsed();
+}
+
+void Deployment::load_checkpoint() {
+  H5Reader r(checkpoint_);
+  r.expect_kind("checkpoint");
+  integ_->load_state(r.doubles("/integrator"));
+  const std::vector<double> sc = r.doubles("/scene", std::vector<long>{10});
+  set_phase(static_cast<int>(sc[0]));
+  s_distal_ = sc[1];
+  s_proximal_ = sc[2];
+  next_frame_ = static_cast<size_t>(sc[3]);
+  last_history_step_ = static_cast<long>(sc[4]);
+  last_frame_step_ = static_cast<long>(sc[5]);
+  wall_before_ = sc[6];
+  max_ratio_phase_ = sc[7];
+  sched_.tip_start = sc[8];
+  sched_.tip_end = sc[9];
+  *catheter_ = CatheterWall(CatheterPath(artery_.centerline(), 0.0), sched_);
+  const std::vector<double> rows = r.doubles("/history", std::vector<long>{-1, 14});
+  for (size_t k = 0; k + 14 <= rows.size(); k += 14) {
+    HistoryRow h;
+    h.time = rows[k];
+    h.deployment = rows[k + 1];
+    h.phase = static_cast<int>(rows[k + 2]);
+    h.dt = rows[k + 3];
+    EnergyTally& e = h.energy;
+    e.stretch = rows[k + 4];
+    e.bend = rows[k + 5];
+    e.twist = rows[k + 6];
+    e.kinetic = rows[k + 7];
+    e.contact = rows[k + 8];
+    e.friction_dissipated = rows[k + 9];
+    e.contact_damping_dissipated = rows[k + 10];
+    e.damping_dissipated = rows[k + 11];
+    e.external_work = rows[k + 12];
+    h.steps = static_cast<int64_t>(rows[k + 13]);
+    rows_.push_back(h);
+    writer_->history(h);
+  }
+  const int n = static_cast<int>(state_.x.size());
+  for (size_t k = 0; r.has("/frames/" + std::to_string(k)); ++k) {
+    const std::string g = "/frames/" + std::to_string(k);
+    FrameRecord f;
+    f.state = state_;
+    const auto x = r.doubles(g + "/x", std::vector<long>{n, 3});
+    const auto q = r.doubles(g + "/q", std::vector<long>{n, 4});
+    for (int i = 0; i < n; ++i) {
+      f.state.x[i] = Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+      f.state.q[i] = Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+    }
+    f.state.time = r.attr_double(g, "time");
+    f.energies.stretch = r.doubles(g + "/stretch");
+    f.energies.bend = r.doubles(g + "/bend");
+    f.energies.twist = r.doubles(g + "/twist");
+    f.deployment = r.attr_double(g, "deployment");
+    f.step = r.attr_int(g, "step");
+    f.label = r.attr_string(g, "label");
+    writer_->frame(f.state, f.energies, f.step, f.deployment, f.label);
+    frames_.push_back(std::move(f));
+  }
+}
+
+int Deployment::run() {
+  // 1. build the scene
+  build();
+  checkpoint_ = o_.checkpoint.empty() ? o_.output + ".ckpt" : o_.checkpoint;
+  progress_ = std::make_unique<Progress>(2.0, o_.quiet);
+  writer_ = std::make_unique<SimWriter>(o_.output, model_);
+  if (!o_.quiet) {
+    std::cerr << describe(s_) << "  model: " << model_.wires.size() << " wires, " << model_.num_nodes()
+              << " nodes, " << model_.num_elements() << " elements; element stability bound "
+              << integ_->stable_dt() << " s\n";
+  }
+  if (o_.restart) {
+    if (!std::ifstream(checkpoint_)) throw InputError(checkpoint_ + ": no checkpoint to restart from");
+    load_checkpoint();
+    if (!o_.quiet) std::cerr << "braid-sim: restarted from " << checkpoint_ << " at t = " << state_.time << " s\n";
+  } else {
+    record_history();
+    write_frame(-1, "initial");
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  // 2. march through the phases
+  auto periodic = [&]() {
+    if (integ_->steps() - last_history_step_ >= s_.history_every_steps) record_history();
+    if (s_.frame_every_steps > 0 && integ_->steps() - last_frame_step_ >= s_.frame_every_steps) {
+      char lab[32];
+      std::snprintf(lab, sizeof lab, "step_%09ld", integ_->steps());
+      write_frame(phase_ == 2 ? deployment_percent(catheter_->tip(state_.time)) : -1, lab);
+    }
+    if (progress_->elapsed() - last_checkpoint_ >= s_.checkpoint_every_wall_s) save_checkpoint();
+    status();
+  };
+  auto march_to = [&](Real t_end) -> bool {
+    while (state_.time < t_end) {
+      integ_->step(t_end - state_.time);
+      periodic();
+      if (interrupted()) return false;
+    }
+    return true;
+  };
+
+  if (phase_ == 0) {
+    if (!march_to(sched_.crimp_end)) return kExitRuntime;
+    record_history();
+    write_frame(-1, "crimped");
+    set_phase(1);
+  }
+  if (phase_ == 1) {
+    if (!march_to(sched_.bend_end)) return kExitRuntime;
+    record_history();
+    // Stent ends on the bent catheter path, and the withdrawal range of the tip.
+    const Centerline& c = catheter_->centerline();
+    s_distal_ = -1e9;
+    s_proximal_ = 1e9;
+    for (const Vec3& x : state_.x) {
+      const Real sq = c.project_near(x).s;
+      s_distal_ = std::max(s_distal_, sq);
+      s_proximal_ = std::min(s_proximal_, sq);
+    }
+    sched_.tip_start = s_distal_ + s_.tip_margin + s_.tip_flare_length;
+    sched_.tip_end = s_proximal_ - s_.tip_margin;
+    if (sched_.tip_end < c.s_begin())
+      throw InputError(s_.artery_file + ": the centerline's proximal part is too short for the catheter: it needs "
+                       "to reach s = " + std::to_string(sched_.tip_end * 1e3) + " mm");
+    *catheter_ = CatheterWall(CatheterPath(artery_.centerline(), 0.0), sched_);
+    catheter_->update(state_.time);
+    set_phase(2);
+  }
+  if (phase_ == 2) {
+    // frames when the tip passes the requested deployment percentages
+    const Real speed = (sched_.tip_start - sched_.tip_end) / s_.deploy_duration;
+    for (; next_frame_ < s_.frame_percent.size(); ++next_frame_) {
+      const Real p = s_.frame_percent[next_frame_];
+      const Real tip = s_distal_ - p / 100 * (s_distal_ - s_proximal_);
+      const Real t_frame = sched_.bend_end + (sched_.tip_start - tip) / speed;
+      if (!march_to(t_frame)) return kExitRuntime;
+      record_history();
+      char lab[32];
+      std::snprintf(lab, sizeof lab, "deploy_%03d", static_cast<int>(std::lround(p)));
+      write_frame(p, lab);
+    }
+    if (!march_to(sched_.deploy_end)) return kExitRuntime;
+    record_history();
+    set_phase(3);
+  }
+  if (phase_ == 3) {
+    const Real t_end = sched_.deploy_end + s_.relax_max;
+    while (state_.time < t_end) {
+      integ_->step(t_end - state_.time);
+      periodic();
+      if (interrupted()) return kExitRuntime;
+      if (integ_->steps() == last_history_step_) {
+        const EnergyTally& e = rows_.back().energy;
+        if (e.strain() > 0 && e.kinetic < s_.relax_kinetic_ratio * e.strain()) break;
+      }
+    }
+    record_history();
+    write_frame(100, "final");
+    set_phase(4);
+  }
+
+  // 3. finish: attributes, rename; the checkpoint is no longer needed
+  Real fres = 0, mres = 0;
+  integ_->residual(fres, mres);
+  const double wall = wall_before_ + progress_->elapsed();
+  writer_->finish({{"wall_time", wall},
+                   {"stable_dt", integ_->stable_dt()},
+                   {"rejected_steps", double(integ_->rejected_steps())},
+                   {"final_force_residual", fres},
+                   {"final_moment_residual", mres},
+                   {"mass_scaling", s_.mass_scaling},
+                   {"s_distal_start", s_distal_},
+                   {"s_proximal_start", s_proximal_}},
+                  {{"scene", s_.scene_text},
+                   {"scene_kind", "deployment"},
+                   {"stent_file", s_.stent_file},
+                   {"artery_file", s_.artery_file},
+                   {"sdf_file", s_.sdf_file}});
+  std::remove(checkpoint_.c_str());
+  if (progress_) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "done: %ld steps (%ld rejected), t = %.4g s, max kinetic/strain %.3g",
+                  integ_->steps(), integ_->rejected_steps(), state_.time, writer_->max_kinetic_strain_ratio());
+    progress_->done(buf);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_deployment(const DeploySettings& s, const DeployOptions& opt) {
+  Deployment d(s, opt);
+  return d.run();
+}
+
+}  // namespace braid

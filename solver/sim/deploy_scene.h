@@ -1,0 +1,76 @@
+// The deployment scene (`scene: deployment`, docs/deployment.md): a braided stent is
+// crimped in a straight catheter, bent with it onto the artery centerline, and released
+// by pulling the catheter back from the distal to the proximal end into a rigid artery
+// given by its SDF; then relaxed to equilibrium (paper section 2.2, Fig. 3).
+//
+//   phase 0 crimp    catheter radius r0 -> r1            (no artery contact: far away)
+//   phase 1 bend     catheter centerline straight -> artery centerline (stent midpoint kept)
+//   phase 2 deploy   catheter tip from the stent's distal end to beyond its proximal end
+//   phase 3 relax    catheter gone, damped dynamics until kinetic/strain and residual are small
+//
+// Output: the simulation HDF5 of docs/formats.md with frames at the requested deployment
+// percentages (plus "crimped" and "final"), the energy history, and periodic checkpoints
+// (`--restart` continues from the last one, bitwise at the same thread count).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/contact_law.h"
+#include "core/integrator.h"
+#include "core/wire_contact.h"
+
+namespace braid {
+
+class Config;
+
+struct DeploySettings {
+  std::string stent_file, artery_file, sdf_file;  ///< resolved paths
+  // catheter [m]
+  Real initial_diameter = 5e-3;
+  Real crimped_diameter = 0.7e-3;
+  Real tip_flare_length = 1e-3;
+  Real tip_margin = 0.5e-3;          ///< tip starts this far beyond the stent's distal end
+  // procedure [s]
+  Real crimp_duration = 0, bend_duration = 0, deploy_duration = 0;
+  Real relax_max = 0;                ///< final relaxation, at most this long
+  Real relax_kinetic_ratio = 1e-4;   ///< relaxation ends when kinetic/strain is below this
+  // contact
+  bool wire_wire = true;
+  WireContactParams wire_contact;
+  ContactParams artery_contact = default_artery_contact();
+  ContactParams catheter_contact = default_catheter_contact();
+  // mechanics and solver
+  Real mass_scaling = 1;             ///< factor on masses and inertias [-]
+  Real sphere_radius = 0;            ///< sphere inertia radius [m]; 0 = wire radius
+  IntegratorSettings integrator;
+  Real kinetic_ratio_warning = 0.05; ///< quasi-static monitor threshold (kinetic/strain)
+  // output
+  std::vector<Real> frame_percent{0, 25, 50, 75, 100};
+  long frame_every_steps = 0;        ///< 0: only the deployment frames
+  long history_every_steps = 200;
+  Real checkpoint_every_wall_s = 300;///< wall-clock interval between checkpoints [s]
+  std::string scene_text;            ///< the scene file as read (provenance)
+};
+
+/// Read and validate a `scene: deployment` config; `overrides` (stent, artery, sdf) are
+/// command-line paths that replace the scene's.
+DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_override,
+                                    const std::string& artery_override,
+                                    const std::string& sdf_override);
+
+/// The effective parameters, one per line.
+std::string describe(const DeploySettings& s);
+
+struct DeployOptions {
+  std::string output;           ///< simulation HDF5
+  std::string checkpoint;       ///< checkpoint file ("" = output + ".ckpt")
+  bool restart = false;         ///< continue from the checkpoint
+  bool quiet = false;
+};
+
+/// Run the whole procedure.  Returns the process exit code (0, or 1 if interrupted by
+/// SIGINT/SIGTERM after writing a checkpoint); errors are thrown (errors.h).
+int run_deployment(const DeploySettings& s, const DeployOptions& opt);
+
+}  // namespace braid
