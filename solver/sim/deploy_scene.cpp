@@ -309,6 +309,7 @@ void Deployment::build() {
   artery_term_ = std::make_unique<PhaseTerm>(std::move(art), nullptr);
   integ_->add_term(artery_term_.get());
   set_phase(0);
+  integ_->initialize();
 }
 
 void Deployment::set_phase(int phase) {
