@@ -11,10 +11,10 @@ catheter:
   tip_flare_length_mm: 1.0      # choice: the tip opens over 1 mm (no release impulse)
   tip_margin_mm: 0.2
 procedure:                      # choice (not in the paper); quasi-static check: kinetic/strain history
-  crimp_duration_s: 0.02
-  bend_duration_s: 0.02
+  crimp_duration_s: 0.03
+  bend_duration_s: 0.01
   deploy_duration_s: 0.05
-  relax_max_s: 0.03
+  relax_max_s: 0.02
   relax_kinetic_ratio: 1.0e-4
 contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper

@@ -32,6 +32,7 @@ const char* kExamples =
 struct Options {
   std::string stent, artery, sdf;
   bool restart = false;
+  long stop_after = 0;
 };
 
 std::string file_text(const std::string& path) {
@@ -44,8 +45,8 @@ std::string file_text(const std::string& path) {
 // scene: rods
 int run_rods(const braid::Config& cfg, const braid::Cli& cli, const Options& opt) {
   using namespace braid;
-  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart)
-    throw InputError("--stent/--artery/--sdf/--restart do not apply to 'scene: rods'");
+  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after)
+    throw InputError("--stent/--artery/--sdf/--restart/--stop-after-steps do not apply to 'scene: rods'");
   // 1. build the scene (strict config), 2. print the effective parameters
   RodScene scene = read_rod_scene(cfg);
   if (!cli.quiet) std::cout << describe(scene) << std::flush;
@@ -79,7 +80,8 @@ int main(int argc, char** argv) {
   cli.app.add_option("--stent", opt.stent, "stent HDF5 (overrides the scene's)");
   cli.app.add_option("--artery", opt.artery, "artery HDF5 (overrides the scene's)");
   cli.app.add_option("--sdf", opt.sdf, "SDF grid HDF5 (overrides the scene's)");
-  cli.app.add_flag("--restart", opt.restart, "continue from the checkpoint next to the output");
+  cli.app.add_flag("--restart", opt.restart, "continue from the checkpoint next to the output (<out>.ckpt)");
+  cli.app.add_option("--stop-after-steps", opt.stop_after, "fault injection: checkpoint and stop (exit 1) after N steps");
   return cli.run(argc, argv, [&]() -> int {
     if (cli.inputs.size() != 1) throw braid::InputError("expected exactly one scene YAML");
     const braid::Config cfg = braid::Config::load(cli.inputs[0]);
@@ -92,6 +94,7 @@ int main(int argc, char** argv) {
     o.output = cli.output;
     o.restart = opt.restart;
     o.quiet = cli.quiet;
+    o.stop_after_steps = opt.stop_after;
     return braid::run_deployment(s, o);
   });
 }

@@ -386,9 +386,12 @@ void Deployment::status() {
 }
 
 bool Deployment::interrupted() {
-  if (!g_stop) return false;
+  const bool injected = o_.stop_after_steps > 0 && integ_->steps() >= o_.stop_after_steps;
+  if (!g_stop && !injected) return false;
   save_checkpoint();
-  std::cerr << "braid-sim: interrupted by signal " << int(g_stop) << " at t = " << state_.time
+  std::cerr << "braid-sim: interrupted by " << (injected ? std::string("--stop-after-steps")
+                                                      : "signal " + std::to_string(int(g_stop)))
+            << " at t = " << state_.time
             << " s; checkpoint written to " << checkpoint_ << " (continue with --restart)\n";
   return true;
 }

@@ -67,6 +67,8 @@ struct DeployOptions {
   std::string checkpoint;       ///< checkpoint file ("" = output + ".ckpt")
   bool restart = false;         ///< continue from the checkpoint
   bool quiet = false;
+  /// Fault injection (tests): behave as if interrupted once this many steps are done.
+  long stop_after_steps = 0;
 };
 
 /// Run the whole procedure.  Returns the process exit code (0, or 1 if interrupted by

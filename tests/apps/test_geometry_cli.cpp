@@ -3,6 +3,8 @@
 // file and key and leave no output behind.
 #include <gtest/gtest.h>
 
+#include "cli_util.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,37 +24,9 @@ namespace {
 const std::string kBin = BRAID_BIN_DIR;
 const std::string kSrc = BRAID_SOURCE_DIR;
 
-struct CmdResult {
-  int code;
-  std::string err;
-};
+using braid_test::CmdResult;
 
-// CmdResult a command line; returns the exit code and stderr.
-CmdResult run(const std::string& cmd) {
-  const std::string errf = "cli_stderr.txt";
-  const int st = std::system((cmd + " > /dev/null 2> " + errf).c_str());
-  std::ifstream in(errf);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::remove(errf.c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
-}
-
-class GeometryCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = fs::absolute("geometry_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string at(const std::string& f) const { return (dir / f).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(at(name)) << text;
-    return at(name);
-  }
-  fs::path dir;
-};
+class GeometryCli : public braid_test::ScratchTest {};
 
 const char* kStent =
     "kind: stent\nn_wires: 12\nouter_diameter_mm: 5\nlength_mm: 22.7\nbraid_angle_deg: 45\n"

@@ -1,0 +1,136 @@
+// braid-sim `scene: deployment` end to end on a tiny stent (6 wires, 1 mm elements, mass
+// scaled) in a straight artery: the crimped stent lies inside the catheter, the released
+// stent expands towards the wall, stored energy falls during release, a run stopped
+// mid-way and restarted from its checkpoint ends bitwise identical to an uninterrupted
+// run, and bad scenes exit 2 naming the key with no output left behind.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cli_util.h"
+#include "io/h5.h"
+
+namespace {
+
+const std::string kBin = BRAID_BIN_DIR;
+
+class DeployCli : public braid_test::ScratchTest {
+ protected:
+  // Stent, straight artery (4 mm) and its SDF in the scratch directory.
+  void make_inputs() {
+    write("stent.yaml",
+          "kind: stent\nn_wires: 6\nouter_diameter_mm: 5\nlength_mm: 10\nbraid_angle_deg: 45\n"
+          "wire_diameter_mm: 0.04\nmaterial:\n  youngs_modulus_GPa: 225\n  shear_modulus_GPa: 98\n"
+          "  density_kg_m3: 9130\nelement_length_mm: 1.0\n");
+    write("artery.yaml",
+          "kind: artery\ncurvature_per_mm: 0\narc_length_mm: 22\ndiameter_mm: 4\n"
+          "proximal_length_mm: 15\ndistal_length_mm: 15\n");
+    ASSERT_EQ(run(kBin + "/braid-geometry " + at("stent.yaml") + " -o " + at("stent.h5")).code, 0);
+    ASSERT_EQ(run(kBin + "/braid-geometry " + at("artery.yaml") + " -o " + at("artery.h5") + " --mesh " +
+                  at("artery.stl")).code, 0);
+    ASSERT_EQ(run(kBin + "/braid-sdf " + at("artery.h5") + " -o " + at("sdf.h5") + " --cell-mm 0.5").code, 0);
+  }
+  std::string scene(const std::string& extra = "") {
+    return write("scene.yaml",
+                 "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
+                 "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
+                 "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015, "
+                 "relax_max_s: 0.005}\n"
+                 "solver: {mass_scaling: 1000}\n"
+                 "output: {history_every_steps: 50}\n" + extra);
+  }
+  static std::vector<double> radii(const braid::H5Reader& r, const std::string& frame) {
+    const auto x = r.doubles("/frames/" + frame + "/position");
+    std::vector<double> rho;
+    for (size_t i = 0; i + 2 < x.size(); i += 3) rho.push_back(std::hypot(x[i], x[i + 1]));
+    return rho;
+  }
+  static std::string frame_with_label(const braid::H5Reader& r, const std::string& label) {
+    for (const auto& f : r.members("/frames"))
+      if (r.attr_string("/frames/" + f, "label") == label) return f;
+    return "";
+  }
+  static double total(const braid::H5Reader& r, const std::string& frame) {
+    double e = 0;
+    for (const char* k : {"energy_stretch", "energy_bend", "energy_twist"})
+      for (double v : r.doubles("/frames/" + frame + "/" + k)) e += v;
+    return e;
+  }
+};
+
+}  // namespace
+
+TEST_F(DeployCli, CrimpsDeploysAndRestartsBitwise) {
+  make_inputs();
+  const std::string sc = scene();
+  const auto full = run(kBin + "/braid-sim " + sc + " -o " + at("full.h5") + " --threads 1");
+  ASSERT_EQ(full.code, 0) << full.err;
+  braid::H5Reader r(at("full.h5"));
+  r.expect_kind("simulation");
+  // crimped: every node centre inside the 0.35 mm catheter (minus the wire radius, plus
+  // the contact penetration allowance of a few um)
+  const std::string crimped = frame_with_label(r, "crimped");
+  ASSERT_FALSE(crimped.empty());
+  for (double rho : radii(r, crimped)) EXPECT_LT(rho, 0.35e-3 - 0.02e-3 + 5e-6);
+  // released: the deployed stent sits inside the 2 mm lumen and has expanded well past
+  // the catheter
+  const std::string fin = frame_with_label(r, "final");
+  ASSERT_FALSE(fin.empty());
+  double mean = 0;
+  const auto rf = radii(r, fin);
+  for (double rho : rf) {
+    EXPECT_LT(rho, 2e-3 - 0.02e-3 + 10e-6);
+    mean += rho / rf.size();
+  }
+  EXPECT_GT(mean, 1.2e-3);
+  // stored elastic energy falls as the stent is released
+  const std::string d0 = frame_with_label(r, "deploy_000"), d50 = frame_with_label(r, "deploy_050"),
+                    d100 = frame_with_label(r, "deploy_100");
+  EXPECT_GT(total(r, d0), total(r, d50));
+  EXPECT_GT(total(r, d50), total(r, d100));
+
+  // stopped mid-deployment: exit 1, checkpoint kept, no output file that looks complete
+  const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 3000");
+  ASSERT_EQ(half.code, 1) << half.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("split.h5")));
+  EXPECT_FALSE(braid_test::fs::exists(at("split.h5.part")));
+  ASSERT_TRUE(braid_test::fs::exists(at("split.h5.ckpt")));
+  const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("split.h5.ckpt")));
+  braid::H5Reader s(at("split.h5"));
+  ASSERT_EQ(s.members("/frames"), r.members("/frames"));
+  for (const auto& f : r.members("/frames")) {
+    EXPECT_EQ(r.doubles("/frames/" + f + "/position"), s.doubles("/frames/" + f + "/position")) << f;
+    EXPECT_EQ(r.doubles("/frames/" + f + "/energy_bend"), s.doubles("/frames/" + f + "/energy_bend")) << f;
+  }
+  EXPECT_EQ(r.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
+}
+
+TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
+  make_inputs();
+  struct Case {
+    std::string extra, key;
+  } cases[] = {{"typo_key: 1\n", "typo_key"},
+               {"contact: {wire_wire: {mu_stick: -1}}\n", "mu_stick"},
+               {"contact: {artery: {restitution: 2}}\n", "restitution"},
+               {"output: {frames_at_deployment_percent: [0, 150]}\n", "frames_at_deployment_percent"}};
+  for (const auto& c : cases) {
+    const auto r = run(kBin + "/braid-sim " + scene(c.extra) + " -o " + at("bad.h5"));
+    EXPECT_EQ(r.code, 2) << c.extra << r.err;
+    EXPECT_NE(r.err.find(c.key), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("scene.yaml"), std::string::npos) << r.err;
+    EXPECT_FALSE(braid_test::fs::exists(at("bad.h5")));
+    EXPECT_FALSE(braid_test::fs::exists(at("bad.h5.part")));
+  }
+  // a missing input file names the key
+  write("s2.yaml", "scene: deployment\nstent: nope.h5\nartery: artery.h5\nsdf: sdf.h5\ncatheter: {}\n"
+                   "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.01, deploy_duration_s: 0.01}\n");
+  const auto m = run(kBin + "/braid-sim " + at("s2.yaml") + " -o " + at("bad.h5"));
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.err.find("'stent'"), std::string::npos) << m.err;
+  // an SDF file given as the stent is refused by kind
+  const auto k = run(kBin + "/braid-sim " + scene() + " -o " + at("bad.h5") + " --stent " + at("sdf.h5"));
+  EXPECT_EQ(k.code, 2);
+  EXPECT_NE(k.err.find("stent"), std::string::npos) << k.err;
+}
