@@ -3,6 +3,8 @@
 #   make paper    the full-resolution paper sweep (results/paper/)
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
 #   make bench    the benchmarks (results/bench/)
+#   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
+#   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
 # Python always runs under Debian's interpreter (/usr/bin/python3), never `python3` on PATH.
 
 PY      ?= /usr/bin/python3
@@ -12,7 +14,7 @@ BUILD   ?= build
 ASAN    ?= build-asan
 SNAKE   := $(PY) -m snakemake
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench stress fuzz clean
 
 all: quick
 
@@ -56,6 +58,13 @@ test-workflow: build
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && "$$b" --benchmark_out=results/bench/$$(basename $$b).json --benchmark_out_format=json; done; true
+
+stress: build
+	scripts/stress.sh $(BUILD)/bin results/stress
+
+FUZZ_SECONDS ?= 60
+fuzz:
+	JOBS=$(JOBS) scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN)

@@ -13,3 +13,7 @@ foreach(layer core io sim apps)
       PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The readers' fuzz entry points, shared with fuzz/ (test_fuzz_regressions.cpp).
+target_sources(test_io PRIVATE ${CMAKE_SOURCE_DIR}/fuzz/fuzz_inputs.cpp)
+target_include_directories(test_io PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)

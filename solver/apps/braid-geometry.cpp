@@ -148,6 +148,7 @@ ArteryData read_user_artery_config(const Config& cfg, TriangleMesh& mesh, std::s
   }
   try {
     check_closed_manifold(mesh, mesh_path);
+    check_no_self_intersection(mesh, mesh_path);
   } catch (const InputError& e) {
     throw InputError(cfg.where("mesh") + ": " + e.what());
   }

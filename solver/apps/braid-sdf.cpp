@@ -37,6 +37,7 @@ const char* kExamples =
 TriangleMesh load_closed_mesh(const std::string& path) {
   TriangleMesh m = read_mesh(path);
   check_closed_manifold(m, path);
+  check_no_self_intersection(m, path);
   if (signed_volume(m) < 0) flip_orientation(m);  // inward-oriented file: turn it around
   return m;
 }

@@ -163,7 +163,9 @@ Real Integrator::step(Real dt_limit) {
     // corrector and error estimate
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
     Real eta = 0;
+    int worst = -1;  // node with the largest error estimate (for the step-collapse diagnosis)
     for (int i = 0; i < n; ++i) {
+      const Real eta_before = eta;
       if (!fixed_x_[i]) {
         const Vec3 fm = trial_force_.f[i] / model_.node_mass[i];
         const Vec3 v1 = (state_.v[i] + Real(0.5) * h * (a_[i] + fm)) * damp;
@@ -182,6 +184,7 @@ Real Integrator::step(Real dt_limit) {
       } else {
         al1[i].setZero();
       }
+      if (eta > eta_before) worst = i;
     }
     eta *= h * h / (6 * settings_.tolerance);
     if (adaptive && eta > 1 && h > settings_.dt_min) {
@@ -190,7 +193,7 @@ Real Integrator::step(Real dt_limit) {
       if (dt_ < settings_.dt_min) {
         std::ostringstream os;
         os << "time step collapsed below dt_min = " << settings_.dt_min << " s at t = " << state_.time
-           << " s (error estimate " << eta << " x tolerance)";
+           << " s (error estimate " << eta << " x tolerance, largest at node " << worst << ")";
         throw InstabilityError(os.str());
       }
       continue;

@@ -46,6 +46,88 @@ void check_closed_manifold(const TriangleMesh& m, const std::string& name) {
   }
 }
 
+namespace {
+
+// Does segment p-q cross triangle (a, b, c) strictly inside both (Moller & Trumbore 1997)?
+bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 d = q - p, e1 = b - a, e2 = c - a;
+  const Vec3 h = d.cross(e2);
+  const Real det = e1.dot(h);
+  const Real scale = e1.norm() * e2.norm() * d.norm();
+  if (!(std::abs(det) > 1e-12 * scale)) return false;  // parallel or coplanar: not tested
+  const Real inv = 1 / det;
+  const Vec3 s = p - a;
+  const Real u = inv * s.dot(h);
+  if (u <= 0 || u >= 1) return false;
+  const Vec3 qv = s.cross(e1);
+  const Real v = inv * d.dot(qv);
+  if (v <= 0 || u + v >= 1) return false;
+  const Real t = inv * e2.dot(qv);
+  return t > 0 && t < 1;
+}
+
+}  // namespace
+
+void check_no_self_intersection(const TriangleMesh& m, const std::string& name) {
+  const size_t nf = m.faces.size();
+  if (nf < 2) return;
+  std::vector<Vec3> lo(nf), hi(nf);
+  Vec3 glo = Vec3::Constant(std::numeric_limits<Real>::infinity()), ghi = -glo;
+  Real mean = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    lo[f] = hi[f] = m.vertices[m.faces[f][0]];
+    for (int k = 1; k < 3; ++k) {
+      lo[f] = lo[f].cwiseMin(m.vertices[m.faces[f][k]]);
+      hi[f] = hi[f].cwiseMax(m.vertices[m.faces[f][k]]);
+    }
+    glo = glo.cwiseMin(lo[f]);
+    ghi = ghi.cwiseMax(hi[f]);
+    mean += (hi[f] - lo[f]).maxCoeff() / nf;
+  }
+  // broad phase: a uniform grid of cells about two mean face sizes, at most ~64^3 cells
+  const Vec3 ext = ghi - glo;
+  Real cell = std::max({2 * mean, ext.maxCoeff() / 64, Real(1e-300)});
+  std::array<long, 3> dims;
+  for (int k = 0; k < 3; ++k) dims[k] = std::max(1L, static_cast<long>(std::ceil(ext[k] / cell)));
+  auto idx = [&](const Vec3& p, int k) {
+    return std::clamp(static_cast<long>((p[k] - glo[k]) / cell), 0L, dims[k] - 1);
+  };
+  std::unordered_map<long, std::vector<int>> cells;
+  for (size_t f = 0; f < nf; ++f)
+    for (long i = idx(lo[f], 0); i <= idx(hi[f], 0); ++i)
+      for (long j = idx(lo[f], 1); j <= idx(hi[f], 1); ++j)
+        for (long k = idx(lo[f], 2); k <= idx(hi[f], 2); ++k)
+          cells[(i * dims[1] + j) * dims[2] + k].push_back(static_cast<int>(f));
+  auto hits = [&](int f, int g) {  // an edge of f through g
+    const auto& a = m.faces[f];
+    const auto& b = m.faces[g];
+    for (int k = 0; k < 3; ++k)
+      if (segment_hits_triangle(m.vertices[a[k]], m.vertices[a[(k + 1) % 3]], m.vertices[b[0]],
+                                m.vertices[b[1]], m.vertices[b[2]]))
+        return true;
+    return false;
+  };
+  for (const auto& kv : cells) {
+    const std::vector<int>& list = kv.second;
+    for (size_t x = 0; x < list.size(); ++x)
+      for (size_t y = x + 1; y < list.size(); ++y) {
+        const int f = list[x], g = list[y];
+        if ((lo[f].array() > hi[g].array()).any() || (lo[g].array() > hi[f].array()).any()) continue;
+        bool shared = false;
+        for (int a : m.faces[f])
+          for (int b : m.faces[g]) shared = shared || a == b;
+        if (shared) continue;
+        if (hits(f, g) || hits(g, f)) {
+          const Vec3 c = (m.vertices[m.faces[f][0]] + m.vertices[m.faces[f][1]] + m.vertices[m.faces[f][2]]) / 3;
+          throw InputError(name + ": the surface intersects itself: faces " + std::to_string(f) + " and " +
+                           std::to_string(g) + " cross near (" + std::to_string(1e3 * c.x()) + ", " +
+                           std::to_string(1e3 * c.y()) + ", " + std::to_string(1e3 * c.z()) +
+                           ") mm (the inside/outside sign needs a surface that does not cross itself)");
+        }
+      }
+  }
+}
+
 Real signed_volume(const TriangleMesh& m) {
   Real v = 0;
   for (const auto& t : m.faces)

@@ -24,6 +24,12 @@ struct TriangleMesh {
 /// is shared by exactly two faces that traverse it in opposite directions.
 void check_closed_manifold(const TriangleMesh& m, const std::string& name);
 
+/// Throws InputError ("<name>: ...") if two faces that share no vertex intersect: some edge
+/// of one crosses the interior of the other (segment-triangle test, Moller & Trumbore
+/// 1997), with a uniform-grid broad phase over face bounding boxes.  Faces sharing a
+/// vertex or an edge, and exactly coplanar overlaps, are not tested (limitation).
+void check_no_self_intersection(const TriangleMesh& m, const std::string& name);
+
 /// Signed enclosed volume (> 0 for outward normals) [m^3].
 Real signed_volume(const TriangleMesh& m);
 /// Reverse the orientation of every face.

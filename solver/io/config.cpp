@@ -15,19 +15,26 @@ std::string line_of(const YAML::Node& n) {
 }
 
 // Duplicate keys anywhere in the tree (yaml-cpp keeps both entries of a map).
-void check_duplicates(const YAML::Node& n, const std::string& file, const std::string& path) {
+// Also refuses non-scalar keys and nesting deeper than 64 levels (a YAML alias that
+// contains itself, `a: &x [*x]`, is infinitely deep: it overflowed the stack here; found
+// by fuzzing, fuzz/regressions/config-recursive-alias).
+void check_duplicates(const YAML::Node& n, const std::string& file, const std::string& path, int depth = 0) {
+  if (depth > 64)
+    throw InputError(file + ": '" + path.substr(0, 200) + "...' is nested deeper than 64 levels (a recursive alias?)");
   if (n.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw InputError(file + ": a key below '" + path + "' is not a plain word" + line_of(kv.first));
       const std::string k = kv.first.as<std::string>();
       const std::string p = path.empty() ? k : path + "." + k;
       if (!seen.insert(k).second)
         throw InputError(file + ": duplicate key '" + p + "'" + line_of(kv.first));
-      check_duplicates(kv.second, file, p);
+      check_duplicates(kv.second, file, p, depth + 1);
     }
   } else if (n.IsSequence()) {
     for (size_t i = 0; i < n.size(); ++i)
-      check_duplicates(n[i], file, path + "[" + std::to_string(i) + "]");
+      check_duplicates(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
   }
 }
 

@@ -144,6 +144,7 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
     s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
     s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
     s.kinetic_ratio_warning = sol.positive_or("kinetic_ratio_warning", s.kinetic_ratio_warning);
+    s.energy_bound_factor = sol.positive_or("energy_bound_factor", s.energy_bound_factor);
     if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
   }
 
@@ -200,6 +201,9 @@ class Deployment {
  public:
   Deployment(const DeploySettings& s, const DeployOptions& o) : s_(s), o_(o) {}
   int run();
+  /// run(), turning an InstabilityError into a diagnosis with the phase, the deployment
+  /// and a checkpoint of the last accepted (finite) state.
+  int run_guarded();
 
  private:
   void build();
@@ -237,6 +241,7 @@ class Deployment {
   std::string checkpoint_;
   double last_checkpoint_ = 0;
   bool warned_ = false;
+  Real energy_bound_ = 0;  // [J], see DeploySettings::energy_bound_factor
 };
 
 void Deployment::build() {
@@ -292,6 +297,10 @@ void Deployment::build() {
   sched_.tip_start = sched_.tip_end = artery_line.s_end() + 1.0;  // closed over the whole stent
   if (sched_.r_crimped <= 2 * rw) throw InputError("catheter.crimped_diameter_mm: smaller than two wire diameters");
   catheter_ = std::make_unique<CatheterWall>(path, sched_);
+  Real e_ref = 0;
+  for (const Element& e : model_.elements)
+    e_ref += model_.sections[e.section].EI * e.rest_length / (sched_.r_crimped * sched_.r_crimped);
+  energy_bound_ = s_.energy_bound_factor * e_ref;
 
   // 4. force terms
   integ_ = std::make_unique<Integrator>(model_, state_, s_.integrator);
@@ -350,8 +359,25 @@ void Deployment::monitor() {
     if (!state_.x[i].allFinite())
       throw InstabilityError("node " + std::to_string(i) + " position is not finite at t = " +
                              std::to_string(state_.time) + " s (phase " + kPhaseNames[phase_] + ")");
-  if (!std::isfinite(strain) || !std::isfinite(e.kinetic))
+  if (!std::isfinite(strain) || !std::isfinite(e.kinetic) || !std::isfinite(e.contact))
     throw InstabilityError("energy is not finite at t = " + std::to_string(state_.time) + " s");
+  const Real stored = strain + e.kinetic + e.contact;
+  if (stored > energy_bound_) {
+    // the element holding the most strain energy points at where it went wrong
+    const ElementEnergies& ee = integ_->element_energies();
+    int worst = 0;
+    Real worst_e = -1;
+    for (size_t k = 0; k < ee.stretch.size(); ++k) {
+      const Real ek = ee.stretch[k] + ee.bend[k] + ee.twist[k];
+      if (ek > worst_e) worst_e = ek, worst = static_cast<int>(k);
+    }
+    std::ostringstream os;
+    os << "stored energy " << stored << " J (strain " << strain << ", kinetic " << e.kinetic << ", contact "
+       << e.contact << ") exceeds the bound " << energy_bound_ << " J (solver.energy_bound_factor "
+       << s_.energy_bound_factor << " x the crimp bending energy) at t = " << state_.time
+       << " s; largest strain energy in element " << worst << " (" << worst_e << " J)";
+    throw InstabilityError(os.str());
+  }
   if (strain <= 0) return;
   const Real ratio = e.kinetic / strain;
   max_ratio_phase_ = std::max(max_ratio_phase_, ratio);
@@ -628,9 +654,30 @@ int Deployment::run() {
 
 }  // namespace
 
+int Deployment::run_guarded() {
+  try {
+    return run();
+  } catch (const InstabilityError& e) {
+    if (!progress_ || !integ_) throw;  // before the first step: nothing to checkpoint
+    std::ostringstream os;
+    os << e.what() << " [phase " << kPhaseNames[phase_];
+    if (phase_ == 2) os << ", deployment " << deployment_percent(catheter_->tip(state_.time)) << " %";
+    os << ", step " << integ_->steps() << "]";
+    // The integrator never accepts a non-finite step, so state_ is the last accepted one.
+    try {
+      save_checkpoint();
+      os << "; last accepted state (t = " << state_.time << " s) checkpointed to " << checkpoint_;
+    } catch (const std::exception& ce) {
+      os << "; the checkpoint could not be written: " << ce.what();
+    }
+    os << "; no result written";
+    throw InstabilityError(os.str());
+  }
+}
+
 int run_deployment(const DeploySettings& s, const DeployOptions& opt) {
   Deployment d(s, opt);
-  return d.run();
+  return d.run_guarded();
 }
 
 }  // namespace braid

@@ -45,6 +45,10 @@ struct DeploySettings {
   Real sphere_radius = 0;            ///< sphere inertia radius [m]; 0 = wire radius
   IntegratorSettings integrator;
   Real kinetic_ratio_warning = 0.05; ///< quasi-static monitor threshold (kinetic/strain)
+  /// Instability bound: stored energy (strain + kinetic + contact) above this factor times
+  /// E_ref = sum_e EI l_e / r_crimped^2 (every element bent to the crimped radius) is an
+  /// InstabilityError [-]
+  Real energy_bound_factor = 1000;
   // output
   std::vector<Real> frame_percent{0, 25, 50, 75, 100};
   long frame_every_steps = 0;        ///< 0: only the deployment frames

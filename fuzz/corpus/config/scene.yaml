@@ -1,0 +1,32 @@
+# Deployment scene for the quick (CI) sweep: the reduced 12-wire stent, mass-scaled.
+# Keys and units: docs/deployment.md.  Paths are relative to this file; the workflow
+# passes --stent/--artery/--sdf on the command line.
+scene: deployment
+stent: ../../results/quick/stent.h5
+artery: ../../results/quick/cases/k0/artery.h5
+sdf: ../../results/quick/cases/k0/sdf.h5
+catheter:
+  initial_diameter_mm: 5.0      # paper
+  crimped_diameter_mm: 0.7      # paper
+  tip_flare_length_mm: 1.0      # choice: the tip opens over 1 mm (no release impulse)
+  tip_margin_mm: 0.2
+procedure:                      # choice (not in the paper); quasi-static check: kinetic/strain history
+  crimp_duration_s: 0.03
+  bend_duration_s: 0.01
+  deploy_duration_s: 0.05
+  relax_max_s: 0.02
+  relax_kinetic_ratio: 1.0e-4
+contact:
+  wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper
+  artery: {mu_stick: 0.1, restitution: 0.1, stiffness_fraction: 0.01}      # paper
+  catheter: {mu_stick: 0.01, restitution: 0.1, stiffness_fraction: 0.01}   # paper
+solver:
+  mass_scaling: 100             # choice, measured in the benchmarks (docs/deployment.md)
+  integrator:
+    mode: adaptive
+    tolerance: 1.0e-3
+    psi_per_s: 100              # paper
+output:
+  frames_at_deployment_percent: [0, 25, 50, 75, 100]
+  history_every_steps: 500
+  checkpoint_every_wall_s: 120
