@@ -93,15 +93,18 @@ void write_art(const std::string& path) {
 }
 
 int run(const std::string& args, std::string* err = nullptr) {
-  const std::string cmd = kBin + " " + args + " 2> cli_post_stderr.txt";
+  // one stderr file per test: ctest -j runs these tests in parallel in the same directory
+  const std::string errf =
+      std::string("cli_post_stderr_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
+  const std::string cmd = kBin + " " + args + " 2> " + errf;
   const int st = std::system(cmd.c_str());
   if (err) {
-    std::ifstream in("cli_post_stderr.txt");
+    std::ifstream in(errf);
     std::stringstream ss;
     ss << in.rdbuf();
     *err = ss.str();
   }
-  std::remove("cli_post_stderr.txt");
+  std::remove(errf.c_str());
   return WEXITSTATUS(st);
 }
 
