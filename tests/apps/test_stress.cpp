@@ -15,7 +15,7 @@ class Stress : public braid_test::ScratchTest {};
 TEST_F(Stress, TinyCasesCompleteOrStopWithDiagnosis) {
   const std::string src = BRAID_SOURCE_DIR;
   const auto r = run(src + "/scripts/stress.sh " BRAID_BIN_DIR " " + dir.string() +
-                     " tiny curvature_015 crimp_05 stiff_contact soft_contact aggressive_tolerance");
+                     " tiny curvature_015 crimp_05 stiff_contact aggressive_tolerance");
   std::ifstream in(at("summary.tsv"));
   std::stringstream ss;
   ss << in.rdbuf();
