@@ -112,6 +112,14 @@ void Integrator::initialize() {
     if (!fixed_r_[i]) w2 = std::max(w2, sr[i]);
   }
   dt_stable_ = w2 > 0 ? 2 / std::sqrt(w2) : std::numeric_limits<Real>::infinity();
+  // A floor above the cap would silently switch the error control off (steps at the floor
+  // are always accepted), instead of reporting a collapse.
+  if (settings_.mode == IntegratorSettings::Mode::kAdaptive && cap() < settings_.dt_min) {
+    std::ostringstream os;
+    os << "integrator: dt_min_s = " << settings_.dt_min << " s exceeds the largest allowed step " << cap()
+       << " s (min of dt_max_s and stability_factor x the element stability bound " << dt_stable_ << " s)";
+    throw InputError(os.str());
+  }
 
   evaluate(state_, 0, force_, element_energies_);
   for (ForceTerm* t : terms_) t->commit();

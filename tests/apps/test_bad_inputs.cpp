@@ -161,3 +161,13 @@ TEST_F(BadInputs, TruncatedAndWrongKindHdf5) {
   write("text.h5", "this is not an HDF5 file\n");
   expect_refused(scene + " --stent " + at("text.h5"), sim, {"text.h5"});
 }
+
+TEST_F(BadInputs, StepFloorAboveTheStabilityCap) {
+  make_case();
+  std::string t = "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
+                  "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
+                  "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015}\n"
+                  "solver: {mass_scaling: 1000, integrator: {dt_min_s: 1.0e-5, dt_max_s: 1.0e-3}}\n";
+  expect_refused(kBin + "/braid-sim " + write("floor.yaml", t) + " -o " + at("sim.h5"), at("sim.h5"),
+                 {"dt_min_s", "stability bound"});
+}
