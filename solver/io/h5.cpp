@@ -227,8 +227,36 @@ static std::vector<T> read_dataset(long long file, const std::string& path, cons
   std::vector<hsize_t> dims(std::max(rank, 0));
   if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
   H5Sclose(space);
+  if (rank < 0) {
+    H5Dclose(d);
+    throw InputError(path + ": dataset " + name + " has an unreadable dataspace (corrupt file)");
+  }
+  // The extent must fit in the bytes actually stored (files are written uncompressed): a
+  // corrupt extent made this allocate terabytes (found by fuzzing,
+  // fuzz/regressions/hdf5-huge-extent).
+  const hid_t ftype = H5Dget_type(d);
+  const size_t tsize = ftype >= 0 ? H5Tget_size(ftype) : 0;
+  if (ftype >= 0) H5Tclose(ftype);
+  const hsize_t stored = H5Dget_storage_size(d);
   size_t n = 1;
-  for (auto v : dims) n *= v;
+  bool empty = false, fits = tsize > 0;
+  for (auto v : dims) empty = empty || v == 0;
+  if (empty) {
+    n = 0;
+  } else {
+    for (auto v : dims) {
+      if (n > stored / v) {  // also guards the product against overflow
+        fits = false;
+        break;
+      }
+      n *= v;
+    }
+    if (fits && n > stored / tsize) fits = false;
+  }
+  if (!empty && !fits) {
+    H5Dclose(d);
+    throw InputError(path + ": dataset " + name + " claims more elements than the file stores (truncated or corrupt)");
+  }
   std::vector<T> out(n);
   herr_t st = n ? H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Dclose(d);
