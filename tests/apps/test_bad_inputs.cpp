@@ -4,7 +4,7 @@
 //             a user centerline outside the lumen, a self-intersecting user mesh
 //   sdf       an open mesh, a self-intersecting mesh, truncated / wrong-kind artery HDF5
 //   sim       an SDF grid that does not contain the artery path, truncated / wrong-kind
-//             stent, artery and SDF files
+//             stent, artery, SDF and checkpoint files, a step floor above the cap
 //   post      truncated / wrong-kind simulation and artery files
 #include <gtest/gtest.h>
 
@@ -160,6 +160,13 @@ TEST_F(BadInputs, TruncatedAndWrongKindHdf5) {
   // not HDF5 at all
   write("text.h5", "this is not an HDF5 file\n");
   expect_refused(scene + " --stent " + at("text.h5"), sim, {"text.h5"});
+  // the checkpoint reader (--restart): truncated, and of the wrong kind
+  ASSERT_EQ(run(scene + " --stop-after-steps 100 -q").code, 1);
+  ASSERT_TRUE(fs::exists(sim + ".ckpt"));
+  fs::resize_file(sim + ".ckpt", fs::file_size(sim + ".ckpt") / 2);
+  expect_refused(scene + " --restart -q", sim, {"sim.h5.ckpt"});
+  fs::copy_file(at("stent.h5"), sim + ".ckpt", fs::copy_options::overwrite_existing);
+  expect_refused(scene + " --restart -q", sim, {"sim.h5.ckpt", "checkpoint"});
 }
 
 TEST_F(BadInputs, StepFloorAboveTheStabilityCap) {
