@@ -10,6 +10,11 @@
 
 #include "fuzz_inputs.h"
 
+// Under AddressSanitizer (make test-asan) an absurd malloc must return NULL as glibc's
+// does: libhdf5 reports that as a read error (fuzz/regressions/hdf5-libhdf5-huge-metadata),
+// while ASan's default would abort.  No effect in a build without ASan.
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+
 namespace {
 
 namespace fs = std::filesystem;
