@@ -1,6 +1,7 @@
 #include "sim/deploy_scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -231,6 +232,7 @@ class Deployment {
   size_t next_frame_ = 0;
   long last_history_step_ = -1, last_frame_step_ = 0;
   Real max_ratio_phase_ = 0;
+  std::array<Real, 4> max_ratio_{{0, 0, 0, 0}};  // per phase, from the history rows
   std::vector<HistoryRow> rows_;
   std::vector<FrameRecord> frames_;
   double wall_before_ = 0;  // wall time of the run before a restart
@@ -355,6 +357,7 @@ void Deployment::monitor() {
   if (strain <= 0) return;
   const Real ratio = e.kinetic / strain;
   max_ratio_phase_ = std::max(max_ratio_phase_, ratio);
+  if (phase_ < 4) max_ratio_[phase_] = std::max(max_ratio_[phase_], ratio);
   if (ratio > s_.kinetic_ratio_warning && !warned_ && phase_ <= 2) {
     warned_ = true;
     std::cerr << "braid-sim: warning: kinetic/strain energy ratio " << ratio << " > "
@@ -473,6 +476,8 @@ void Deployment::load_checkpoint() {
     h.steps = static_cast<int64_t>(rows[k + 13]);
     rows_.push_back(h);
     writer_->history(h);
+    if (h.phase < 4 && e.strain() > 0)
+      max_ratio_[h.phase] = std::max(max_ratio_[h.phase], e.kinetic / e.strain());
   }
   const int n = static_cast<int>(state_.x.size());
   for (size_t k = 0; r.has("/frames/" + std::to_string(k)); ++k) {
@@ -610,7 +615,11 @@ int Deployment::run() {
                    {"final_moment_residual", mres},
                    {"mass_scaling", s_.mass_scaling},
                    {"s_distal_start", s_distal_},
-                   {"s_proximal_start", s_proximal_}},
+                   {"s_proximal_start", s_proximal_},
+                   {"max_kinetic_strain_ratio_crimp", max_ratio_[0]},
+                   {"max_kinetic_strain_ratio_bend", max_ratio_[1]},
+                   {"max_kinetic_strain_ratio_deploy", max_ratio_[2]},
+                   {"max_kinetic_strain_ratio_relax", max_ratio_[3]}},
                   {{"scene", s_.scene_text},
                    {"scene_kind", "deployment"},
                    {"stent_file", s_.stent_file},

@@ -93,15 +93,17 @@ void write_art(const std::string& path) {
 }
 
 int run(const std::string& args, std::string* err = nullptr) {
-  const std::string cmd = kBin + " " + args + " 2> cli_post_stderr.txt";
+  // per-process capture file: the tests of this binary run in parallel under ctest -j
+  const std::string errf = "cli_post_stderr_" + std::to_string(::getpid()) + ".txt";
+  const std::string cmd = kBin + " " + args + " 2> " + errf;
   const int st = std::system(cmd.c_str());
   if (err) {
-    std::ifstream in("cli_post_stderr.txt");
+    std::ifstream in(errf);
     std::stringstream ss;
     ss << in.rdbuf();
     *err = ss.str();
   }
-  std::remove("cli_post_stderr.txt");
+  std::remove(errf.c_str());
   return WEXITSTATUS(st);
 }
 
@@ -202,10 +204,11 @@ TEST(BraidPostCli, UsageErrorsExit2AndHelpShowsExamples) {
   EXPECT_NE(err.find("two inputs"), std::string::npos) << err;
   EXPECT_EQ(run("a.h5 b.h5 -o x.h5 --station-spacing-mm -1", &err), 2);
   EXPECT_EQ(run("--bogus", &err), 2);
-  const std::string cmd = kBin + " --help > cli_post_help.txt";
+  const std::string helpf = "cli_post_help_" + std::to_string(::getpid()) + ".txt";
+  const std::string cmd = kBin + " --help > " + helpf;
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string help = slurp("cli_post_help.txt");
-  std::remove("cli_post_help.txt");
+  const std::string help = slurp(helpf);
+  std::remove(helpf.c_str());
   EXPECT_NE(help.find("--summary"), std::string::npos);
   EXPECT_NE(help.find("Examples:"), std::string::npos);
 }

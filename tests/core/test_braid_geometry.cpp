@@ -113,7 +113,9 @@ TEST(BraidGeometry, CrossingCountIsAnalytic) {
     EXPECT_EQ(braid_crossing_count(p), expected);
     const Real continuum = nh * nh * p.length * std::tan(p.braid_angle) / (kPi * R);
     EXPECT_NEAR(g.crossings.size(), continuum, nh);
-    if (n_wires == 24) EXPECT_EQ(g.crossings.size(), 420u);
+    if (n_wires == 24) {
+      EXPECT_EQ(g.crossings.size(), 420u);
+    }
     // pairs cross 2 or 3 times; every wire crosses once per level
     std::map<std::pair<int, int>, int> pair_count;
     for (const auto& c : g.crossings) pair_count[{c.wire_a, c.wire_b}]++;

@@ -115,8 +115,9 @@ TEST(MeshDistance, NonConvexSignAndDistance) {
       inside += analytic > 0;
       concave_outside += (analytic < 0 && x.norm() < 5e-3);  // inside the U: outside the mesh
     }
-    if (x.z() > 1.6e-3)  // farther from the caps than the radius: value as the analytic tube
+    if (x.z() > 1.6e-3) {  // farther from the caps than the radius: value as the analytic tube
       EXPECT_NEAR(sd, analytic, 0.01e-3);  // 48-gon: r (1 - cos(pi/48)) = 3.2e-6 m
+    }
   }
   EXPECT_GT(inside, 100);
   EXPECT_GT(concave_outside, 100);

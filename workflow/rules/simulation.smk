@@ -33,6 +33,10 @@ rule sim:
         f"{LOGS}/sim/{{case}}.log",
     benchmark:
         f"{OUT}/benchmarks/sim/{{case}}.tsv"
+    # A killed run continues from its checkpoint (<sim.h5>.ckpt, not a declared output, so
+    # Snakemake keeps it).  Passive OpenMP waiting: spinning threads slow a run many times
+    # over when the cores are shared with other jobs.
     shell:
-        "{input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
-        " --artery {input.artery} --sdf {input.sdf} --threads {threads} > {log} 2>&1"
+        "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
+        "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
+        " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"
