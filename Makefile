@@ -11,6 +11,9 @@ CORES   ?= $(JOBS)
 BUILD   ?= build
 ASAN    ?= build-asan
 SNAKE   := $(PY) -m snakemake
+# OpenMP threads sleep instead of spinning while they wait: on a machine whose cores are
+# shared with other jobs, spinning slows a run many times over (docs/model_rods.md).
+export OMP_WAIT_POLICY ?= passive
 
 .PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench clean
 

@@ -11,8 +11,8 @@ catheter:
   tip_flare_length_mm: 1.0      # choice: the tip opens over 1 mm (no release impulse)
   tip_margin_mm: 0.2
 procedure:                      # choice (not in the paper); quasi-static check: kinetic/strain history
-  crimp_duration_s: 0.03
-  bend_duration_s: 0.01
+  crimp_duration_s: 0.04
+  bend_duration_s: 0.03
   deploy_duration_s: 0.05
   relax_max_s: 0.02
   relax_kinetic_ratio: 1.0e-4
