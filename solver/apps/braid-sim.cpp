@@ -5,11 +5,15 @@
 //                      clamps/drivers, nodal forces/moments, gravity), e.g. the
 //                      verification cases in configs/verification/
 //   scene: deployment  crimp -> bend -> deploy of a stent into an artery (docs/deployment.md)
-// Output: the simulation HDF5 of docs/formats.md, written as <out>.part and renamed.
+//   scene: radial-force  bench test: a free stent in a shrinking and re-expanding rigid
+//                      cylinder; radial force, pressure, length vs diameter (docs/bench_tests.md)
+// Output: the simulation HDF5 of docs/formats.md (a bench HDF5 plus CSV for bench
+// scenes), written as <out>.part and renamed.
 //
 //   braid-sim configs/verification/end_moment.yaml -o results/verification/end_moment.h5
 //   braid-sim configs/verification/helix_relax.yaml -o /tmp/helix.h5 --threads 2
 //   braid-sim SCENE.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5
+//   braid-sim configs/bench/radial_force_quick.yaml -o bench.h5 --stent stent.h5   (+ bench.csv)
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -17,6 +21,7 @@
 
 #include "io/cli.h"
 #include "io/config.h"
+#include "sim/bench_scene.h"
 #include "sim/deploy_scene.h"
 #include "sim/progress.h"
 #include "sim/rod_scene.h"
@@ -27,7 +32,8 @@ namespace {
 const char* kExamples =
     "  braid-sim configs/verification/end_moment.yaml -o end_moment.h5\n"
     "  braid-sim configs/verification/helix_relax.yaml -o helix.h5 --threads 2\n"
-    "  braid-sim deploy.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5\n";
+    "  braid-sim deploy.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5\n"
+    "  braid-sim configs/bench/radial_force_quick.yaml -o bench.h5 --stent stent.h5  (also writes bench.csv)\n";
 
 struct Options {
   std::string stent, artery, sdf;
@@ -73,7 +79,7 @@ int run_rods(const braid::Config& cfg, const braid::Cli& cli, const Options& opt
 }  // namespace
 
 int main(int argc, char** argv) {
-  braid::Cli cli("braid-sim", "Run a braidsim scene (rods or deployment)", kExamples);
+  braid::Cli cli("braid-sim", "Run a braidsim scene (rods, deployment or radial-force)", kExamples);
   cli.add_io("scene YAML", "simulation HDF5 to write");
   cli.add_threads();
   Options opt;
@@ -85,8 +91,15 @@ int main(int argc, char** argv) {
   return cli.run(argc, argv, [&]() -> int {
     if (cli.inputs.size() != 1) throw braid::InputError("expected exactly one scene YAML");
     const braid::Config cfg = braid::Config::load(cli.inputs[0]);
-    const std::string kind = cfg.choice("scene", {"rods", "deployment"});
+    const std::string kind = cfg.choice("scene", {"rods", "deployment", "radial-force"});
     if (kind == "rods") return run_rods(cfg, cli, opt);
+    if (kind == "radial-force") {
+      // 1. strict config, 2. effective parameters printed by the run, 3. load/unload
+      if (!opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after)
+        throw braid::InputError("--artery/--sdf/--restart/--stop-after-steps do not apply to 'scene: radial-force'");
+      const braid::RadialForceSettings s = braid::read_radial_force_settings(cfg, opt.stent);
+      return braid::run_radial_force(s, cli.output, cli.quiet);
+    }
     // scene: deployment — 1. strict config, 2. effective parameters printed by the run,
     // 3. crimp, bend, deploy, relax with frames/history/checkpoints
     const braid::DeploySettings s = braid::read_deploy_settings(cfg, opt.stent, opt.artery, opt.sdf);

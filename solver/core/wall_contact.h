@@ -47,6 +47,7 @@ class WallContact : public ForceTerm {
   // Diagnostics of the last accumulate() (staged, i.e. the trial step).
   int active_contacts(int wall) const;                 ///< nodes in contact with the wall
   Real total_normal_force(int wall) const;             ///< sum of f_n [N]
+  const std::vector<Real>& normal_forces(int wall) const { return walls_.at(wall).fn_staged; }  ///< f_n per node [N]
   const std::vector<Vec3>& tangential_spring(int wall) const;  ///< committed xi per node (empty without friction)
   Real node_stiffness(int node, int wall) const;       ///< k_n used at the node [N/m]
 

@@ -1,0 +1,25 @@
+# Radial-force bench test (ISO 25539 style) of the reduced 12-wire stent, mass-scaled.
+# Keys and units: docs/bench_tests.md.  The stent path is relative to this file;
+# `braid-sim ... --stent FILE` overrides it.
+scene: radial-force
+stent: ../../results/quick/stent.h5
+cylinder:
+  initial_diameter_mm: 5.2     # above the stent OD (raised to envelope + 0.1 mm if smaller)
+  minimum_diameter_mm: 3.0
+  final_diameter_mm: 5.2
+  chronic_diameter_mm: 4.0     # the paper's artery: chronic outward force on unloading
+procedure:                     # choice; quasi-static check: kinetic/strain in the output
+  settle_duration_s: 0.002
+  loading_duration_s: 0.025
+  hold_duration_s: 0.002
+  unloading_duration_s: 0.025
+  samples_per_phase: 41
+contact:
+  wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper
+  cylinder: {mu_stick: 0.0, restitution: 0.1, stiffness_fraction: 0.01}    # frictionless (ISO)
+solver:
+  mass_scaling: 100            # as deploy_quick.yaml
+  integrator:
+    mode: adaptive
+    tolerance: 1.0e-3
+    psi_per_s: 100             # paper

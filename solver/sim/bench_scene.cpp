@@ -1,0 +1,412 @@
+#include "sim/bench_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "core/rod_builder.h"
+#include "core/wall.h"
+#include "core/wall_contact.h"
+#include "io/config.h"
+#include "io/h5.h"
+#include "io/stent_file.h"
+#include "io/version.h"
+#include "sim/progress.h"
+#include "sim/rod_scene.h"
+
+namespace braid {
+
+namespace {
+
+constexpr Real kMm = 1e-3;
+constexpr Real kPi = 3.14159265358979323846;
+
+void read_contact(const Config& c, ContactParams& p) {
+  p.mu_stick = c.non_negative_or("mu_stick", p.mu_stick);
+  p.slip_ratio = c.in_range_or("slip_ratio", 0.0, 1.0, p.slip_ratio);
+  p.restitution = c.in_range_or("restitution", 1e-6, 1.0, p.restitution);
+  p.stiffness_fraction = c.positive_or("stiffness_fraction", p.stiffness_fraction);
+  p.k_n = c.positive_or("stiffness_N_per_m", 0.0);
+  p.eps_t = c.positive_or("eps_t_m_per_s", p.eps_t);
+  try {
+    p.validate();
+  } catch (const InputError& e) {
+    c.fail("", e.what());
+  }
+}
+
+/// Piecewise-linear diameter schedule of the test cylinder (header sketch), radii [m].
+struct CylinderSchedule {
+  Real r0 = 0, r_min = 0, r_end = 0;
+  Real t_settle = 0, t_load = 0, t_hold = 0, t_unload = 0;  // phase end times [s]
+  Real radius(Real t) const {
+    if (t <= t_settle) return r0;
+    if (t <= t_load) return r0 + (r_min - r0) * (t - t_settle) / (t_load - t_settle);
+    if (t <= t_hold) return r_min;
+    if (t <= t_unload) return r_min + (r_end - r_min) * (t - t_hold) / (t_unload - t_hold);
+    return r_end;
+  }
+  Real rate(Real t) const {
+    if (t > t_settle && t < t_load) return (r_min - r0) / (t_load - t_settle);
+    if (t > t_hold && t < t_unload) return (r_end - r_min) / (t_unload - t_hold);
+    return 0;
+  }
+};
+
+/// The inside of a cylinder about the z axis with radius r(t); the wall material moves
+/// radially at dr/dt.
+class TestCylinder : public Wall {
+ public:
+  explicit TestCylinder(const CylinderSchedule& s) : s_(s) {}
+  bool sample(const Vec3& x, Real t, WallSample& out) const override {
+    const Real rho = std::hypot(x.x(), x.y());
+    const Vec3 er = rho > 0 ? Vec3(x.x() / rho, x.y() / rho, 0) : Vec3::UnitX();
+    out.distance = s_.radius(t) - rho;
+    out.normal = -er;
+    out.velocity = s_.rate(t) * er;
+    return true;
+  }
+
+ private:
+  CylinderSchedule s_;
+};
+
+struct Sample {
+  Real time = 0, diameter = 0, force = 0, pressure = 0, length = 0, mean_diameter = 0;
+  Real contact_length = 0, kinetic = 0, strain = 0, friction = 0, damping = 0, external = 0;
+  int contacts = 0, phase = 0;  // 0 loading, 1 unloading
+};
+
+/// Linear interpolation of y at x over the samples of one phase (NaN outside the range).
+Real interpolate(const std::vector<Sample>& rows, int phase, Real x, Real Sample::*y) {
+  const Sample* prev = nullptr;
+  for (const Sample& r : rows) {
+    if (r.phase != phase) continue;
+    if (prev && (prev->diameter - x) * (r.diameter - x) <= 0 && prev->diameter != r.diameter) {
+      const Real u = (x - prev->diameter) / (r.diameter - prev->diameter);
+      return prev->*y + u * (r.*y - prev->*y);
+    }
+    prev = &r;
+  }
+  return std::numeric_limits<Real>::quiet_NaN();
+}
+
+std::string csv_path_for(const std::string& output) {
+  const size_t dot = output.rfind('.'), slash = output.rfind('/');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) return output.substr(0, dot) + ".csv";
+  return output + ".csv";
+}
+
+}  // namespace
+
+RadialForceSettings read_radial_force_settings(const Config& cfg, const std::string& stent_override) {
+  RadialForceSettings s;
+  {
+    std::ifstream in(cfg.file());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    s.scene_text = ss.str();
+  }
+  cfg.choice("scene", {"radial-force"});
+  if (stent_override.empty()) {
+    s.stent_file = cfg.path("stent");
+    if (!std::ifstream(s.stent_file)) cfg.fail("stent", "file not found: " + s.stent_file);
+  } else {
+    if (cfg.has("stent")) cfg.get<std::string>("stent");  // the command line wins
+    s.stent_file = stent_override;
+    if (!std::ifstream(s.stent_file)) throw InputError("--stent: file not found: " + s.stent_file);
+  }
+
+  const Config cyl = cfg.child("cylinder");
+  s.initial_diameter = kMm * cyl.non_negative_or("initial_diameter_mm", 0.0);
+  s.minimum_diameter = kMm * cyl.positive("minimum_diameter_mm");
+  s.final_diameter = kMm * cyl.non_negative_or("final_diameter_mm", 0.0);
+  s.chronic_diameter = kMm * cyl.positive_or("chronic_diameter_mm", 4.0);
+  if (s.initial_diameter > 0 && s.minimum_diameter >= s.initial_diameter)
+    cyl.fail("minimum_diameter_mm", "must be smaller than initial_diameter_mm");
+  if (s.final_diameter > 0 && s.final_diameter <= s.minimum_diameter)
+    cyl.fail("final_diameter_mm", "must be larger than minimum_diameter_mm");
+
+  const Config proc = cfg.child("procedure");
+  s.settle_duration = proc.non_negative_or("settle_duration_s", s.settle_duration);
+  s.load_duration = proc.positive("loading_duration_s");
+  s.hold_duration = proc.non_negative_or("hold_duration_s", s.hold_duration);
+  s.unload_duration = proc.positive("unloading_duration_s");
+  s.samples_per_phase = proc.get_or<int>("samples_per_phase", s.samples_per_phase);
+  if (s.samples_per_phase < 2 || s.samples_per_phase > 100000) proc.fail("samples_per_phase", "must be in [2, 100000]");
+
+  s.wall_contact.mu_stick = 0;  // frictionless unless set
+  if (cfg.has("contact")) {
+    const Config c = cfg.child("contact");
+    if (c.has("wire_wire")) {
+      const Config w = c.child("wire_wire");
+      s.wire_wire = w.get_or<bool>("enabled", true);
+      read_contact(w, s.wire_contact.contact);
+      s.wire_contact.skin = kMm * w.non_negative_or("skin_mm", 0.0);
+      s.wire_contact.exclude_neighbours = w.get_or<int>("exclude_neighbours", s.wire_contact.exclude_neighbours);
+      if (s.wire_contact.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
+    }
+    if (c.has("cylinder")) read_contact(c.child("cylinder"), s.wall_contact);
+  }
+  if (cfg.has("solver")) {
+    const Config sol = cfg.child("solver");
+    s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
+    s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
+    if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
+  }
+  cfg.check_unused();
+  return s;
+}
+
+std::string describe(const RadialForceSettings& s) {
+  std::ostringstream os;
+  os << "radial-force scene (SI units)\n  stent " << s.stent_file << "\n"
+     << "  cylinder: diameter " << (s.initial_diameter > 0 ? std::to_string(s.initial_diameter) : "envelope+1e-4")
+     << " -> " << s.minimum_diameter << " -> "
+     << (s.final_diameter > 0 ? std::to_string(s.final_diameter) : "initial") << " m; chronic outward force at "
+     << s.chronic_diameter << " m\n"
+     << "  procedure: settle " << s.settle_duration << " s, load " << s.load_duration << " s, hold "
+     << s.hold_duration << " s, unload " << s.unload_duration << " s, " << s.samples_per_phase
+     << " samples per phase\n"
+     << "  wire-wire contact: " << (s.wire_wire ? "on" : "off") << ", mu_stick " << s.wire_contact.contact.mu_stick
+     << ", e " << s.wire_contact.contact.restitution << "\n"
+     << "  cylinder contact: mu_stick " << s.wall_contact.mu_stick << ", e " << s.wall_contact.restitution << "\n"
+     << "  mass scaling " << s.mass_scaling << ", psi " << s.integrator.psi << " 1/s, tolerance "
+     << s.integrator.tolerance << "\n";
+  return os.str();
+}
+
+int run_radial_force(const RadialForceSettings& s, const std::string& output, bool quiet) {
+  // 1. the stent, axis z as in the file
+  const StentData stent = read_stent(s.stent_file);
+  const BraidGeometry& g = stent.geometry;
+  std::vector<WireInput> wires(g.wire_first_node.size());
+  Real rho_max = 0;
+  for (size_t w = 0; w < wires.size(); ++w) {
+    WireInput& in = wires[w];
+    in.hand = g.wire_hand[w];
+    for (int i = g.wire_first_node[w]; i < g.wire_first_node[w] + g.wire_node_count[w]; ++i) {
+      rho_max = std::max(rho_max, std::hypot(g.position[i].x(), g.position[i].y()));
+      in.current.x.push_back(g.position[i]);
+      in.current.R.push_back(g.triad[i]);
+      in.reference.x.push_back(g.ref_position[i]);
+      in.reference.R.push_back(g.ref_triad[i]);
+    }
+  }
+  const Real rw = 0.5 * stent.wire_diameter;
+  const Section sec = circular_section(stent.wire_diameter, stent.youngs_modulus, stent.shear_modulus, stent.density);
+  MassOptions mass;
+  mass.mass_scaling = s.mass_scaling;
+  mass.sphere_radius = s.sphere_radius;
+  RodState state;
+  const RodModel model = rod_model({sec}, wires, mass, state);
+  const int n = model.num_nodes();
+
+  // 2. the cylinder: starts clear of the stent (no initial impulse)
+  CylinderSchedule sched;
+  sched.r0 = std::max(0.5 * s.initial_diameter, rho_max + rw + 0.05e-3);
+  sched.r_min = 0.5 * s.minimum_diameter;
+  sched.r_end = s.final_diameter > 0 ? 0.5 * s.final_diameter : sched.r0;
+  if (sched.r_min >= sched.r0)
+    throw InputError("cylinder.minimum_diameter_mm: must be below the stent's outer envelope " +
+                     std::to_string(2e3 * sched.r0) + " mm");
+  if (sched.r_min <= 2 * rw) throw InputError("cylinder.minimum_diameter_mm: smaller than two wire diameters");
+  sched.t_settle = s.settle_duration;
+  sched.t_load = sched.t_settle + s.load_duration;
+  sched.t_hold = sched.t_load + s.hold_duration;
+  sched.t_unload = sched.t_hold + s.unload_duration;
+
+  // 3. force terms and integrator
+  Integrator integ(model, state, s.integrator);
+  std::unique_ptr<WireContact> wire;
+  if (s.wire_wire) {
+    wire = std::make_unique<WireContact>(model, s.wire_contact);
+    integ.add_term(wire.get());
+  }
+  WallContact walls(model);
+  walls.add_wall(std::make_shared<TestCylinder>(sched), s.wall_contact, "cylinder");
+  integ.add_term(&walls);
+  integ.initialize();
+  if (!quiet)
+    std::cerr << describe(s) << "  model: " << model.wires.size() << " wires, " << n << " nodes; cylinder "
+              << 2e3 * sched.r0 << " -> " << 2e3 * sched.r_min << " -> " << 2e3 * sched.r_end
+              << " mm; element stability bound " << integ.stable_dt() << " s\n";
+
+  // 4. march, sampling at equally spaced times (= diameters) of the load and unload phases
+  Progress progress(2.0, quiet);
+  H5Writer h5(output, "bench");
+  auto frame = [&](const std::string& label) {
+    std::vector<double> x;
+    for (const Vec3& p : state.x) x.insert(x.end(), {p.x(), p.y(), p.z()});
+    h5.write("/frames/" + label + "/position", x, {size_t(n), 3});
+    h5.attr("/frames/" + label, "time", state.time);
+    h5.attr("/frames/" + label, "diameter", 2 * sched.radius(state.time));
+  };
+  // The wall force is averaged over the interval since the previous sample (impulse /
+  // time): the instantaneous sum chatters as single nodes touch and leave the wall.
+  Real impulse = 0, t_last = state.time;
+  auto march_to = [&](Real t_end) {
+    while (state.time < t_end) {
+      const Real h = integ.step(t_end - state.time);
+      impulse += h * walls.total_normal_force(0);
+      if (!state.x[0].allFinite()) throw InstabilityError("node 0 position is not finite at t = " + std::to_string(state.time) + " s");
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "t %.4g s | D %.4g mm | dt %.3g s | steps %ld", state.time,
+                    2e3 * sched.radius(state.time), integ.next_dt(), integ.steps());
+      progress.update(state.time / sched.t_unload, buf);
+    }
+  };
+  auto measure = [&](int phase) {
+    Sample r;
+    r.time = state.time;
+    r.phase = phase;
+    r.diameter = 2 * sched.radius(state.time);
+    const std::vector<Real>& fn = walls.normal_forces(0);
+    r.force = state.time > t_last ? impulse / (state.time - t_last) : walls.total_normal_force(0);
+    impulse = 0;
+    t_last = state.time;
+    Real zlo = 1e9, zhi = -1e9, clo = 1e9, chi = -1e9, rho = 0;
+    for (int i = 0; i < n; ++i) {
+      const Vec3& x = state.x[i];
+      zlo = std::min(zlo, x.z());
+      zhi = std::max(zhi, x.z());
+      rho += std::hypot(x.x(), x.y()) / n;
+      if (fn[i] > 0) {
+        ++r.contacts;
+        clo = std::min(clo, x.z());
+        chi = std::max(chi, x.z());
+      }
+    }
+    r.length = zhi - zlo;
+    r.mean_diameter = 2 * rho;
+    r.contact_length = r.contacts > 0 ? chi - clo : 0;
+    // Over the stent length, not the contact band: with discrete node contacts the band is
+    // ill-defined (a single ring of contacts has extent ~0); contact_length is recorded.
+    r.pressure = r.force / (kPi * r.diameter * r.length);
+    const EnergyTally e = integ.energies();
+    r.kinetic = e.kinetic;
+    r.strain = e.strain();
+    r.friction = e.friction_dissipated;
+    r.damping = e.damping_dissipated + e.contact_damping_dissipated;
+    r.external = e.external_work;
+    if (!std::isfinite(r.force) || !std::isfinite(r.strain))
+      throw InstabilityError("force or energy is not finite at t = " + std::to_string(state.time) + " s");
+    return r;
+  };
+
+  frame("initial");
+  march_to(sched.t_settle);
+  const Sample settled = measure(0);
+  frame("settled");
+  std::vector<Sample> rows;
+  const int m = s.samples_per_phase;
+  for (int k = 0; k < m; ++k) {
+    march_to(sched.t_settle + (sched.t_load - sched.t_settle) * k / (m - 1));
+    rows.push_back(measure(0));
+  }
+  march_to(sched.t_hold);
+  frame("minimum");
+  for (int k = 0; k < m; ++k) {
+    march_to(sched.t_hold + (sched.t_unload - sched.t_hold) * k / (m - 1));
+    rows.push_back(measure(1));
+  }
+  frame("final");
+
+  // 5. derived numbers, then write the HDF5 and the CSV
+  // quasi-static check over the samples that carry load (strain > 1 % of its peak)
+  Real max_ratio = 0, peak_strain = 0;
+  for (const Sample& r : rows) peak_strain = std::max(peak_strain, r.strain);
+  for (const Sample& r : rows)
+    if (r.strain > 0.01 * peak_strain) max_ratio = std::max(max_ratio, r.kinetic / r.strain);
+  const Real cof = interpolate(rows, 1, s.chronic_diameter, &Sample::force);
+  const Real rrf = interpolate(rows, 0, s.chronic_diameter, &Sample::force);
+  const Real cof_p = interpolate(rows, 1, s.chronic_diameter, &Sample::pressure);
+  const Real rrf_p = interpolate(rows, 0, s.chronic_diameter, &Sample::pressure);
+  auto column = [&](const char* name, Real Sample::*f) {
+    std::vector<double> v;
+    for (const Sample& r : rows) v.push_back(r.*f);
+    h5.write(std::string("/") + name, v);
+  };
+  column("time", &Sample::time);
+  column("diameter", &Sample::diameter);
+  column("radial_force", &Sample::force);
+  column("pressure", &Sample::pressure);
+  column("length", &Sample::length);
+  column("mean_diameter", &Sample::mean_diameter);
+  column("contact_length", &Sample::contact_length);
+  column("kinetic", &Sample::kinetic);
+  column("strain", &Sample::strain);
+  column("friction_dissipated", &Sample::friction);
+  column("damping_dissipated", &Sample::damping);
+  column("external_work", &Sample::external);
+  std::vector<double> fs;
+  std::vector<int64_t> contacts;
+  std::vector<std::string> phase;
+  for (const Sample& r : rows) {
+    fs.push_back(1 - r.length / settled.length);
+    contacts.push_back(r.contacts);
+    phase.push_back(r.phase == 0 ? "loading" : "unloading");
+  }
+  h5.write("/foreshortening", fs);
+  h5.write("/contacts", contacts);
+  h5.write_strings("/phase", phase);
+  h5.attr("/", "settled_length", settled.length);
+  h5.attr("/", "settled_mean_diameter", settled.mean_diameter);
+  h5.attr("/", "chronic_diameter", s.chronic_diameter);
+  h5.attr("/", "chronic_outward_force", cof);
+  h5.attr("/", "chronic_outward_pressure", cof_p);
+  h5.attr("/", "radial_resistive_force", rrf);
+  h5.attr("/", "radial_resistive_pressure", rrf_p);
+  h5.attr("/", "max_kinetic_strain_ratio", max_ratio);
+  h5.attr("/", "mass_scaling", s.mass_scaling);
+  h5.attr("/", "wire_diameter", stent.wire_diameter);
+  h5.attr("/", "n_wires", int64_t(stent.n_wires));
+  h5.attr("/", "braid_angle", stent.braid_angle);
+  h5.attr("/", "stent_outer_diameter", stent.outer_diameter);
+  h5.attr("/", "stent_length", stent.length);
+  h5.attr("/", "youngs_modulus", stent.youngs_modulus);
+  h5.attr("/", "shear_modulus", stent.shear_modulus);
+  h5.attr("/", "steps", int64_t(integ.steps()));
+  h5.attr("/", "wall_time", progress.elapsed());
+  h5.attr("/", "scene", s.scene_text);
+  h5.attr("/", "scene_kind", "radial-force");
+  h5.attr("/", "stent_file", s.stent_file);
+  h5.attr("/", "version", BRAID_VERSION);
+  h5.attr("/", "commit", BRAID_GIT_COMMIT);
+
+  const std::string csv = s.csv_file.empty() ? csv_path_for(output) : s.csv_file;
+  {
+    std::ofstream out(csv + ".part");
+    out << "phase,time_s,diameter_mm,radial_force_N,pressure_Pa,length_mm,foreshortening,mean_diameter_mm,"
+           "contact_length_mm,contacts,kinetic_J,strain_J,friction_dissipated_J\n";
+    char line[400];
+    for (size_t k = 0; k < rows.size(); ++k) {
+      const Sample& r = rows[k];
+      std::snprintf(line, sizeof line, "%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g\n",
+                    phase[k].c_str(), r.time, 1e3 * r.diameter, r.force, r.pressure, 1e3 * r.length, fs[k],
+                    1e3 * r.mean_diameter, 1e3 * r.contact_length, r.contacts, r.kinetic, r.strain, r.friction);
+      out << line;
+    }
+    if (!out) throw RuntimeError(csv + ": cannot write");
+  }
+  h5.finish();
+  if (std::rename((csv + ".part").c_str(), csv.c_str()) != 0) throw RuntimeError(csv + ": cannot rename");
+
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "done: %ld steps, settled length %.4g mm; at D = %.3g mm: loading %.4g N, unloading (COF) %.4g N "
+                "(%.4g Pa); max kinetic/strain %.3g",
+                integ.steps(), 1e3 * settled.length, 1e3 * s.chronic_diameter, rrf, cof, cof_p, max_ratio);
+  progress.done(buf);
+  if (max_ratio > 0.05 && !quiet)
+    std::cerr << "braid-sim: warning: kinetic/strain energy ratio reached " << max_ratio
+              << ": not quasi-static; slow the cylinder or raise the damping\n";
+  return kExitOk;
+}
+
+}  // namespace braid

@@ -1,0 +1,99 @@
+// braid-sim `scene: radial-force` end to end on a tiny stent (12 wires, 10 mm, 1 mm
+// elements, mass scaling 1000; a 6-wire braid has too few crossings to hold together:
+// its free ends curl inwards): the bench HDF5 and CSV are written, the radial force is never negative
+// and rises as the cylinder shrinks, the stent lengthens as it is crimped as the
+// constant-wire-length kinematics of a braid predict, and bad scenes exit 2 naming the key
+// with no output left behind.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cli_util.h"
+#include "io/h5.h"
+
+namespace {
+
+const std::string kBin = BRAID_BIN_DIR;
+
+class BenchCli : public braid_test::ScratchTest {
+ protected:
+  void make_stent() {
+    write("stent.yaml",
+          "kind: stent\nn_wires: 12\nouter_diameter_mm: 5\nlength_mm: 10\nbraid_angle_deg: 45\n"
+          "wire_diameter_mm: 0.04\nmaterial:\n  youngs_modulus_GPa: 225\n  shear_modulus_GPa: 98\n"
+          "  density_kg_m3: 9130\nelement_length_mm: 1.0\n");
+    ASSERT_EQ(run(kBin + "/braid-geometry " + at("stent.yaml") + " -o " + at("stent.h5")).code, 0);
+  }
+  std::string scene(const std::string& extra = "", const std::string& cylinder = "minimum_diameter_mm: 3.0") {
+    return write("scene.yaml",
+                 "scene: radial-force\nstent: stent.h5\n"
+                 "cylinder: {initial_diameter_mm: 5.2, " + cylinder + ", chronic_diameter_mm: 4.0}\n"
+                 "procedure: {settle_duration_s: 0.005, loading_duration_s: 0.05, hold_duration_s: 0.005, "
+                 "unloading_duration_s: 0.05, samples_per_phase: 21}\n"
+                 "solver: {mass_scaling: 1000}\n" + extra);
+  }
+};
+
+}  // namespace
+
+TEST_F(BenchCli, RadialForceRisesAndStentLengthensAsCrimped) {
+  make_stent();
+  const auto r = run(kBin + "/braid-sim " + scene() + " -o " + at("bench.h5") + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(braid_test::fs::exists(at("bench.csv")));
+  braid::H5Reader h(at("bench.h5"));
+  h.expect_kind("bench");
+  const auto D = h.doubles("/diameter"), F = h.doubles("/radial_force"), L = h.doubles("/length"),
+             Dm = h.doubles("/mean_diameter"), p = h.doubles("/pressure");
+  const auto phase = h.strings("/phase");
+  ASSERT_EQ(D.size(), 42u);
+  ASSERT_EQ(phase.size(), 42u);
+  EXPECT_EQ(phase.front(), "loading");
+  EXPECT_EQ(phase.back(), "unloading");
+  for (size_t k = 0; k < F.size(); ++k) {
+    EXPECT_GE(F[k], 0) << k;
+    EXPECT_GE(p[k], 0) << k;
+  }
+  // loading: no force above the stent, a force that grows as the diameter shrinks
+  EXPECT_EQ(F[0], 0);
+  const size_t at432 = 8, at377 = 13, atmin = 20;  // sample k at D = 5.2 - 0.11 k mm
+  EXPECT_NEAR(D[atmin], 3.0e-3, 1e-9);
+  EXPECT_GT(F[at432], 0);
+  EXPECT_GT(F[at377], F[at432]);
+  EXPECT_GT(F[atmin], F[at377]);
+  EXPECT_GT(F[atmin], 1e-3);  // tens of mN for twelve 40 um wires
+  // foreshortening: with constant wire length and turns, D ~ sin(beta), L ~ cos(beta);
+  // measured wire-centre diameter and length at the minimum vs the settled state
+  const double L0 = h.attr_double("/", "settled_length"), D0 = h.attr_double("/", "settled_mean_diameter");
+  const double b0 = h.attr_double("/", "braid_angle");
+  const double sb = Dm[atmin] / D0 * std::sin(b0);
+  const double L_theory = L0 * std::sqrt(1 - sb * sb) / std::cos(b0);
+  EXPECT_GT(L[atmin], L0 * 1.05);                 // crimping lengthens the braid
+  EXPECT_NEAR(L[atmin] / L_theory, 1.0, 0.06);    // within 6 % of the kinematics (measured -3.7 %)
+  // the chronic outward force at 4 mm is reported and is below the loading force there
+  const double cof = h.attr_double("/", "chronic_outward_force"), rrf = h.attr_double("/", "radial_resistive_force");
+  EXPECT_GE(cof, 0);
+  EXPECT_GT(rrf, 0);
+  EXPECT_LE(cof, rrf * 1.05);
+}
+
+TEST_F(BenchCli, BadSceneExits2NamingTheKey) {
+  make_stent();
+  struct Case {
+    std::string extra, cylinder, key;
+  } cases[] = {{"typo_key: 1\n", "minimum_diameter_mm: 3.0", "typo_key"},
+               {"", "minimum_diameter_mm: 6.0", "minimum_diameter_mm"},
+               {"", "minimum_diameter_mm: 3.0, final_diameter_mm: 2.0", "final_diameter_mm"},
+               {"contact: {cylinder: {mu_stick: -1}}\n", "minimum_diameter_mm: 3.0", "mu_stick"},
+               {"", "minimum_diameter_mm: 3.0, wall_mm: 1", "wall_mm"}};
+  for (const auto& c : cases) {
+    const auto r = run(kBin + "/braid-sim " + scene(c.extra, c.cylinder) + " -o " + at("bad.h5"));
+    EXPECT_EQ(r.code, 2) << c.extra << c.cylinder << r.err;
+    EXPECT_NE(r.err.find(c.key), std::string::npos) << r.err;
+    EXPECT_FALSE(braid_test::fs::exists(at("bad.h5")));
+    EXPECT_FALSE(braid_test::fs::exists(at("bad.h5.part")));
+    EXPECT_FALSE(braid_test::fs::exists(at("bad.csv")));
+  }
+  const auto a = run(kBin + "/braid-sim " + scene() + " -o " + at("bad.h5") + " --sdf x.h5");
+  EXPECT_EQ(a.code, 2) << a.err;
+}
