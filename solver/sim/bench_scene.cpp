@@ -40,20 +40,26 @@ void read_contact(const Config& c, ContactParams& p) {
   }
 }
 
-/// Piecewise-linear diameter schedule of the test cylinder (header sketch), radii [m].
+/// Diameter schedule of the test cylinder (header sketch), radii [m].  Each ramp is a C1
+/// smoothstep 3u^2 - 2u^3: the wall starts and stops without a velocity jump (a jump makes
+/// the mass-scaled stent bounce off the wall at first contact and at the reversal).
 struct CylinderSchedule {
   Real r0 = 0, r_min = 0, r_end = 0;
   Real t_settle = 0, t_load = 0, t_hold = 0, t_unload = 0;  // phase end times [s]
+  static Real ramp(Real u) { return u * u * (3 - 2 * u); }
+  static Real ramp_rate(Real u) { return 6 * u * (1 - u); }
   Real radius(Real t) const {
     if (t <= t_settle) return r0;
-    if (t <= t_load) return r0 + (r_min - r0) * (t - t_settle) / (t_load - t_settle);
+    if (t <= t_load) return r0 + (r_min - r0) * ramp((t - t_settle) / (t_load - t_settle));
     if (t <= t_hold) return r_min;
-    if (t <= t_unload) return r_min + (r_end - r_min) * (t - t_hold) / (t_unload - t_hold);
+    if (t <= t_unload) return r_min + (r_end - r_min) * ramp((t - t_hold) / (t_unload - t_hold));
     return r_end;
   }
   Real rate(Real t) const {
-    if (t > t_settle && t < t_load) return (r_min - r0) / (t_load - t_settle);
-    if (t > t_hold && t < t_unload) return (r_end - r_min) / (t_unload - t_hold);
+    if (t > t_settle && t < t_load)
+      return (r_min - r0) * ramp_rate((t - t_settle) / (t_load - t_settle)) / (t_load - t_settle);
+    if (t > t_hold && t < t_unload)
+      return (r_end - r_min) * ramp_rate((t - t_hold) / (t_unload - t_hold)) / (t_unload - t_hold);
     return 0;
   }
 };
@@ -237,7 +243,7 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
               << 2e3 * sched.r0 << " -> " << 2e3 * sched.r_min << " -> " << 2e3 * sched.r_end
               << " mm; element stability bound " << integ.stable_dt() << " s\n";
 
-  // 4. march, sampling at equally spaced times (= diameters) of the load and unload phases
+  // 4. march, sampling at equally spaced diameters of the load and unload phases
   Progress progress(2.0, quiet);
   H5Writer h5(output, "bench");
   auto frame = [&](const std::string& label) {
@@ -305,14 +311,24 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
   frame("settled");
   std::vector<Sample> rows;
   const int m = s.samples_per_phase;
+  // time at which a smoothstep ramp has covered the fraction f (Newton on 3u^2 - 2u^3 = f)
+  auto ramp_time = [](Real f) {
+    Real u = f;
+    for (int it = 0; it < 60; ++it) {
+      const Real d = CylinderSchedule::ramp_rate(u);
+      if (d <= 0) break;
+      u = std::clamp(u - (CylinderSchedule::ramp(u) - f) / d, Real(0), Real(1));
+    }
+    return u;
+  };
   for (int k = 0; k < m; ++k) {
-    march_to(sched.t_settle + (sched.t_load - sched.t_settle) * k / (m - 1));
+    march_to(sched.t_settle + (sched.t_load - sched.t_settle) * ramp_time(Real(k) / (m - 1)));
     rows.push_back(measure(0));
   }
   march_to(sched.t_hold);
   frame("minimum");
   for (int k = 0; k < m; ++k) {
-    march_to(sched.t_hold + (sched.t_unload - sched.t_hold) * k / (m - 1));
+    march_to(sched.t_hold + (sched.t_unload - sched.t_hold) * ramp_time(Real(k) / (m - 1)));
     rows.push_back(measure(1));
   }
   frame("final");

@@ -5,9 +5,9 @@
 //
 //        D(t)
 //   D_0  ----\                      /----  D_end          settle : D_0, stent relaxes
-//             \                    /                      load   : D_0 -> D_min (linear)
+//             \                    /                      load   : D_0 -> D_min (smoothstep)
 //              \                  /                       hold   : D_min
-//   D_min       \________________/                        unload : D_min -> D_end (linear)
+//   D_min       \________________/                        unload : D_min -> D_end (smoothstep)
 //        settle   load     hold   unload
 //
 // and the wall acts on the wire nodes through the node-wall contact law (frictionless

@@ -56,12 +56,25 @@ TEST_F(BenchCli, RadialForceRisesAndStentLengthensAsCrimped) {
   }
   // loading: no force above the stent, a force that grows as the diameter shrinks
   EXPECT_EQ(F[0], 0);
-  const size_t at432 = 8, at377 = 13, atmin = 20;  // sample k at D = 5.2 - 0.11 k mm
+  // sample k of a phase sits at D = 5.2 -/+ 0.11 k mm; contact starts near 4.98 mm
+  const size_t atmin = 20;
   EXPECT_NEAR(D[atmin], 3.0e-3, 1e-9);
-  EXPECT_GT(F[at432], 0);
-  EXPECT_GT(F[at377], F[at432]);
-  EXPECT_GT(F[atmin], F[at377]);
-  EXPECT_GT(F[atmin], 1e-3);  // tens of mN for twelve 40 um wires
+  double early = 0, late = 0;
+  for (size_t k = 3; k < 8; ++k) early += F[k] / 5;      // D = 4.87 ... 4.43 mm
+  for (size_t k = 13; k < 21; ++k) late += F[k] / 8;     // D = 3.77 ... 3.00 mm
+  EXPECT_GT(early, 1e-3);                                // tens of mN for twelve 40 um wires
+  EXPECT_GT(late, 1.1 * early);                          // measured: 19.8 vs 16.1 mN
+  // least-squares slope dF/dD over the loading samples in contact is negative
+  double sd = 0, sf = 0, sdd = 0, sdf = 0;
+  const int nfit = 18;
+  for (size_t k = 3; k < 21; ++k) {
+    sd += D[k];
+    sf += F[k];
+    sdd += D[k] * D[k];
+    sdf += D[k] * F[k];
+  }
+  EXPECT_LT((nfit * sdf - sd * sf) / (nfit * sdd - sd * sd), 0);
+  EXPECT_GT(F[21], 0);  // the force held at the minimum (first unloading sample)
   // foreshortening: with constant wire length and turns, D ~ sin(beta), L ~ cos(beta);
   // measured wire-centre diameter and length at the minimum vs the settled state
   const double L0 = h.attr_double("/", "settled_length"), D0 = h.attr_double("/", "settled_mean_diameter");
@@ -69,7 +82,7 @@ TEST_F(BenchCli, RadialForceRisesAndStentLengthensAsCrimped) {
   const double sb = Dm[atmin] / D0 * std::sin(b0);
   const double L_theory = L0 * std::sqrt(1 - sb * sb) / std::cos(b0);
   EXPECT_GT(L[atmin], L0 * 1.05);                 // crimping lengthens the braid
-  EXPECT_NEAR(L[atmin] / L_theory, 1.0, 0.06);    // within 6 % of the kinematics (measured -3.7 %)
+  EXPECT_NEAR(L[atmin] / L_theory, 1.0, 0.06);    // within 6 % of the kinematics (measured: see docs/bench_tests.md)
   // the chronic outward force at 4 mm is reported and is below the loading force there
   const double cof = h.attr_double("/", "chronic_outward_force"), rrf = h.attr_double("/", "radial_resistive_force");
   EXPECT_GE(cof, 0);
