@@ -3,6 +3,7 @@
 #   make paper    the full-resolution paper sweep (results/paper/)
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
 #   make bench    the benchmarks (results/bench/)
+#   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 # Python always runs under Debian's interpreter (/usr/bin/python3), never `python3` on PATH.
 
 PY      ?= /usr/bin/python3
@@ -12,7 +13,7 @@ BUILD   ?= build
 ASAN    ?= build-asan
 SNAKE   := $(PY) -m snakemake
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench bench-tests clean
 
 all: quick
 
@@ -56,6 +57,13 @@ test-workflow: build
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && "$$b" --benchmark_out=results/bench/$$(basename $$b).json --benchmark_out_format=json; done; true
+
+bench-tests: build
+	@mkdir -p results/bench_tests
+	$(BUILD)/bin/braid-geometry configs/stents/quick.yaml -o results/bench_tests/stent_quick.h5
+	$(BUILD)/bin/braid-sim configs/bench/radial_force_quick.yaml -o results/bench_tests/rf_quick.h5 \
+	    --stent results/bench_tests/stent_quick.h5 --threads 1
+	$(PY) analysis/scripts/bench_compare.py results/bench_tests/rf_quick.h5 --figure results/bench_tests/rf_quick.png
 
 clean:
 	rm -rf $(BUILD) $(ASAN)
