@@ -8,11 +8,11 @@ cylinder:
   minimum_diameter_mm: 3.0
   final_diameter_mm: 5.2
   chronic_diameter_mm: 4.0     # the paper's artery: chronic outward force on unloading
-procedure:                     # choice; quasi-static check: kinetic/strain in the output
+procedure:                     # choice: 0.1 s ramps are quasi-static (kinetic/strain <= 0.08, docs/bench_tests.md)
   settle_duration_s: 0.002
-  loading_duration_s: 0.025
+  loading_duration_s: 0.1
   hold_duration_s: 0.002
-  unloading_duration_s: 0.025
+  unloading_duration_s: 0.1
   samples_per_phase: 41
 contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper
