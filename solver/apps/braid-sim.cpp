@@ -7,6 +7,8 @@
 //   scene: deployment  crimp -> bend -> deploy of a stent into an artery (docs/deployment.md)
 //   scene: radial-force  bench test: a free stent in a shrinking and re-expanding rigid
 //                      cylinder; radial force, pressure, length vs diameter (docs/bench_tests.md)
+//   scene: flexural-rigidity  bench test: the free stent bent by prescribed end rotations;
+//                      moment vs curvature (docs/bench_tests.md)
 // Output: the simulation HDF5 of docs/formats.md (a bench HDF5 plus CSV for bench
 // scenes), written as <out>.part and renamed.
 //
@@ -91,12 +93,14 @@ int main(int argc, char** argv) {
   return cli.run(argc, argv, [&]() -> int {
     if (cli.inputs.size() != 1) throw braid::InputError("expected exactly one scene YAML");
     const braid::Config cfg = braid::Config::load(cli.inputs[0]);
-    const std::string kind = cfg.choice("scene", {"rods", "deployment", "radial-force"});
+    const std::string kind = cfg.choice("scene", {"rods", "deployment", "radial-force", "flexural-rigidity"});
     if (kind == "rods") return run_rods(cfg, cli, opt);
-    if (kind == "radial-force") {
+    if (kind == "radial-force" || kind == "flexural-rigidity") {
       // 1. strict config, 2. effective parameters printed by the run, 3. load/unload
       if (!opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after)
-        throw braid::InputError("--artery/--sdf/--restart/--stop-after-steps do not apply to 'scene: radial-force'");
+        throw braid::InputError("--artery/--sdf/--restart/--stop-after-steps do not apply to 'scene: " + kind + "'");
+      if (kind == "flexural-rigidity")
+        return braid::run_flexural(braid::read_flexural_settings(cfg, opt.stent), cli.output, cli.quiet);
       const braid::RadialForceSettings s = braid::read_radial_force_settings(cfg, opt.stent);
       return braid::run_radial_force(s, cli.output, cli.quiet);
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -102,6 +103,57 @@ Real interpolate(const std::vector<Sample>& rows, int phase, Real x, Real Sample
   return std::numeric_limits<Real>::quiet_NaN();
 }
 
+void read_wire_wire(const Config& c, bool& enabled, WireContactParams& wp) {
+  const Config w = c.child("wire_wire");
+  enabled = w.get_or<bool>("enabled", true);
+  read_contact(w, wp.contact);
+  wp.skin = kMm * w.non_negative_or("skin_mm", 0.0);
+  wp.exclude_neighbours = w.get_or<int>("exclude_neighbours", wp.exclude_neighbours);
+  if (wp.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string stent_path(const Config& cfg, const std::string& override_path) {
+  if (override_path.empty()) {
+    const std::string p = cfg.path("stent");
+    if (!std::ifstream(p)) cfg.fail("stent", "file not found: " + p);
+    return p;
+  }
+  if (cfg.has("stent")) cfg.get<std::string>("stent");  // the command line wins
+  if (!std::ifstream(override_path)) throw InputError("--stent: file not found: " + override_path);
+  return override_path;
+}
+
+/// The stent of a stent file as a rod model (axis z as in the file); `rho_max` = largest
+/// node distance from the axis [m].
+RodModel stent_model(const StentData& stent, Real mass_scaling, Real sphere_radius, RodState& state, Real& rho_max) {
+  const BraidGeometry& g = stent.geometry;
+  std::vector<WireInput> wires(g.wire_first_node.size());
+  rho_max = 0;
+  for (size_t w = 0; w < wires.size(); ++w) {
+    WireInput& in = wires[w];
+    in.hand = g.wire_hand[w];
+    for (int i = g.wire_first_node[w]; i < g.wire_first_node[w] + g.wire_node_count[w]; ++i) {
+      rho_max = std::max(rho_max, std::hypot(g.position[i].x(), g.position[i].y()));
+      in.current.x.push_back(g.position[i]);
+      in.current.R.push_back(g.triad[i]);
+      in.reference.x.push_back(g.ref_position[i]);
+      in.reference.R.push_back(g.ref_triad[i]);
+    }
+  }
+  const Section sec = circular_section(stent.wire_diameter, stent.youngs_modulus, stent.shear_modulus, stent.density);
+  MassOptions mass;
+  mass.mass_scaling = mass_scaling;
+  mass.sphere_radius = sphere_radius;
+  return rod_model({sec}, wires, mass, state);
+}
+
 std::string csv_path_for(const std::string& output) {
   const size_t dot = output.rfind('.'), slash = output.rfind('/');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) return output.substr(0, dot) + ".csv";
@@ -112,21 +164,9 @@ std::string csv_path_for(const std::string& output) {
 
 RadialForceSettings read_radial_force_settings(const Config& cfg, const std::string& stent_override) {
   RadialForceSettings s;
-  {
-    std::ifstream in(cfg.file());
-    std::stringstream ss;
-    ss << in.rdbuf();
-    s.scene_text = ss.str();
-  }
+  s.scene_text = file_text(cfg.file());
   cfg.choice("scene", {"radial-force"});
-  if (stent_override.empty()) {
-    s.stent_file = cfg.path("stent");
-    if (!std::ifstream(s.stent_file)) cfg.fail("stent", "file not found: " + s.stent_file);
-  } else {
-    if (cfg.has("stent")) cfg.get<std::string>("stent");  // the command line wins
-    s.stent_file = stent_override;
-    if (!std::ifstream(s.stent_file)) throw InputError("--stent: file not found: " + s.stent_file);
-  }
+  s.stent_file = stent_path(cfg, stent_override);
 
   const Config cyl = cfg.child("cylinder");
   s.initial_diameter = kMm * cyl.non_negative_or("initial_diameter_mm", 0.0);
@@ -149,14 +189,7 @@ RadialForceSettings read_radial_force_settings(const Config& cfg, const std::str
   s.wall_contact.mu_stick = 0;  // frictionless unless set
   if (cfg.has("contact")) {
     const Config c = cfg.child("contact");
-    if (c.has("wire_wire")) {
-      const Config w = c.child("wire_wire");
-      s.wire_wire = w.get_or<bool>("enabled", true);
-      read_contact(w, s.wire_contact.contact);
-      s.wire_contact.skin = kMm * w.non_negative_or("skin_mm", 0.0);
-      s.wire_contact.exclude_neighbours = w.get_or<int>("exclude_neighbours", s.wire_contact.exclude_neighbours);
-      if (s.wire_contact.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
-    }
+    if (c.has("wire_wire")) read_wire_wire(c, s.wire_wire, s.wire_contact);
     if (c.has("cylinder")) read_contact(c.child("cylinder"), s.wall_contact);
   }
   if (cfg.has("solver")) {
@@ -190,27 +223,10 @@ std::string describe(const RadialForceSettings& s) {
 int run_radial_force(const RadialForceSettings& s, const std::string& output, bool quiet) {
   // 1. the stent, axis z as in the file
   const StentData stent = read_stent(s.stent_file);
-  const BraidGeometry& g = stent.geometry;
-  std::vector<WireInput> wires(g.wire_first_node.size());
-  Real rho_max = 0;
-  for (size_t w = 0; w < wires.size(); ++w) {
-    WireInput& in = wires[w];
-    in.hand = g.wire_hand[w];
-    for (int i = g.wire_first_node[w]; i < g.wire_first_node[w] + g.wire_node_count[w]; ++i) {
-      rho_max = std::max(rho_max, std::hypot(g.position[i].x(), g.position[i].y()));
-      in.current.x.push_back(g.position[i]);
-      in.current.R.push_back(g.triad[i]);
-      in.reference.x.push_back(g.ref_position[i]);
-      in.reference.R.push_back(g.ref_triad[i]);
-    }
-  }
   const Real rw = 0.5 * stent.wire_diameter;
-  const Section sec = circular_section(stent.wire_diameter, stent.youngs_modulus, stent.shear_modulus, stent.density);
-  MassOptions mass;
-  mass.mass_scaling = s.mass_scaling;
-  mass.sphere_radius = s.sphere_radius;
   RodState state;
-  const RodModel model = rod_model({sec}, wires, mass, state);
+  Real rho_max = 0;
+  const RodModel model = stent_model(stent, s.mass_scaling, s.sphere_radius, state, rho_max);
   const int n = model.num_nodes();
 
   // 2. the cylinder: starts clear of the stent (no initial impulse)
@@ -422,6 +438,235 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
   if (max_ratio > 0.05 && !quiet)
     std::cerr << "braid-sim: warning: kinetic/strain energy ratio reached " << max_ratio
               << ": not quasi-static; slow the cylinder or raise the damping\n";
+  return kExitOk;
+}
+
+// ------------------------------------------------------------------ flexural rigidity
+
+namespace {
+
+/// Clamps: the end nodes rotate rigidly about y through their end centre (sign -1
+/// proximal, +1 distal) by sign * phi(t).
+class EndRotation : public Kinematics {
+ public:
+  EndRotation(std::vector<int> nodes, std::vector<int> sign, std::vector<Vec3> centre, const RodState& s0,
+              std::function<Real(Real)> phi, std::function<Real(Real)> rate)
+      : nodes_(std::move(nodes)), sign_(std::move(sign)), c_(std::move(centre)), phi_(std::move(phi)),
+        rate_(std::move(rate)) {
+    for (int i : nodes_) {
+      x0_.push_back(s0.x[i]);
+      q0_.push_back(s0.q[i]);
+    }
+  }
+  const std::vector<int>& translated_nodes() const override { return nodes_; }
+  const std::vector<int>& rotated_nodes() const override { return nodes_; }
+  void apply(Real t, RodState& s) const override {
+    const Real phi = phi_(t), w = rate_(t);
+    for (size_t k = 0; k < nodes_.size(); ++k) {
+      const int i = nodes_[k];
+      const Quat r(Eigen::AngleAxis<Real>(sign_[k] * phi, Vec3::UnitY()));
+      s.x[i] = c_[k] + r * (x0_[k] - c_[k]);
+      s.q[i] = (r * q0_[k]).normalized();
+      const Vec3 omega = sign_[k] * w * Vec3::UnitY();
+      s.w[i] = omega;
+      s.v[i] = omega.cross(s.x[i] - c_[k]);
+    }
+  }
+
+ private:
+  std::vector<int> nodes_, sign_;
+  std::vector<Vec3> c_, x0_;
+  std::vector<Quat> q0_;
+  std::function<Real(Real)> phi_, rate_;
+};
+
+}  // namespace
+
+FlexuralSettings read_flexural_settings(const Config& cfg, const std::string& stent_override) {
+  FlexuralSettings s;
+  s.scene_text = file_text(cfg.file());
+  cfg.choice("scene", {"flexural-rigidity"});
+  s.stent_file = stent_path(cfg, stent_override);
+  const Config b = cfg.child("bending");
+  s.end_angle = kPi / 180 * b.in_range("end_angle_deg", 1e-6, 45.0);
+  s.clamp_length = kMm * b.positive_or("clamp_length_mm", 0.5);
+  const Config proc = cfg.child("procedure");
+  s.settle_duration = proc.non_negative_or("settle_duration_s", s.settle_duration);
+  s.load_duration = proc.positive("loading_duration_s");
+  s.hold_duration = proc.non_negative_or("hold_duration_s", s.hold_duration);
+  s.unload_duration = proc.positive("unloading_duration_s");
+  s.samples_per_phase = proc.get_or<int>("samples_per_phase", s.samples_per_phase);
+  if (s.samples_per_phase < 2 || s.samples_per_phase > 100000) proc.fail("samples_per_phase", "must be in [2, 100000]");
+  if (cfg.has("contact")) {
+    const Config c = cfg.child("contact");
+    if (c.has("wire_wire")) read_wire_wire(c, s.wire_wire, s.wire_contact);
+  }
+  if (cfg.has("solver")) {
+    const Config sol = cfg.child("solver");
+    s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
+    s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
+    if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
+  }
+  cfg.check_unused();
+  return s;
+}
+
+int run_flexural(const FlexuralSettings& s, const std::string& output, bool quiet) {
+  // 1. the stent and its clamps
+  const StentData stent = read_stent(s.stent_file);
+  RodState state;
+  Real rho_max = 0;
+  const RodModel model = stent_model(stent, s.mass_scaling, s.sphere_radius, state, rho_max);
+  const int n = model.num_nodes();
+  Real zlo = 1e9, zhi = -1e9;
+  for (const Vec3& x : state.x) {
+    zlo = std::min(zlo, x.z());
+    zhi = std::max(zhi, x.z());
+  }
+  const Vec3 c_prox(0, 0, zlo + 0.5 * s.clamp_length), c_dist(0, 0, zhi - 0.5 * s.clamp_length);
+  const Real L0 = c_dist.z() - c_prox.z();
+  std::vector<int> nodes, sign;
+  std::vector<Vec3> centre;
+  for (int i = 0; i < n; ++i) {
+    if (state.x[i].z() <= zlo + s.clamp_length) {
+      nodes.push_back(i);
+      sign.push_back(-1);
+      centre.push_back(c_prox);
+    } else if (state.x[i].z() >= zhi - s.clamp_length) {
+      nodes.push_back(i);
+      sign.push_back(+1);
+      centre.push_back(c_dist);
+    }
+  }
+  if (L0 <= 0 || nodes.empty()) throw InputError("bending.clamp_length_mm: clamps cover the whole stent or nothing");
+  const Real t1 = s.settle_duration, t2 = t1 + s.load_duration, t3 = t2 + s.hold_duration,
+             t4 = t3 + s.unload_duration;
+  auto ramp = [](Real u) { return u * u * (3 - 2 * u); };
+  auto phi = [=](Real t) {
+    if (t <= t1) return Real(0);
+    if (t <= t2) return s.end_angle * ramp((t - t1) / (t2 - t1));
+    if (t <= t3) return s.end_angle;
+    if (t <= t4) return s.end_angle * (1 - ramp((t - t3) / (t4 - t3)));
+    return Real(0);
+  };
+  auto rate = [=](Real t) {
+    if (t > t1 && t < t2) { const Real u = (t - t1) / (t2 - t1); return s.end_angle * 6 * u * (1 - u) / (t2 - t1); }
+    if (t > t3 && t < t4) { const Real u = (t - t3) / (t4 - t3); return -s.end_angle * 6 * u * (1 - u) / (t4 - t3); }
+    return Real(0);
+  };
+  EndRotation clamps(nodes, sign, centre, state, phi, rate);
+
+  // 2. integrator (wire-wire contact only)
+  Integrator integ(model, state, s.integrator);
+  std::unique_ptr<WireContact> wire;
+  if (s.wire_wire) {
+    wire = std::make_unique<WireContact>(model, s.wire_contact);
+    integ.add_term(wire.get());
+  }
+  integ.set_kinematics(&clamps);
+  integ.initialize();
+  if (!quiet)
+    std::cerr << "flexural-rigidity scene (SI units)\n  stent " << s.stent_file << "\n  end angle " << s.end_angle
+              << " rad, clamp length " << s.clamp_length << " m, " << nodes.size() << " clamped nodes, L0 " << L0
+              << " m\n  mass scaling " << s.mass_scaling << ", psi " << s.integrator.psi << " 1/s\n";
+
+  // 3. march and sample at equally spaced angles
+  Progress progress(2.0, quiet);
+  auto march_to = [&](Real t_end) {
+    while (state.time < t_end) {
+      integ.step(t_end - state.time);
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "t %.4g s | phi %.4g rad | steps %ld", state.time, phi(state.time), integ.steps());
+      progress.update(state.time / t4, buf);
+    }
+  };
+  auto moment = [&](int which) {  // y-moment of the clamp reactions about the end centre
+    const NodalForces& f = integ.forces();
+    Real m = 0;
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      if (sign[k] != which) continue;
+      const int i = nodes[k];
+      m -= ((state.x[i] - centre[k]).cross(f.f[i]) + f.m[i]).y();
+    }
+    return m;
+  };
+  auto ramp_inverse = [&](Real fr) {
+    Real u = fr;
+    for (int it = 0; it < 60; ++it) {
+      const Real d = 6 * u * (1 - u);
+      if (d <= 0) break;
+      u = std::clamp(u - (ramp(u) - fr) / d, Real(0), Real(1));
+    }
+    return u;
+  };
+  std::vector<double> time, angle, curvature, m_prox, m_dist, m_mean, kinetic, strain;
+  std::vector<std::string> phase;
+  auto sample = [&](const char* ph) {
+    const EnergyTally e = integ.energies();
+    const Real a = phi(state.time), mp = moment(-1), md = moment(+1);
+    time.push_back(state.time);
+    angle.push_back(a);
+    curvature.push_back(2 * a / L0);
+    m_prox.push_back(mp);
+    m_dist.push_back(md);
+    m_mean.push_back(0.5 * (md - mp));
+    kinetic.push_back(e.kinetic);
+    strain.push_back(e.strain());
+    phase.push_back(ph);
+    if (!std::isfinite(md) || !std::isfinite(e.strain())) throw InstabilityError("moment or energy is not finite");
+  };
+  march_to(t1);
+  const int m = s.samples_per_phase;
+  for (int k = 0; k < m; ++k) {
+    march_to(t1 + (t2 - t1) * ramp_inverse(Real(k) / (m - 1)));
+    sample("loading");
+  }
+  for (int k = 0; k < m; ++k) {
+    march_to(t3 + (t4 - t3) * ramp_inverse(Real(k) / (m - 1)));
+    sample("unloading");
+  }
+  // flexural rigidity: secant at the largest angle, and the least-squares slope through 0
+  // of the loading samples
+  Real sxx = 0, sxy = 0;
+  for (int k = 0; k < m; ++k) {
+    sxx += curvature[k] * curvature[k];
+    sxy += curvature[k] * m_mean[k];
+  }
+  const Real ei_fit = sxx > 0 ? sxy / sxx : 0;
+  const Real ei_secant = curvature[m - 1] > 0 ? m_mean[m - 1] / curvature[m - 1] : 0;
+
+  // 4. write
+  H5Writer h5(output, "bench");
+  h5.write("/time", time);
+  h5.write("/end_angle", angle);
+  h5.write("/curvature", curvature);
+  h5.write("/moment", m_mean);
+  h5.write("/moment_proximal", m_prox);
+  h5.write("/moment_distal", m_dist);
+  h5.write("/kinetic", kinetic);
+  h5.write("/strain", strain);
+  h5.write_strings("/phase", phase);
+  h5.attr("/", "flexural_rigidity", ei_fit);
+  h5.attr("/", "flexural_rigidity_secant", ei_secant);
+  h5.attr("/", "clamp_distance", L0);
+  h5.attr("/", "n_wires", int64_t(stent.n_wires));
+  h5.attr("/", "wire_diameter", stent.wire_diameter);
+  h5.attr("/", "braid_angle", stent.braid_angle);
+  h5.attr("/", "youngs_modulus", stent.youngs_modulus);
+  h5.attr("/", "shear_modulus", stent.shear_modulus);
+  h5.attr("/", "mass_scaling", s.mass_scaling);
+  h5.attr("/", "steps", int64_t(integ.steps()));
+  h5.attr("/", "wall_time", progress.elapsed());
+  h5.attr("/", "scene", s.scene_text);
+  h5.attr("/", "scene_kind", "flexural-rigidity");
+  h5.attr("/", "stent_file", s.stent_file);
+  h5.attr("/", "version", BRAID_VERSION);
+  h5.attr("/", "commit", BRAID_GIT_COMMIT);
+  h5.finish();
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "done: %ld steps; flexural rigidity %.4g N m^2 (fit), %.4g N m^2 (secant at %.3g 1/m)",
+                integ.steps(), ei_fit, ei_secant, curvature[m - 1]);
+  progress.done(buf);
   return kExitOk;
 }
 

@@ -71,4 +71,30 @@ std::string describe(const RadialForceSettings& s);
 /// thrown (errors.h).
 int run_radial_force(const RadialForceSettings& s, const std::string& output, bool quiet);
 
+/// `scene: flexural-rigidity` — bending test of the free stent: the nodes within
+/// `clamp_length` of each end are rotated rigidly about the y axis through the end's
+/// centre by -phi(t) (proximal, z < 0) and +phi(t) (distal), phi a smoothstep ramp 0 ->
+/// phi_max -> 0 (loading, unloading).  The stent bends in the x-z plane with mean
+/// curvature kappa = 2 phi / L0 (L0 = initial distance between the end centres); the
+/// bending moment is the y-moment of the clamp reactions about the end centre,
+/// M = -sum_i [(x_i - c) x f_i + m_i] . y over the clamped nodes (f, m the net nodal
+/// forces the clamp must cancel), averaged over the two ends with the distal sign.
+/// Flexural rigidity EI_stent = M / kappa (secant, and the slope over the first samples).
+struct FlexuralSettings {
+  std::string stent_file;
+  Real end_angle = 0.1745;           ///< phi_max [rad]
+  Real clamp_length = 0.5e-3;        ///< [m]
+  Real settle_duration = 0.002, load_duration = 0.02, hold_duration = 0.002, unload_duration = 0.02;  ///< [s]
+  int samples_per_phase = 21;
+  bool wire_wire = true;
+  WireContactParams wire_contact;
+  Real mass_scaling = 1;             ///< [-]
+  Real sphere_radius = 0;            ///< [m]
+  IntegratorSettings integrator;
+  std::string scene_text;
+};
+
+FlexuralSettings read_flexural_settings(const Config& cfg, const std::string& stent_override);
+int run_flexural(const FlexuralSettings& s, const std::string& output, bool quiet);
+
 }  // namespace braid

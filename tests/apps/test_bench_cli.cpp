@@ -3,7 +3,9 @@
 // its free ends curl inwards): the bench HDF5 and CSV are written, the radial force is never negative
 // and rises as the cylinder shrinks, the stent lengthens as it is crimped as the
 // constant-wire-length kinematics of a braid predict, and bad scenes exit 2 naming the key
-// with no output left behind.
+// with no output left behind.  `scene: flexural-rigidity` on the same stent: the two end
+// moments balance, the moment grows with the curvature, and the work of the end moments
+// equals the strain energy stored.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,4 +111,41 @@ TEST_F(BenchCli, BadSceneExits2NamingTheKey) {
   }
   const auto a = run(kBin + "/braid-sim " + scene() + " -o " + at("bad.h5") + " --sdf x.h5");
   EXPECT_EQ(a.code, 2) << a.err;
+}
+
+TEST_F(BenchCli, FlexuralMomentsBalanceAndDoTheStoredWork) {
+  make_stent();
+  write("flex.yaml",
+        "scene: flexural-rigidity\nstent: stent.h5\nbending: {end_angle_deg: 10, clamp_length_mm: 0.5}\n"
+        "procedure: {settle_duration_s: 0.002, loading_duration_s: 0.03, hold_duration_s: 0.002, "
+        "unloading_duration_s: 0.03, samples_per_phase: 11}\nsolver: {mass_scaling: 1000}\n");
+  const auto r = run(kBin + "/braid-sim " + at("flex.yaml") + " -o " + at("flex.h5") + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  braid::H5Reader h(at("flex.h5"));
+  h.expect_kind("bench");
+  EXPECT_EQ(h.attr_string("/", "scene_kind"), "flexural-rigidity");
+  const auto k = h.doubles("/curvature"), M = h.doubles("/moment"), mp = h.doubles("/moment_proximal"),
+             md = h.doubles("/moment_distal"), U = h.doubles("/strain");
+  ASSERT_EQ(k.size(), 22u);
+  for (size_t i = 1; i < 11; ++i) {
+    EXPECT_NEAR(md[i], -mp[i], 0.01 * std::abs(md[i])) << i;  // the ends balance
+    EXPECT_GT(M[i], M[i - 1]) << i;                          // moment grows with curvature
+  }
+  // work of the two end moments, trapezoidal in the end angle phi = kappa L0 / 2, against
+  // the strain energy stored: at least that, and the rest (friction, damping, kinetic) is
+  // a small part (measured 1.13)
+  const double L0 = h.attr_double("/", "clamp_distance");
+  double work = 0;
+  for (size_t i = 1; i < 11; ++i) work += 0.5 * (M[i] + M[i - 1]) * (k[i] - k[i - 1]) * L0;  // 2 ends x dphi
+  EXPECT_GT(work / (U[10] - U[0]), 1.0) << work << " vs " << U[10] - U[0];
+  EXPECT_LT(work / (U[10] - U[0]), 1.25) << work << " vs " << U[10] - U[0];
+  const double ei = h.attr_double("/", "flexural_rigidity");
+  EXPECT_GT(ei, 1e-7);   // measured 1.6e-6 N m^2
+  EXPECT_LT(ei, 1e-5);
+  // a bad key exits 2
+  write("bad.yaml", "scene: flexural-rigidity\nstent: stent.h5\nbending: {end_angle_deg: 90}\n"
+                    "procedure: {loading_duration_s: 0.01, unloading_duration_s: 0.01}\n");
+  const auto b = run(kBin + "/braid-sim " + at("bad.yaml") + " -o " + at("bad.h5"));
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("end_angle_deg"), std::string::npos) << b.err;
 }
