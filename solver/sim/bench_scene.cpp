@@ -572,15 +572,20 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
 
   // 3. march and sample at equally spaced angles
   Progress progress(2.0, quiet);
+  // End moments averaged over the interval since the previous sample (as the radial force).
+  Real imp_prox = 0, imp_dist = 0, t_last = state.time;
+  std::function<Real(int)> moment;
   auto march_to = [&](Real t_end) {
     while (state.time < t_end) {
-      integ.step(t_end - state.time);
+      const Real h = integ.step(t_end - state.time);
+      imp_prox += h * moment(-1);
+      imp_dist += h * moment(+1);
       char buf[120];
       std::snprintf(buf, sizeof buf, "t %.4g s | phi %.4g rad | steps %ld", state.time, phi(state.time), integ.steps());
       progress.update(state.time / t4, buf);
     }
   };
-  auto moment = [&](int which) {  // y-moment of the clamp reactions about the end centre
+  moment = [&](int which) {  // y-moment of the clamp reactions about the end centre
     const NodalForces& f = integ.forces();
     Real m = 0;
     for (size_t k = 0; k < nodes.size(); ++k) {
@@ -603,7 +608,10 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
   std::vector<std::string> phase;
   auto sample = [&](const char* ph) {
     const EnergyTally e = integ.energies();
-    const Real a = phi(state.time), mp = moment(-1), md = moment(+1);
+    const Real dt = state.time - t_last;
+    const Real a = phi(state.time), mp = dt > 0 ? imp_prox / dt : moment(-1), md = dt > 0 ? imp_dist / dt : moment(+1);
+    imp_prox = imp_dist = 0;
+    t_last = state.time;
     time.push_back(state.time);
     angle.push_back(a);
     curvature.push_back(2 * a / L0);
@@ -616,6 +624,8 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
     if (!std::isfinite(md) || !std::isfinite(e.strain())) throw InstabilityError("moment or energy is not finite");
   };
   march_to(t1);
+  imp_prox = imp_dist = 0;
+  t_last = state.time;
   const int m = s.samples_per_phase;
   for (int k = 0; k < m; ++k) {
     march_to(t1 + (t2 - t1) * ramp_inverse(Real(k) / (m - 1)));

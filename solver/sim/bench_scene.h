@@ -78,7 +78,8 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
 /// curvature kappa = 2 phi / L0 (L0 = initial distance between the end centres); the
 /// bending moment is the y-moment of the clamp reactions about the end centre,
 /// M = -sum_i [(x_i - c) x f_i + m_i] . y over the clamped nodes (f, m the net nodal
-/// forces the clamp must cancel), averaged over the two ends with the distal sign.
+/// forces the clamp must cancel), averaged over the time since the previous sample and
+/// over the two ends with the distal sign.
 /// Flexural rigidity EI_stent = M / kappa (secant, and the slope over the first samples).
 struct FlexuralSettings {
   std::string stent_file;
