@@ -57,6 +57,12 @@ class BraidTheory:
         """Radial pressure [Pa] = F / (pi d L)."""
         return self.radial_force(d) / (np.pi * np.asarray(d) * self.length(d))
 
+    def bending_rigidity(self) -> float:
+        """Flexural rigidity [N m^2] of N independent helical wires (lower bound,
+        docs/bench_tests.md section 5): 2 N cos b / (sin^2 b / GJ + (1 + cos^2 b) / EI)."""
+        b = self.beta0
+        return 2 * self.n_wires * np.cos(b) / (np.sin(b) ** 2 / self.gj + (1 + np.cos(b) ** 2) / self.ei)
+
     def energy(self, d):
         """Strain energy of the braid [J] at wire-centre diameter d (for checks)."""
         b, b0 = self.beta(d), self.beta0

@@ -28,3 +28,10 @@ def test_crimping_lengthens_and_pushes_out():
     assert np.all(np.diff(t.length(d)) < 0)       # smaller diameter, longer stent
     assert np.all(np.diff(t.radial_force(d)) < 0)  # smaller diameter, larger force
     assert np.isclose(t.radial_force(3.96e-3), 0.0538, rtol=1e-2)
+
+
+def test_bending_rigidity_limits():
+    t = quick()
+    assert np.isclose(t.bending_rigidity(), 2.3136e-7, rtol=1e-3)
+    straight = BraidTheory(1, t.d0, t.l0, 0.0, t.ei, t.gj)
+    assert np.isclose(straight.bending_rigidity(), t.ei)  # a straight wire: EI
