@@ -3,6 +3,7 @@
 #   make paper    the full-resolution paper sweep (results/paper/)
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
 #   make bench    the benchmarks (results/bench/)
+#   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
 # Python always runs under Debian's interpreter (/usr/bin/python3), never `python3` on PATH.
@@ -13,8 +14,11 @@ CORES   ?= $(JOBS)
 BUILD   ?= build
 ASAN    ?= build-asan
 SNAKE   := $(PY) -m snakemake
+# OpenMP threads sleep instead of spinning while they wait: on a machine whose cores are
+# shared with other jobs, spinning slows a run many times over (docs/model_rods.md).
+export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench bench-tests stress fuzz clean
 
 all: quick
 
@@ -58,6 +62,13 @@ test-workflow: build
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && "$$b" --benchmark_out=results/bench/$$(basename $$b).json --benchmark_out_format=json; done; true
+
+bench-tests: build
+	@mkdir -p results/bench_tests
+	$(BUILD)/bin/braid-geometry configs/stents/quick.yaml -o results/bench_tests/stent_quick.h5
+	$(BUILD)/bin/braid-sim configs/bench/radial_force_quick.yaml -o results/bench_tests/rf_quick.h5 \
+	    --stent results/bench_tests/stent_quick.h5 --threads 1
+	$(PY) analysis/scripts/bench_compare.py results/bench_tests/rf_quick.h5 --figure results/bench_tests/rf_quick.png
 
 stress: build
 	scripts/stress.sh $(BUILD)/bin results/stress
