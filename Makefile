@@ -32,7 +32,7 @@ build: setup $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 build-asan: setup
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DBRAID_SANITIZE=ON -DBRAID_BUILD_BENCH=OFF
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DBRAID_SANITIZE=ON -DBRAID_BUILD_BENCH=OFF
 	cmake --build $(ASAN) -j $(JOBS) --target test_core test_io
 
 quick: build
