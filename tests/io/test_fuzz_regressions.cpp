@@ -14,6 +14,11 @@
 // does: libhdf5 reports that as a read error (fuzz/regressions/hdf5-libhdf5-huge-metadata),
 // while ASan's default would abort.  No effect in a build without ASan.
 extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+// libhdf5 itself leaks a few small blocks on the error path of corrupt files (224 bytes
+// for the kept inputs, allocated inside libhdf5_serial.so): not ours to fix, so
+// LeakSanitizer ignores leaks whose allocation stack is in libhdf5.  Leaks anywhere else
+// in this test binary are still reported.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libhdf5\n"; }
 
 namespace {
 
