@@ -3,7 +3,9 @@ docs/postprocessing.md): every number finite, every quantity in its physical ran
 
     /usr/bin/python3 tests/workflow/check_summary.py results/quick/manifest.json
 
-Ranges: 0 <= phi <= 1; diameters in (0, 10) mm; fish-mouth ratios in (0, 3);
+Ranges: 0 <= phi <= 1; diameters in (0, 10) mm; fish-mouth ratios > 0 and equal to the
+end diameter over the mid-section diameter (a flattened, nearly crimped mid-section at
+high curvature gives ratios well above 1, e.g. 5-6 for the quick stent at 0.094/mm);
 energies finite and >= 0 (strain, kinetic, dissipated); steps > 0; wall time >= 0;
 kinetic/strain ratio finite and >= 0; a curvature case's curvature_per_mm equals the
 curvature of its id.  Exit 1 and a list of the failures when any check fails.
@@ -70,8 +72,11 @@ def check_summary(s, curvature_per_mm=None):
     fm = s.get("fish_mouth", {})
     for key in ("proximal_diameter_mm", "distal_diameter_mm", "mid_diameter_mm"):
         in_range(f"fish_mouth.{key}", fm.get(key), 0, 10, lo_open=True)
-    for key in ("proximal_ratio", "distal_ratio"):
-        in_range(f"fish_mouth.{key}", fm.get(key), 0, 3, lo_open=True)
+    for key, end in (("proximal_ratio", "proximal_diameter_mm"), ("distal_ratio", "distal_diameter_mm")):
+        r, d, mid = fm.get(key), fm.get(end), fm.get("mid_diameter_mm")
+        in_range(f"fish_mouth.{key}", r, 0, 1e3, lo_open=True)
+        if finite(r) and finite(d) and finite(mid) and mid > 0:
+            need(abs(r - d / mid) <= 1e-6 * abs(r), f"fish_mouth.{key} = {r} is not {end} / mid_diameter_mm = {d / mid}")
 
     for which in ("energy_initial_J", "energy_final_J"):
         e = s.get(which, {})
