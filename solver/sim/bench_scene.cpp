@@ -27,19 +27,6 @@ namespace {
 constexpr Real kMm = 1e-3;
 constexpr Real kPi = 3.14159265358979323846;
 
-void read_contact(const Config& c, ContactParams& p) {
-  p.mu_stick = c.non_negative_or("mu_stick", p.mu_stick);
-  p.slip_ratio = c.in_range_or("slip_ratio", 0.0, 1.0, p.slip_ratio);
-  p.restitution = c.in_range_or("restitution", 1e-6, 1.0, p.restitution);
-  p.stiffness_fraction = c.positive_or("stiffness_fraction", p.stiffness_fraction);
-  p.k_n = c.positive_or("stiffness_N_per_m", 0.0);
-  p.eps_t = c.positive_or("eps_t_m_per_s", p.eps_t);
-  try {
-    p.validate();
-  } catch (const InputError& e) {
-    c.fail("", e.what());
-  }
-}
 
 /// Diameter schedule of the test cylinder (header sketch), radii [m].  Each ramp is a C1
 /// smoothstep 3u^2 - 2u^3: the wall starts and stops without a velocity jump (a jump makes
@@ -106,7 +93,7 @@ Real interpolate(const std::vector<Sample>& rows, int phase, Real x, Real Sample
 void read_wire_wire(const Config& c, bool& enabled, WireContactParams& wp) {
   const Config w = c.child("wire_wire");
   enabled = w.get_or<bool>("enabled", true);
-  read_contact(w, wp.contact);
+  read_contact_params(w, wp.contact);
   wp.skin = kMm * w.non_negative_or("skin_mm", 0.0);
   wp.exclude_neighbours = w.get_or<int>("exclude_neighbours", wp.exclude_neighbours);
   if (wp.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
@@ -190,7 +177,7 @@ RadialForceSettings read_radial_force_settings(const Config& cfg, const std::str
   if (cfg.has("contact")) {
     const Config c = cfg.child("contact");
     if (c.has("wire_wire")) read_wire_wire(c, s.wire_wire, s.wire_contact);
-    if (c.has("cylinder")) read_contact(c.child("cylinder"), s.wall_contact);
+    if (c.has("cylinder")) read_contact_params(c.child("cylinder"), s.wall_contact);
   }
   if (cfg.has("solver")) {
     const Config sol = cfg.child("solver");

@@ -33,21 +33,6 @@ constexpr Real kMm = 1e-3;
 
 // ------------------------------------------------------------------ config
 
-void read_contact(const Config& c, ContactParams& p) {
-  p.mu_stick = c.non_negative_or("mu_stick", p.mu_stick);
-  p.slip_ratio = c.in_range_or("slip_ratio", 0.0, 1.0, p.slip_ratio);
-  p.restitution = c.in_range_or("restitution", 1e-6, 1.0, p.restitution);
-  p.stiffness_fraction = c.positive_or("stiffness_fraction", p.stiffness_fraction);
-  p.k_n = c.positive_or("stiffness_N_per_m", 0.0);
-  p.tangential_stiffness_ratio = c.non_negative_or("tangential_stiffness_ratio", p.tangential_stiffness_ratio);
-  p.tangential_damping_ratio = c.non_negative_or("tangential_damping_ratio", p.tangential_damping_ratio);
-  p.eps_t = c.positive_or("eps_t_m_per_s", p.eps_t);
-  try {
-    p.validate();
-  } catch (const InputError& e) {
-    c.fail("", e.what());
-  }
-}
 
 // ------------------------------------------------------------------ signals
 
@@ -131,13 +116,13 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
     if (c.has("wire_wire")) {
       const Config w = c.child("wire_wire");
       s.wire_wire = w.get_or<bool>("enabled", true);
-      read_contact(w, s.wire_contact.contact);
+      read_contact_params(w, s.wire_contact.contact);
       s.wire_contact.skin = kMm * w.non_negative_or("skin_mm", 0.0);
       s.wire_contact.exclude_neighbours = w.get_or<int>("exclude_neighbours", s.wire_contact.exclude_neighbours);
       if (s.wire_contact.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
     }
-    if (c.has("artery")) read_contact(c.child("artery"), s.artery_contact);
-    if (c.has("catheter")) read_contact(c.child("catheter"), s.catheter_contact);
+    if (c.has("artery")) read_contact_params(c.child("artery"), s.artery_contact);
+    if (c.has("catheter")) read_contact_params(c.child("catheter"), s.catheter_contact);
   }
 
   if (cfg.has("solver")) {

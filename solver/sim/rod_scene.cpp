@@ -1,5 +1,7 @@
 #include "sim/rod_scene.h"
 
+#include "core/contact_law.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -86,6 +88,22 @@ Ramp read_ramp(const Config& c) {
 
 
 }  // namespace
+
+void read_contact_params(const Config& c, ContactParams& p) {
+  p.mu_stick = c.non_negative_or("mu_stick", p.mu_stick);
+  p.slip_ratio = c.in_range_or("slip_ratio", 0.0, 1.0, p.slip_ratio);
+  p.restitution = c.in_range_or("restitution", 1e-6, 1.0, p.restitution);
+  p.stiffness_fraction = c.positive_or("stiffness_fraction", p.stiffness_fraction);
+  p.k_n = c.positive_or("stiffness_N_per_m", 0.0);
+  p.tangential_stiffness_ratio = c.non_negative_or("tangential_stiffness_ratio", p.tangential_stiffness_ratio);
+  p.tangential_damping_ratio = c.non_negative_or("tangential_damping_ratio", p.tangential_damping_ratio);
+  p.eps_t = c.positive_or("eps_t_m_per_s", p.eps_t);
+  try {
+    p.validate();
+  } catch (const InputError& e) {
+    c.fail("", e.what());
+  }
+}
 
 void read_integrator_settings(const Config& c, IntegratorSettings& s) {
   s.mode = c.choice_or("mode", {"adaptive", "fixed"}, "adaptive") == "fixed" ? IntegratorSettings::Mode::kFixed

@@ -21,6 +21,7 @@
 namespace braid {
 
 class Config;
+struct ContactParams;
 class Progress;
 class SimWriter;
 
@@ -45,6 +46,11 @@ struct RodScene {
 /// Integrator keys of a scene (mode, dt_s, dt_min_s, dt_max_s, tolerance, safety,
 /// growth_max, stability_factor, psi_per_s, allow_unstable) into `s`; shared by all scenes.
 void read_integrator_settings(const Config& c, IntegratorSettings& s);
+
+/// Contact keys of one contact kind (mu_stick, slip_ratio, restitution, stiffness_fraction,
+/// stiffness_N_per_m, tangential_stiffness_ratio, tangential_damping_ratio, eps_t_m_per_s)
+/// into `p`, validated; shared by the deployment and bench scenes.
+void read_contact_params(const Config& c, ContactParams& p);
 
 /// Read and validate a `scene: rods` config (the `scene` key is consumed here).
 RodScene read_rod_scene(const Config& cfg);
