@@ -17,6 +17,7 @@ Centerline::Centerline(std::vector<Vec3> points, Real s0) : p_(std::move(points)
                                    std::to_string(i) + " coincide");
     s_[i] = s_[i - 1] + d;
   }
+  init_directions();
 }
 
 Centerline::Centerline(std::vector<Vec3> points, std::vector<Real> s)
@@ -25,6 +26,12 @@ Centerline::Centerline(std::vector<Vec3> points, std::vector<Real> s)
     throw InputError("a centerline needs at least 2 points, each with a coordinate");
   for (size_t i = 1; i < s_.size(); ++i)
     if (!(s_[i] > s_[i - 1])) throw InputError("centerline coordinates must increase strictly");
+  init_directions();
+}
+
+void Centerline::init_directions() {
+  dir_.resize(p_.size() - 1);
+  for (size_t i = 0; i + 1 < p_.size(); ++i) dir_[i] = (p_[i + 1] - p_[i]).normalized();
 }
 
 int Centerline::segment_of(Real s) const {
@@ -33,16 +40,18 @@ int Centerline::segment_of(Real s) const {
   return std::clamp(i, 0, static_cast<int>(p_.size()) - 2);
 }
 
-Vec3 Centerline::point(Real s) const {
-  const int i = segment_of(s);
+Vec3 Centerline::point(Real s) const { return point_on(s, segment_of(s)); }
+
+Vec3 Centerline::tangent(Real s) const { return tangent_on(s, segment_of(s)); }
+
+Vec3 Centerline::point_on(Real s, int i) const {
   const Real t = (s - s_[i]) / (s_[i + 1] - s_[i]);
   return p_[i] + t * (p_[i + 1] - p_[i]);
 }
 
-Vec3 Centerline::tangent(Real s) const {
+Vec3 Centerline::tangent_on(Real s, int i) const {
   const int n = static_cast<int>(p_.size()) - 1;
-  const int i = segment_of(s);
-  auto seg_t = [&](int k) { return Vec3((p_[k + 1] - p_[k]).normalized()); };
+  auto seg_t = [&](int k) { return dir_[k]; };
   const Real mid = 0.5 * (s_[i] + s_[i + 1]);
   Vec3 t;
   if (s < mid && i > 0) {
@@ -77,25 +86,49 @@ Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const
   return project_range(x, std::max(best - stride - 1, 0), std::min(best + stride, m - 2), true);
 }
 
+Centerline::Projection Centerline::project_segment(const Vec3& x, int i, bool extend) const {
+  const int n = static_cast<int>(p_.size()) - 1;
+  const Vec3 d = p_[i + 1] - p_[i];
+  const Real L2 = d.squaredNorm();
+  Real t = (x - p_[i]).dot(d) / L2;
+  const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
+  const Real hi = (extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : 1;
+  t = std::clamp(t, lo, hi);
+  Projection pr;
+  pr.point = p_[i] + t * d;
+  pr.distance = (x - pr.point).norm();
+  pr.segment = i;
+  pr.s = s_[i] + t * (s_[i + 1] - s_[i]);
+  return pr;
+}
+
 Centerline::Projection Centerline::project_range(const Vec3& x, int first, int last,
                                                  bool extend) const {
   Projection best;
   best.distance = std::numeric_limits<Real>::infinity();
-  const int n = static_cast<int>(p_.size()) - 1;
   for (int i = first; i <= last; ++i) {
-    const Vec3 d = p_[i + 1] - p_[i];
-    const Real L2 = d.squaredNorm();
-    Real t = (x - p_[i]).dot(d) / L2;
-    const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
-    const Real hi = (extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : 1;
-    t = std::clamp(t, lo, hi);
-    const Vec3 c = p_[i] + t * d;
-    const Real dist = (x - c).norm();
-    if (dist < best.distance) {
-      best.distance = dist;
-      best.point = c;
-      best.segment = i;
-      best.s = s_[i] + t * (s_[i + 1] - s_[i]);
+    const Projection p = project_segment(x, i, extend);
+    if (p.distance < best.distance) best = p;
+  }
+  return best;
+}
+
+Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
+  const int last = static_cast<int>(p_.size()) - 2;
+  if (hint < 0 || hint > last) return project_near(x);
+  Projection best = project_segment(x, hint, true);
+  // Walk down while the lower neighbour is at least as close (ties go to the lower
+  // index, as in the full scan), then up while the upper one is strictly closer.
+  while (best.segment > 0) {
+    const Projection p = project_segment(x, best.segment - 1, true);
+    if (!(p.distance <= best.distance)) break;
+    best = p;
+  }
+  if (best.segment == hint) {
+    while (best.segment < last) {
+      const Projection p = project_segment(x, best.segment + 1, true);
+      if (!(p.distance < best.distance)) break;
+      best = p;
     }
   }
   return best;

@@ -43,12 +43,25 @@ class Centerline {
   /// curvature): nearest of every `stride`-th vertex, then exact projection onto the
   /// segments around it.  O(M / stride + stride) instead of O(M).
   Projection project_near(const Vec3& x, int stride = 8) const;
+  /// The same, by descent over segments from `hint` (a segment index, e.g. the previous
+  /// answer for this point): O(distance moved) instead of O(M).  Along a smooth
+  /// centerline the distance to a point within the radius of curvature is unimodal in
+  /// the segment index, so the descent ends at the answer of the full scan (the lowest
+  /// such segment on exact ties).  A hint outside [0, M-2] falls back to project_near.
+  Projection project_from(const Vec3& x, int hint) const;
+  /// tangent(s) when s is known to lie on `segment` (skips the search for it).
+  Vec3 tangent_on(Real s, int segment) const;
+  /// point(s) when s is known to lie on `segment`.
+  Vec3 point_on(Real s, int segment) const;
 
  private:
   int segment_of(Real s) const;
+  Projection project_segment(const Vec3& x, int i, bool extend) const;
   Projection project_range(const Vec3& x, int first, int last, bool extend) const;
+  void init_directions();
   std::vector<Vec3> p_;
   std::vector<Real> s_;
+  std::vector<Vec3> dir_;  ///< unit direction of each segment
 };
 
 }  // namespace braid

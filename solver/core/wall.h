@@ -23,6 +23,18 @@ class Wall {
   /// Sample the wall at point x [m] and time t [s].  Returns false when the wall does not
   /// act there at all (e.g. beyond the catheter tip); `out` is then unspecified.
   virtual bool sample(const Vec3& x, Real t, WallSample& out) const = 0;
+
+  /// The same query made for wire node `node` of a model with `num_nodes` nodes (set by
+  /// bind_nodes before the first such query), by a caller that needs the normal and the
+  /// velocity only where out.distance <= reach (a node of radius `reach` touches the
+  /// wall): farther away a wall may set out.distance alone.  A wall may also keep a
+  /// per-node search hint; the answer must equal sample()'s.  Calls for different nodes
+  /// may run concurrently; calls for one node never do.
+  virtual bool sample_node(int /*node*/, const Vec3& x, Real t, Real /*reach*/, WallSample& out) const {
+    return sample(x, t, out);
+  }
+  /// Called once by a contact term with its node count, before any sample_node().
+  virtual void bind_nodes(int /*num_nodes*/) const {}
 };
 
 }  // namespace braid

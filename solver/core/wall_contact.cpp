@@ -27,6 +27,7 @@ WallContact::WallContact(const RodModel& model) : n_(model.num_nodes()) {
 int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams& p, std::string label) {
   if (!wall) throw InputError("wall contact: null wall");
   p.validate();
+  wall->bind_nodes(n_);
   Entry e;
   e.wall = std::move(wall);
   e.params = p;
@@ -57,7 +58,7 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       sc[0] = sc[1] = sc[2] = sc[3] = 0;
       w.fn_staged[i] = 0;
       WallSample ws;
-      const bool acts = w.wall->sample(s.x[i], s.time, ws);
+      const bool acts = w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws);
       const Real delta = acts ? radius_[i] - ws.distance : -1;
       if (!(delta > 0)) {
         if (fric) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace braid {
 
@@ -71,18 +72,30 @@ Real CatheterWall::radius_at(Real s) const {
 }
 
 bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
-  const Centerline::Projection p = current_.project_near(x);
+  return sample_at(x, current_.project_near(x), std::numeric_limits<Real>::infinity(), out);
+}
+
+bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, WallSample& out) const {
+  if (node < 0 || node >= static_cast<int>(hint_.size())) return sample_at(x, current_.project_near(x), reach, out);
+  const Centerline::Projection p = current_.project_from(x, hint_[node]);
+  hint_[node] = p.segment;
+  return sample_at(x, p, reach, out);
+}
+
+bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Real reach,
+                             WallSample& out) const {
   if (p.s > tip_) return false;
   const Real r = radius_at(p.s);
   out.distance = r - p.distance;
   if (out.distance < -outside_tolerance) return false;
-  const Vec3 radial = p.distance > 0 ? Vec3((x - p.point) / p.distance) : Vec3(current_.tangent(p.s).unitOrthogonal());
+  if (out.distance > reach) return true;  // free inside the tube: no normal needed
+  const Vec3 tangent = current_.tangent_on(p.s, p.segment);
+  const Vec3 radial = p.distance > 0 ? Vec3((x - p.point) / p.distance) : Vec3(tangent.unitOrthogonal());
   out.normal = -radial;
-  const Vec3 tangent = current_.tangent(p.s);
   // Wall material velocity: radial shrink (only where the radius is r(t)), axial slide.
   const bool in_flare = p.s > tip_ - sched_.flare;
   out.velocity = (in_flare ? 0 : r_rate_) * radial + tip_rate_ * tangent;
-  if (moving_path_) out.velocity += (current_.point(p.s) - previous_.point(p.s)) / path_dt_;
+  if (moving_path_) out.velocity += (current_.point_on(p.s, p.segment) - previous_.point_on(p.s, p.segment)) / path_dt_;
   return true;
 }
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/catheter_path.h"
 #include "core/wall.h"
@@ -48,6 +49,11 @@ class CatheterWall : public Wall {
   /// Set the shape for time t (not thread-safe; call before the parallel node queries).
   void update(Real t);
   bool sample(const Vec3& x, Real t, WallSample& out) const override;
+  /// sample() with the node's previous centerline segment as the search start
+  /// (Centerline::project_from): O(1) per node instead of a scan of the path; normal and
+  /// velocity only within `reach` of the wall.
+  bool sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const override;
+  void bind_nodes(int num_nodes) const override { hint_.assign(num_nodes, -1); }
 
   Real radius(Real t) const;      ///< r(t) of the straight part [m]
   Real bend(Real t) const;        ///< bend fraction in [0, 1]
@@ -59,6 +65,8 @@ class CatheterWall : public Wall {
 
  private:
   Real radius_at(Real s) const;   ///< at the current time, flare included
+  bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
+  mutable std::vector<int> hint_; ///< per node: segment of its last projection (-1: none)
   CatheterPath path_;
   CatheterSchedule sched_;
   Centerline current_, previous_;

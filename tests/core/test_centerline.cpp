@@ -37,3 +37,42 @@ TEST(Centerline, ArcLengthProjectionTangent) {
   EXPECT_LT(worst, 1e-3);
   EXPECT_NEAR((c.tangent(0) - Vec3::UnitZ()).norm(), 0, 1e-3);
 }
+
+// The hinted descent (the catheter's per-node search) returns exactly the full scan's
+// answer, from any start segment, for points within the radius of curvature, including
+// points past the ends (extended end segments) and points exactly on vertices.
+TEST(Centerline, HintedProjectionEqualsFullScan) {
+  const Real R = 6.7e-3;  // kappa = 0.15/mm, the stress suite's extreme
+  std::vector<Vec3> p;
+  const int n = 300;
+  for (int i = 0; i <= n; ++i) {
+    const Real phi = -1.2 + 2.4 * i / n;
+    p.emplace_back(R * (1 - std::cos(phi)), 0, R * std::sin(phi));
+  }
+  Centerline c(p, 0.0);
+  const int last = n - 1;
+  int mismatches = 0, count = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Real phi = -1.4 + 2.8 * k / 399.0;  // beyond both ends too
+    const Real r = 2.5e-3 * std::sin(5.0 * k);  // up to the catheter's initial radius
+    const Vec3 q(R * (1 - std::cos(phi)) + r * std::cos(phi), 1.5e-3 * std::cos(3.0 * k), R * std::sin(phi) - r * std::sin(phi));
+    const auto full = c.project(q);
+    for (int hint : {0, last / 3, last / 2, last, full.segment, (full.segment + 7) % (last + 1), -1, last + 5}) {
+      const auto h = c.project_from(q, hint);
+      ++count;
+      if (h.segment != full.segment || h.s != full.s || h.distance != full.distance) ++mismatches;
+    }
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << count;
+  for (int i = 1; i < n; i += 37) {  // on a vertex: the lower of the two segments, as the scan
+    const auto full = c.project(p[i]);
+    EXPECT_EQ(c.project_from(p[i], last).segment, full.segment);
+    EXPECT_EQ(c.project_from(p[i], 0).segment, full.segment);
+  }
+  // tangent_on / point_on agree with the searched versions inside a segment
+  for (Real s = 0.1e-3; s < c.s_end(); s += 0.37e-3) {
+    const int seg = c.project(c.point(s)).segment;
+    EXPECT_LT((c.tangent_on(s, seg) - c.tangent(s)).norm(), 1e-12);
+    EXPECT_LT((c.point_on(s, seg) - c.point(s)).norm(), 1e-15);
+  }
+}
