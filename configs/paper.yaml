@@ -15,6 +15,9 @@ sdf:
   source_user: mesh
 scene: configs/scenes/deploy_paper.yaml
 scene_overrides: {}
+bench_tests:                              # virtual bench tests of the stent (docs/bench_tests.md)
+  radial_force: configs/bench/radial_force_paper.yaml
+  flexural: configs/bench/flexural_paper.yaml
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5

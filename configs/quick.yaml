@@ -15,6 +15,9 @@ sdf:
   source_user: mesh
 scene: configs/scenes/deploy_quick.yaml   # the CI cost is set here (and in scene_overrides)
 scene_overrides: {}
+bench_tests:                              # virtual bench tests of the stent (docs/bench_tests.md)
+  radial_force: configs/bench/radial_force_quick.yaml
+  flexural: configs/bench/flexural_quick.yaml
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5

@@ -108,3 +108,46 @@ def load_bench(path) -> Bench:
         g = lambda k: np.asarray(f[k][()], dtype=float)  # noqa: E731
         return Bench(ph, g("diameter"), g("radial_force"), g("pressure"), g("length"), g("mean_diameter"),
                      g("kinetic"), g("strain"), attrs)
+
+
+@dataclass
+class Flexural:
+    """A flexural-rigidity result: end angle, mean curvature and moment per sample."""
+    phase: np.ndarray
+    curvature: np.ndarray
+    moment: np.ndarray
+    kinetic: np.ndarray
+    strain: np.ndarray
+    attrs: dict
+
+    def theory(self) -> BraidTheory:
+        a = self.attrs
+        return BraidTheory.for_wire(int(a["n_wires"]), a["stent_outer_diameter"], a["stent_length"],
+                                    a["braid_angle"], a["wire_diameter"], a["youngs_modulus"], a["shear_modulus"])
+
+
+def _read(path):
+    f = h5py.File(path, "r")
+    kind = f.attrs.get("braidsim_kind")
+    kind = kind.decode() if isinstance(kind, bytes) else kind
+    if kind != "bench":
+        f.close()
+        raise ValueError(f"{path}: is a braidsim {kind!r} file, expected a 'bench' file")
+    return f
+
+
+def bench_kind(path) -> str:
+    """'radial-force' or 'flexural-rigidity' (the scene_kind attribute of a bench file)."""
+    with _read(path) as f:
+        k = f.attrs.get("scene_kind", "")
+        return k.decode() if isinstance(k, bytes) else str(k)
+
+
+def load_flexural(path) -> Flexural:
+    with _read(path) as f:
+        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+        if attrs.get("scene_kind") != "flexural-rigidity":
+            raise ValueError(f"{path}: scene_kind {attrs.get('scene_kind')!r}, expected 'flexural-rigidity'")
+        ph = np.array([p.decode() if isinstance(p, bytes) else p for p in f["phase"][()]])
+        g = lambda k: np.asarray(f[k][()], dtype=float)  # noqa: E731
+        return Flexural(ph, g("curvature"), g("moment"), g("kinetic"), g("strain"), attrs)

@@ -189,3 +189,53 @@ def run_braid_post(case: Dict[str, Path], outdir=None, exe=None) -> Dict[str, Pa
                     "--summary", str(out["summary"]), "--csv-dir", str(out["tables"]), "-q"],
                    check=True, capture_output=True, text=True)
     return out
+
+
+def write_bench(path, scene_kind: str, n_wires: int = 12, braid_angle_deg: float = 45.0) -> Path:
+    """A bench-test file (kind "bench") whose curves are the helical-spring theory of the
+    given stent (paper stent dimensions): for the workflow tests of the bench rules and
+    figures, never for results.  scene_kind: 'radial-force' or 'flexural-rigidity'."""
+    from .bench import BraidTheory
+
+    od, length, wd, E, G = 5e-3, 22.7e-3, 4e-5, 225e9, 98e9
+    beta = np.radians(braid_angle_deg)
+    th = BraidTheory.for_wire(n_wires, od, length, beta, wd, E, G)
+    attrs = dict(n_wires=np.int64(n_wires), stent_outer_diameter=od, stent_length=length, braid_angle=beta,
+                 wire_diameter=wd, youngs_modulus=E, shear_modulus=G, mass_scaling=100.0, steps=np.int64(1000),
+                 wall_time=1.0, scene_kind=_s(scene_kind), version=_s("synthetic"), braidsim_format=np.int64(1),
+                 braidsim_kind=_s("bench"))
+    m = 21
+    with h5py.File(path, "w") as f:
+        if scene_kind == "radial-force":
+            d = np.concatenate([np.linspace(5.2e-3, 3e-3, m), np.linspace(3e-3, 5.2e-3, m)])
+            dc = np.minimum(d - wd, th.d0)
+            force = th.radial_force(dc) * np.concatenate([np.full(m, 1.2), np.full(m, 0.8)])
+            cols = dict(time=np.linspace(0, 0.2, 2 * m), diameter=d, radial_force=force,
+                        pressure=force / (np.pi * d * th.length(dc)), length=th.length(dc),
+                        foreshortening=1 - th.length(dc) / length, mean_diameter=dc,
+                        contact_length=np.full(2 * m, 1e-2), kinetic=np.full(2 * m, 1e-9),
+                        strain=th.energy(dc) + 1e-8, friction_dissipated=np.linspace(0, 1e-6, 2 * m),
+                        damping_dissipated=np.zeros(2 * m), external_work=np.zeros(2 * m))
+            for k, v in cols.items():
+                f[k] = v
+            f["contacts"] = np.full(2 * m, 10, dtype=np.int64)
+            attrs.update(settled_length=length, settled_mean_diameter=th.d0, chronic_diameter=4e-3,
+                         chronic_outward_force=float(np.interp(4e-3, d[m:], force[m:])),
+                         chronic_outward_pressure=1.0, radial_resistive_force=float(np.interp(4e-3, d[:m][::-1], force[:m][::-1])),
+                         radial_resistive_pressure=1.0, max_kinetic_strain_ratio=0.01)
+        elif scene_kind == "flexural-rigidity":
+            k = np.concatenate([np.linspace(0, 15.0, m), np.linspace(15.0, 0, m)])  # [1/m]
+            ei = th.bending_rigidity()
+            f["curvature"] = k
+            f["moment"] = ei * k * np.concatenate([np.full(m, 1.1), np.full(m, 0.9)])
+            f["end_angle"] = k * length / 2
+            f["time"] = np.linspace(0, 0.06, 2 * m)
+            f["kinetic"] = np.full(2 * m, 1e-10)
+            f["strain"] = 0.5 * ei * k ** 2 * length + 1e-9
+            attrs.update(flexural_rigidity=1.1 * ei, flexural_rigidity_secant=1.1 * ei, clamp_distance=length)
+        else:
+            raise ValueError(f"write_bench: unknown scene kind {scene_kind!r}")
+        f["phase"] = np.array([_s("loading")] * m + [_s("unloading")] * m)
+        for key, v in attrs.items():
+            f.attrs[key] = v
+    return Path(path)

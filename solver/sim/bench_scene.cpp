@@ -649,6 +649,8 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
   h5.attr("/", "n_wires", int64_t(stent.n_wires));
   h5.attr("/", "wire_diameter", stent.wire_diameter);
   h5.attr("/", "braid_angle", stent.braid_angle);
+  h5.attr("/", "stent_outer_diameter", stent.outer_diameter);
+  h5.attr("/", "stent_length", stent.length);
   h5.attr("/", "youngs_modulus", stent.youngs_modulus);
   h5.attr("/", "shear_modulus", stent.shear_modulus);
   h5.attr("/", "mass_scaling", s.mass_scaling);

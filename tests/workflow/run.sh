@@ -17,7 +17,8 @@
 #  6. the quick sweep with every real stage and script except braid-sim, whose stand-in
 #     writes the synthetic deployment of braidsim_analysis.synthetic (known phi).
 #  7. the quick sweep for real (build/bin stages), summary.json values checked; SKIP
-#     when build/bin/braid-sim does not run deployment scenes yet.
+#     when build/bin/braid-sim does not run deployment scenes yet (or BRAID_WORKFLOW_REAL=0,
+#     for development only: CI runs it).
 #  8. the new-case example configs/examples/new_cases.yaml: with stand-in stages always, real run
 #     with the real stages (set BRAID_WORKFLOW_EXAMPLE_REAL=0 to skip the real run).
 #
@@ -137,6 +138,10 @@ if (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@
   done
   grep -q 'summary.json of each case' "$dir/results/quick/report.html" || fail "mock: report has no summary table"
   grep -q 'data:image/png;base64' "$dir/results/quick/report.html" || fail "mock: report has no figure"
+  for f in quick/radial_force.h5 quick/flexural.h5 figures/radial_force.png figures/flexural.png figures/bench_table.json; do
+    [ -s "$dir/results/quick/bench/$f" ] || fail "mock: bench/$f missing"
+  done
+  grep -q '<h2>Bench tests</h2>' "$dir/results/quick/report.html" || fail "mock: report has no bench-test section"
   (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "mock: summary check"
   # rerun with nothing changed
   (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/re0.txt" 2>&1) || true
@@ -145,7 +150,7 @@ if (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@
   printf 'post:\n  bin_mm: 1.0\n' >"$TMP/post.yaml"
   (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/post.yaml" --config "${MOCK_CONFIG[@]}" -n >"$TMP/re1.txt" 2>&1) || true
   jobs=$(awk '/^job +count/{f=1;next} f&&/^total/{f=0} f&&NF==4{print $1}' "$TMP/re1.txt" | grep -v -- '---' | sort -u | tr '\n' ' ' || true)
-  [ "$jobs" = "all figures manifest paraview post report " ] && ok "rerun after a post setting: $jobs" || fail "rerun after a post setting ran: $jobs"
+  [ "$jobs" = "all bench_figures figures manifest paraview post report " ] && ok "rerun after a post setting: $jobs" || fail "rerun after a post setting ran: $jobs"
   # one more curvature: only that case (and the sweep-level rules)
   printf 'curvatures_per_mm: [0.0, 0.05, 0.094, 0.07]\n' >"$TMP/k.yaml"
   (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/k.yaml" --config "${MOCK_CONFIG[@]}" -n >"$TMP/re2.txt" 2>&1) || true
@@ -227,7 +232,9 @@ fi
 # ---- 7. the quick sweep for real ---------------------------------------------------------------
 say "7. quick sweep with the real stages"
 real=0
-if "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment \
+if [ "${BRAID_WORKFLOW_REAL:-1}" = 0 ]; then
+  echo "SKIP: real quick sweep (BRAID_WORKFLOW_REAL=0)"
+elif "$ROOT/build/bin/braid-sim" --help 2>/dev/null | grep -qi deployment \
    && [ -f "$ROOT/configs/scenes/deploy_quick.yaml" ]; then
   real=1
   # a build whose --help names deployment scenes but refuses them is not ready either
@@ -243,6 +250,18 @@ if [ "$real" = 1 ]; then
     ok "real quick sweep ($(since "$start"))"
     (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "real quick: summary.json values"
     [ -s "$dir/results/quick/report.html" ] || fail "real quick: no report.html"
+    # the bench tests on the quick stent: their figures in the report, numbers in the table
+    grep -q '<h2>Bench tests</h2>' "$dir/results/quick/report.html" || fail "real quick: report has no bench tests"
+    "$PY" - "$dir/results/quick/bench/figures/bench_table.json" <<'PYEOF' || fail "real quick: bench table"
+import json, math, sys
+(row,) = json.load(open(sys.argv[1]))
+for k in ("chronic_outward_force_N", "radial_resistive_force_N", "flexural_rigidity_Nmm2"):
+    v = row.get(k)
+    assert isinstance(v, float) and math.isfinite(v) and v > 0, f"{k} = {v!r}"
+assert row["radial_resistive_force_N"] >= row["chronic_outward_force_N"], "friction hysteresis reversed"
+print(f"ok: bench table: COF {row['chronic_outward_force_N']:.4g} N, RRF {row['radial_resistive_force_N']:.4g} N,"
+      f" EI {row['flexural_rigidity_Nmm2']:.4g} N mm^2")
+PYEOF
   else
     tail -30 "$TMP/real.txt"
     for l in "$dir"/results/quick/logs/*/*.log; do [ -s "$l" ] && { echo "--- $l"; tail -5 "$l"; }; done 2>/dev/null | tail -40

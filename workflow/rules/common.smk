@@ -95,6 +95,8 @@ def build_cases():
             curvature_per_mm=float(k),
             stent=config["stent"],
             sdf_source=sdf["source_generated"],
+            scene_overrides={},
+            sdf_cell_mm=sdf["cell_mm"],
         )
     for c in config["cases"]:
         name = c["name"]
@@ -110,6 +112,8 @@ def build_cases():
             curvature_per_mm=c.get("curvature_per_mm"),
             stent=c.get("stent", config["stent"]),
             sdf_source=c.get("sdf_source", sdf["source_user"] if user else sdf["source_generated"]),
+            scene_overrides=c.get("scene_overrides", {}),
+            sdf_cell_mm=c.get("sdf_cell_mm", sdf["cell_mm"]),
         )
     if not cases:
         raise ValueError("config: no cases (curvatures_per_mm and cases are both empty)")
@@ -166,6 +170,14 @@ def curvature_option(wildcards):
     return "" if k is None else f"--curvature-per-mm {k:g}"
 
 
+def case_scene_overrides(wildcards):
+    return CASES[wildcards.case]["scene_overrides"]
+
+
+def case_sdf_cell(wildcards):
+    return CASES[wildcards.case]["sdf_cell_mm"]
+
+
 def sdf_source(wildcards):
     return CASES[wildcards.case]["sdf_source"]
 
@@ -180,3 +192,28 @@ def max_threads():
     lower it per rule with --set-threads sim=N to run cases side by side."""
     return max(1, workflow.cores if isinstance(workflow.cores, int) else 1)
 
+
+# ---- bench tests (rules/bench.smk) --------------------------------------------------------
+BENCH = config.get("bench_tests", {})
+BENCH_TESTS = {k: v for k, v in (("radial_force", BENCH.get("radial_force")), ("flexural", BENCH.get("flexural"))) if v}
+
+
+def bench_file(stent, test):
+    return f"{OUT}/bench/{stent}/{test}.h5"
+
+
+def bench_outputs():
+    return [bench_file(s, t) for s in STENTS for t in BENCH_TESTS]
+
+
+def bench_figure_args(wildcards, input):
+    """Command-line arguments of analysis/scripts/bench_figures.py."""
+    args = []
+    for s in STENTS:
+        if "radial_force" in BENCH_TESTS:
+            args.append(f"--radial {s}={bench_file(s, 'radial_force')}")
+        if "flexural" in BENCH_TESTS:
+            args.append(f"--flexural {s}={bench_file(s, 'flexural')}")
+    for c, case in CASES.items():
+        args.append(f"--deployment {c}:{stent_name(case['stent'])}={case_dir(c)}/summary.json")
+    return " ".join(args)

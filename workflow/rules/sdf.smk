@@ -10,7 +10,7 @@ rule sdf:
     output:
         h5=f"{OUT}/cases/{{case}}/sdf.h5",
     params:
-        cell=config["sdf"]["cell_mm"],
+        cell=case_sdf_cell,
         padding=config["sdf"]["padding_mm"],
         source=sdf_source,
     threads: max_threads()

@@ -10,6 +10,7 @@ rule scene:
         scene=f"{OUT}/cases/{{case}}/scene.yaml",
     params:
         overrides=config["scene_overrides"],
+        case_overrides=case_scene_overrides,
         stent=case_stent_h5,
         artery=f"{OUT}/cases/{{case}}/artery.h5",
         sdf=f"{OUT}/cases/{{case}}/sdf.h5",

@@ -1,5 +1,6 @@
 """Write one case's deployment scene: the template (configs/scenes/deploy_*.yaml) with
-the config's scene_overrides deep-merged in and the case's stent/artery/sdf files.
+the config's scene_overrides and then the case's own deep-merged in, and the case's
+stent/artery/sdf files.
 
 Run by Snakemake (rule scene).  The paths in the written scene are relative to the
 scene file, as docs/deployment.md says; braid-sim also gets them on its command line.
@@ -37,13 +38,16 @@ def main(smk):
     with open(smk.input.template) as f:
         template = yaml.safe_load(f)
     files = dict(stent=smk.params.stent, artery=smk.params.artery, sdf=smk.params.sdf)
-    scene = case_scene(template, dict(smk.params.overrides), files, smk.output.scene)
+    # the sweep's overrides, then the case's own (a case of a work-precision or design
+    # study changes one knob)
+    overrides = deep_merge(dict(smk.params.overrides), dict(smk.params.case_overrides))
+    scene = case_scene(template, overrides, files, smk.output.scene)
     with open(smk.output.scene, "w") as f:
         f.write(f"# written by workflow/scripts/case_scene.py from {smk.input.template}\n")
         yaml.safe_dump(scene, f, sort_keys=False)
     with open(smk.log[0], "w") as log:
         print(f"scene {smk.output.scene} from {smk.input.template}", file=log)
-        print(f"overrides: {dict(smk.params.overrides)}", file=log)
+        print(f"overrides: {overrides}", file=log)
 
 
 if __name__ == "__main__" and "snakemake" in globals():

@@ -171,6 +171,28 @@ def figures_html(fig_dir, out_dir):
     return "\n".join(parts)
 
 
+def bench_html(bench_dir, out_dir):
+    """The bench-test figures and the per-stent table (bench_table.json), or nothing."""
+    if not bench_dir:
+        return ""
+    rows = []
+    table = Path(bench_dir) / "bench_table.json"
+    if table.exists():
+        with open(table) as f:
+            rows = json.load(f)
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    head = "".join(f"<th>{esc(k)}</th>" for k in keys)
+    body = "".join("<tr>" + "".join(f"<td>{esc('' if r.get(k) is None else fmt(r.get(k)))}</td>" for k in keys) + "</tr>" for r in rows)
+    return (
+        "<h2>Bench tests</h2>\n<p>Radial force and foreshortening (crimp/expand in a cylinder) and"
+        " flexural rigidity of each stent, against the helical-spring theory"
+        " (docs/bench_tests.md).</p>\n"
+        f"{figures_html(bench_dir, out_dir)}\n<table><tr>{head}</tr>{body}</table>"
+    )
+
+
 def paraview_html(cases, out_dir):
     items = []
     for case in cases:
@@ -223,7 +245,7 @@ def kv_table(d):
     return f"<table>{rows}</table>"
 
 
-def report(manifest, fig_dir, bench_files, exes, config, configfiles, repo):
+def report(manifest, fig_dir, bench_files, exes, config, configfiles, repo, bench_dir=None):
     out_dir = manifest["out_dir"]
     cases = manifest["cases"]
     prov = provenance(exes, repo)
@@ -244,6 +266,7 @@ Outputs in <code>{esc(out_dir)}/</code>.</p>
 <th class="key">artery config</th><th class="key">stent config</th></tr>{case_rows}</table>
 <h2>Figures</h2>
 {figures_html(fig_dir, out_dir)}
+{bench_html(bench_dir, out_dir)}
 <h2>Results</h2>
 {key_table(load_flat(cases))}
 <h2>Summary (summary.json of each case)</h2>
@@ -277,6 +300,7 @@ def main(smk):
         json.loads(json.dumps(dict(smk.params.config))),
         [str(c) for c in smk.params.configfiles],
         smk.params.repo,
+        bench_dir=smk.input.bench_figures[0] if len(smk.input.bench_figures) else None,
     )
     with open(smk.output.html, "w") as f:
         f.write(page)

@@ -1,0 +1,169 @@
+"""Work-precision study: run time against the error of the quantities of interest.
+
+A study is a sweep (configs/bench/work_precision_*.yaml) whose cases are named
+``<group>_<variant>``: every group (one curvature) has a ``ref`` case, the converged
+reference, and variants that each change one knob of the default.  For each case this
+module reads ``summary.json`` (braid-post) and computes, against its group's reference:
+
+- ``phi_max``      |phi_max - phi_max_ref|            (flatness is already a ratio in [0, 1])
+- ``phi_profile``  RMS over s of phi(s) - phi_ref(s)  (final frame, stations both define)
+- ``end_diameter`` max over the two ends of |D - D_ref| / D_ref
+- ``bend_energy``, ``twist_energy``  |E - E_ref| / E_ref of the final strain energies
+
+and the cost: wall time and steps of braid-sim.  The flatness errors are absolute (a
+straight vessel has phi ~ 0, where a relative error means nothing); the others relative.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+QOIS = ("phi_max", "phi_profile", "end_diameter", "bend_energy", "twist_energy")
+QOI_LABELS = {
+    "phi_max": "max flatness error |Δφ_max|",
+    "phi_profile": "flatness profile error, RMS Δφ(s)",
+    "end_diameter": "end diameter error |ΔD|/D",
+    "bend_energy": "final bending energy error |ΔE|/E",
+    "twist_energy": "final torsion energy error |ΔE|/E",
+}
+
+
+@dataclass
+class Run:
+    group: str
+    variant: str
+    wall_time_s: float
+    steps: int
+    qoi: Dict[str, float]
+    profile_s: np.ndarray = field(repr=False)
+    profile_phi: np.ndarray = field(repr=False)
+    errors: Dict[str, float] = field(default_factory=dict)
+
+
+def _num(v) -> float:
+    return float("nan") if v is None else float(v)
+
+
+def run_from_summary(name: str, summary: dict) -> Run:
+    if "_" not in name:
+        raise ValueError(f"case {name!r}: expected <group>_<variant>")
+    group, variant = name.split("_", 1)
+    fm = summary.get("fish_mouth", {})
+    e = summary.get("energy_final_J", {})
+    qoi = {
+        "phi_max": _num(summary.get("final_phi_max")),
+        "proximal_diameter_mm": _num(fm.get("proximal_diameter_mm")),
+        "distal_diameter_mm": _num(fm.get("distal_diameter_mm")),
+        "bend_energy": _num(e.get("bend")),
+        "twist_energy": _num(e.get("twist")),
+    }
+    s = np.asarray(summary.get("final_s_mm", []), dtype=float)
+    phi = np.array([np.nan if v is None else v for v in summary.get("final_phi", [])], dtype=float)
+    if s.shape != phi.shape:
+        raise ValueError(f"case {name!r}: final_s_mm and final_phi differ in length")
+    return Run(group, variant, float(summary["wall_time_s"]), int(summary["steps"]), qoi, s, phi)
+
+
+def _rel(a: float, b: float) -> float:
+    return abs(a - b) / abs(b) if b != 0 and math.isfinite(b) else float("nan")
+
+
+def profile_rms(s: np.ndarray, phi: np.ndarray, s_ref: np.ndarray, phi_ref: np.ndarray) -> float:
+    """RMS of phi - phi_ref over the reference stations where both are defined (phi
+    interpolated linearly in s; stations outside the run's defined range are skipped)."""
+    ok = np.isfinite(phi)
+    if ok.sum() < 2:
+        return float("nan")
+    s_ok, p_ok = s[ok], phi[ok]
+    inside = np.isfinite(phi_ref) & (s_ref >= s_ok.min()) & (s_ref <= s_ok.max())
+    if not inside.any():
+        return float("nan")
+    d = np.interp(s_ref[inside], s_ok, p_ok) - phi_ref[inside]
+    return float(np.sqrt(np.mean(d * d)))
+
+
+def compute_errors(runs: Sequence[Run]) -> List[Run]:
+    refs = {r.group: r for r in runs if r.variant == "ref"}
+    for r in runs:
+        ref = refs.get(r.group)
+        if ref is None:
+            raise ValueError(f"group {r.group!r} has no <group>_ref case")
+        q, qr = r.qoi, ref.qoi
+        r.errors = {
+            "phi_max": abs(q["phi_max"] - qr["phi_max"]),
+            "phi_profile": profile_rms(r.profile_s, r.profile_phi, ref.profile_s, ref.profile_phi),
+            "end_diameter": max(_rel(q["proximal_diameter_mm"], qr["proximal_diameter_mm"]),
+                                _rel(q["distal_diameter_mm"], qr["distal_diameter_mm"])),
+            "bend_energy": _rel(q["bend_energy"], qr["bend_energy"]),
+            "twist_energy": _rel(q["twist_energy"], qr["twist_energy"]),
+        }
+    return list(runs)
+
+
+def load_study(sweep_dir) -> List[Run]:
+    """Every case of results/<sweep>/cases/*/summary.json, with its errors."""
+    root = Path(sweep_dir) / "cases"
+    runs = []
+    for p in sorted(root.glob("*/summary.json")):
+        with open(p) as f:
+            runs.append(run_from_summary(p.parent.name, json.load(f)))
+    if not runs:
+        raise FileNotFoundError(f"{root}: no */summary.json")
+    return compute_errors(runs)
+
+
+def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
+    cols = ["group", "variant", "wall_time_s", "steps", "phi_max"] + [f"err_{k}" for k in QOIS]
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for r in runs:
+            w.writerow([r.group, r.variant, f"{r.wall_time_s:.1f}", r.steps, f"{r.qoi['phi_max']:.4f}"] +
+                       [f"{r.errors[k]:.4g}" for k in QOIS])
+    with open(md_path, "w") as f:
+        f.write("| case | wall [s] | steps | φ_max | " + " | ".join(f"err {k}" for k in QOIS) + " |\n")
+        f.write("|---" * (4 + len(QOIS)) + "|\n")
+        for r in runs:
+            errs = " | ".join("–" if not math.isfinite(r.errors[k]) else f"{r.errors[k]:.3g}" for k in QOIS)
+            f.write(f"| {r.group}_{r.variant} | {r.wall_time_s:.0f} | {r.steps} | {r.qoi['phi_max']:.3f} | {errs} |\n")
+
+
+def plot(runs: Sequence[Run], stem) -> List[Path]:
+    """One panel per quantity of interest: wall time (y) against error (x), one marker
+    per case, labelled by its variant; the reference's own cost as a dashed line."""
+    from .style import colors, figure_style, save_figure
+    import matplotlib.pyplot as plt
+
+    groups = sorted({r.group for r in runs})
+    markers = ["o", "s", "^", "D", "v"]
+    with figure_style():
+        fig, axes = plt.subplots(2, 3, figsize=(7.2, 4.8))
+        pal = colors()
+        for ax, k in zip(axes.flat, QOIS):
+            for gi, g in enumerate(groups):
+                rs = [r for r in runs if r.group == g and r.variant != "ref"]
+                x = np.array([r.errors[k] for r in rs])
+                y = np.array([r.wall_time_s for r in rs])
+                floor = 1e-6
+                xs = np.where(np.isfinite(x), np.maximum(x, floor), np.nan)
+                ax.scatter(xs, y, s=14, marker=markers[gi % len(markers)], color=pal[gi % len(pal)], label=g)
+                for r, xi, yi in zip(rs, xs, y):
+                    if np.isfinite(xi):
+                        ax.annotate(r.variant, (xi, yi), fontsize=5, xytext=(2, 2), textcoords="offset points")
+                ref = next(r for r in runs if r.group == g and r.variant == "ref")
+                ax.axhline(ref.wall_time_s, color=pal[gi % len(pal)], ls="--", lw=0.7)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.axvline(0.03, color="0.5", ls=":", lw=0.8)
+            ax.set_xlabel(QOI_LABELS[k])
+            ax.set_ylabel("braid-sim wall time [s]")
+        axes.flat[-1].axis("off")
+        axes.flat[0].legend(title="case (dashed: reference cost)", loc="best")
+        fig.suptitle("Work-precision, quick stent (dotted: the 3 % target)")
+        return save_figure(fig, stem)

@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+"""Tables and plot of a work-precision study (docs/performance.md).
+
+    /usr/bin/python3 analysis/scripts/work_precision.py results/wp_quick --out results/bench
+
+Reads results/<sweep>/cases/<group>_<variant>/summary.json, compares every case with its
+group's <group>_ref, and writes <out>/work_precision_<sweep>.{csv,md,pdf,png}.
+"""
+import argparse
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+
+from braidsim_analysis.work_precision import load_study, plot, write_table  # noqa: E402
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sweep_dir", help="results/<sweep> of a work-precision sweep")
+    ap.add_argument("--out", default="results/bench", help="output folder [results/bench]")
+    a = ap.parse_args(argv)
+    sweep = pathlib.Path(a.sweep_dir)
+    try:
+        runs = load_study(sweep)
+    except (OSError, ValueError, KeyError) as e:
+        print(f"work_precision: {e}", file=sys.stderr)
+        return 1
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    stem = out / f"work_precision_{sweep.name}"
+    write_table(runs, stem.with_suffix(".csv"), stem.with_suffix(".md"))
+    plot(runs, stem)
+    print(stem.with_suffix(".md").read_text(), end="")
+    print(f"wrote {stem}.csv/.md/.pdf/.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

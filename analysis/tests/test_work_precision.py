@@ -1,0 +1,57 @@
+"""Work-precision errors: exact on constructed summaries; the table and plot are written."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from braidsim_analysis.work_precision import load_study, plot, profile_rms, write_table
+
+
+def _summary(phi_max, dp, dd, bend, twist, phi, wall=10.0, steps=100):
+    s = [-1.0, -0.5, 0.0, 0.5, 1.0]
+    return {"final_phi_max": phi_max, "wall_time_s": wall, "steps": steps,
+            "fish_mouth": {"proximal_diameter_mm": dp, "distal_diameter_mm": dd},
+            "energy_final_J": {"bend": bend, "twist": twist},
+            "final_s_mm": s, "final_phi": phi}
+
+
+def _write(tmp_path, name, summary):
+    d = tmp_path / "cases" / name
+    d.mkdir(parents=True)
+    (d / "summary.json").write_text(json.dumps(summary))
+
+
+def test_errors_against_group_reference(tmp_path):
+    _write(tmp_path, "k0p094_ref", _summary(0.5, 4.0, 3.0, 2.0, 1.0, [None, 0.1, 0.5, 0.1, None], wall=100))
+    _write(tmp_path, "k0p094_ms400", _summary(0.53, 4.2, 2.97, 2.2, 0.9, [0.3, 0.2, 0.6, 0.2, None]))
+    _write(tmp_path, "k0_ref", _summary(0.01, 4.0, 4.0, 1.0, 1.0, [0, 0, 0, 0, 0]))
+    _write(tmp_path, "k0_ms400", _summary(0.02, 4.0, 4.0, 1.0, 1.0, [0, 0, 0, 0, 0]))
+    runs = {f"{r.group}_{r.variant}": r for r in load_study(tmp_path)}
+    e = runs["k0p094_ms400"].errors
+    assert e["phi_max"] == pytest.approx(0.03)
+    assert e["end_diameter"] == pytest.approx(0.05)          # proximal 4.2 vs 4.0 dominates 2.97 vs 3.0
+    assert e["bend_energy"] == pytest.approx(0.1)
+    assert e["twist_energy"] == pytest.approx(0.1)
+    assert e["phi_profile"] == pytest.approx(0.1)            # three common stations, each off by 0.1
+    assert runs["k0p094_ref"].errors["phi_max"] == 0         # against itself
+    assert runs["k0_ms400"].errors["phi_max"] == pytest.approx(0.01)  # by group, not across groups
+    write_table(list(runs.values()), tmp_path / "t.csv", tmp_path / "t.md")
+    assert "k0p094_ms400" in (tmp_path / "t.md").read_text()
+    paths = plot(list(runs.values()), tmp_path / "wp")
+    assert all(p.stat().st_size > 0 for p in paths)
+
+
+def test_profile_rms_interpolates_and_skips_undefined():
+    s_ref = np.array([0.0, 1.0, 2.0])
+    phi_ref = np.array([0.0, np.nan, 1.0])
+    s = np.array([0.0, 2.0])
+    phi = np.array([0.5, 1.5])
+    assert profile_rms(s, phi, s_ref, phi_ref) == pytest.approx(0.5)
+    assert math.isnan(profile_rms(s, np.array([np.nan, 1.0]), s_ref, phi_ref))
+
+
+def test_missing_reference_is_an_error(tmp_path):
+    _write(tmp_path, "k0_ms400", _summary(0.02, 4.0, 4.0, 1.0, 1.0, [0, 0, 0, 0, 0]))
+    with pytest.raises(ValueError, match="k0.*ref"):
+        load_study(tmp_path)
