@@ -3,6 +3,7 @@
 #   make paper    the full-resolution paper sweep (results/paper/)
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
 #   make bench    the benchmarks (results/bench/)
+#   make design   the design study of braid angle, wires and friction (results/design_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -18,7 +19,7 @@ SNAKE   := $(PY) -m snakemake
 # shared with other jobs, spinning slows a run many times over (docs/model_rods.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design bench-tests stress fuzz clean
 
 all: quick
 
@@ -59,9 +60,21 @@ test-workflow: build
 	@if [ -x tests/workflow/run.sh ]; then tests/workflow/run.sh; \
 	else echo "workflow tests: workflow not implemented yet"; fi
 
+# The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
+# step, each against its baseline), then the quick stent's work-precision study (21
+# runs, ~40 min on 2 cores) and its table and plot, all into results/bench/.
 bench: build
 	@mkdir -p results/bench
-	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && "$$b" --benchmark_out=results/bench/$$(basename $$b).json --benchmark_out_format=json; done; true
+	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
+	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
+	$(SNAKE) -s workflow/Snakefile --configfile configs/bench/work_precision_quick.yaml -c $(CORES) \
+	    --set-threads sim=1 --keep-going summaries
+	$(PY) analysis/scripts/work_precision.py results/wp_quick --out results/bench
+
+# The design study (braid angle, wire count and diameter, friction): deployment at
+# 0.094/mm and the bench tests per stent, figures in results/design_quick/report.html.
+design: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/design/braid_quick.yaml -c $(CORES) --set-threads sim=1 bench_test=1
 
 bench-tests: build
 	@mkdir -p results/bench_tests

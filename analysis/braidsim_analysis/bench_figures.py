@@ -28,7 +28,8 @@ def fig_radial_force(items: Sequence[Tuple[str, Bench]], stem) -> List[Path]:
     dotted the helical-spring theory at the wire-centre diameter D - d."""
     plt, pal, figure_style, save_figure = _style()
     with figure_style():
-        fig, axes = plt.subplots(1, 3, figsize=(7.2, 2.5))
+        fig, axes = plt.subplots(1, 3, figsize=(7.6, 2.6))
+        fig.subplots_adjust(wspace=0.5)
         for i, (name, b) in enumerate(items):
             c = pal[i % len(pal)]
             th = b.theory()
@@ -126,12 +127,17 @@ def fig_design(rows: Sequence[dict], stem) -> List[Path]:
             ax.set_ylabel(lab)
         if phi_keys:
             ax = axes[-1]
-            w = 0.8 / len(phi_keys)
-            for j, k in enumerate(phi_keys):
-                ax.bar(x + (j - (len(phi_keys) - 1) / 2) * w, [r.get(k, np.nan) for r in rows], w,
-                       color=pal[(j + 1) % len(pal)], label=k[len("phi_max["):-1])
+            # each stent's deployment cases side by side within its slot
+            for i, r in enumerate(rows):
+                ks = [k for k in phi_keys if k in r]
+                w = 0.8 / max(len(ks), 1)
+                for j, k in enumerate(ks):
+                    xi = i + (j - (len(ks) - 1) / 2) * w
+                    ax.bar(xi, r[k], w, color=pal[(j + 1) % len(pal)])
+                    if len(ks) > 1:
+                        ax.annotate(k[len("phi_max["):-1], (xi, r[k]), fontsize=4, ha="center",
+                                    xytext=(0, 1), textcoords="offset points")
             ax.set_ylabel("deployment: max flatness φ_max [–]")
-            ax.legend(fontsize=5)
         for ax in axes:
             ax.set_xticks(x)
             ax.set_xticklabels(labels, fontsize=5)

@@ -1,0 +1,132 @@
+// Wall queries per wire node, each against its straightforward baseline in the same run:
+//  * the artery wall: trilinear SDF grid value + normal (what a step pays) against the
+//    exact signed distance to the centerline tube it was filled from (TubeDistance);
+//  * the catheter centerline: the per-node hinted descent (Centerline::project_from,
+//    what CatheterWall::sample_node pays) against the strided scan project_near and the
+//    full scan project.
+// Scene: the artery of kappa = 0.094/mm (720 centerline samples of 0.1 mm) and 5,160
+// query points on a 24 x 214 braid of radius 1.8 mm around it (the deployed stent),
+// moved by 1 um between calls as in a step.
+//
+//   build/bench/bench_geometry
+// Counter ns_per_node = cost per node query.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/artery_geometry.h"
+#include "core/centerline.h"
+#include "core/sdf_fill.h"
+#include "core/sdf_grid.h"
+
+using namespace braid;
+
+namespace {
+
+struct Scene {
+  CenterlineSamples c;
+  std::vector<Vec3> x;
+};
+
+const Scene& scene() {
+  static const Scene s = [] {
+    Scene sc;
+    ArteryParams p;
+    p.curvature = 94;  // 1/m
+    sc.c = artery_centerline(p);
+    const int wires = 24, nodes = 215;
+    for (int w = 0; w < wires; ++w) {
+      for (int i = 0; i < nodes; ++i) {
+        const Real sv = -11.35e-3 + 22.7e-3 * i / (nodes - 1);
+        const Vec3 t = artery_tangent(p, sv);
+        const Vec3 n1 = t.unitOrthogonal(), n2 = t.cross(n1);
+        const Real phi = (w < 12 ? 1 : -1) * sv / 22.7e-3 * 2 * M_PI + 2 * M_PI * (w % 12) / 12;
+        sc.x.push_back(artery_point(p, sv) + 1.8e-3 * (std::cos(phi) * n1 + std::sin(phi) * n2));
+      }
+    }
+    return sc;
+  }();
+  return s;
+}
+
+void counters(benchmark::State& st, size_t n) {
+  st.counters["ns_per_node"] =
+      benchmark::Counter(double(st.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_SdfGridQuery(benchmark::State& st) {
+  const Scene& sc = scene();
+  const Real h = st.range(0) * 1e-4;  // cell [m]
+  TubeDistance tube(sc.c.point, std::vector<Real>(sc.c.point.size(), 2e-3), 10e-3);
+  Vec3 lo = sc.x[0], hi = sc.x[0];
+  for (const Vec3& x : sc.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  SdfGrid g = sdf_grid_box(lo, hi, h, 3e-3);
+  fill_sdf(g, tube);
+  Real acc = 0, shift = 0;
+  for (auto _ : st) {
+    shift = shift > 0 ? 0 : 1e-6;
+    for (const Vec3& x : sc.x) {
+      Vec3 n;
+      acc += g.value_and_normal(x + Vec3(shift, 0, 0), n) + n.x();
+    }
+  }
+  benchmark::DoNotOptimize(acc);
+  char label[64];
+  std::snprintf(label, sizeof label, "SdfGrid::value_and_normal, cell %.1f mm", st.range(0) / 10.0);
+  st.SetLabel(label);
+  counters(st, sc.x.size());
+}
+BENCHMARK(BM_SdfGridQuery)->Arg(10)->Arg(5)->Unit(benchmark::kMicrosecond);
+
+void BM_ExactTubeDistance(benchmark::State& st) {
+  const Scene& sc = scene();
+  TubeDistance tube(sc.c.point, std::vector<Real>(sc.c.point.size(), 2e-3), 10e-3);
+  const bool hinted = st.range(0) == 1;
+  std::vector<int> hint(sc.x.size(), -1);
+  Real acc = 0, shift = 0;
+  for (auto _ : st) {
+    shift = shift > 0 ? 0 : 1e-6;
+    for (size_t i = 0; i < sc.x.size(); ++i) {
+      int h = hinted ? hint[i] : -1;
+      acc += tube.signed_distance(sc.x[i] + Vec3(shift, 0, 0), h);
+      hint[i] = h;
+    }
+  }
+  benchmark::DoNotOptimize(acc);
+  st.SetLabel(hinted ? "baseline: exact tube distance, hinted" : "baseline: exact tube distance");
+  counters(st, sc.x.size());
+}
+BENCHMARK(BM_ExactTubeDistance)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// 0: Centerline::project (full scan), 1: project_near (strided), 2: project_from (hinted)
+void BM_CatheterProjection(benchmark::State& st) {
+  const Scene& sc = scene();
+  const Centerline c(sc.c.point, sc.c.s);
+  const int mode = static_cast<int>(st.range(0));
+  std::vector<int> hint(sc.x.size(), -1);
+  Real acc = 0, shift = 0;
+  for (auto _ : st) {
+    shift = shift > 0 ? 0 : 1e-6;
+    for (size_t i = 0; i < sc.x.size(); ++i) {
+      const Vec3 x = sc.x[i] + Vec3(shift, 0, 0);
+      Centerline::Projection p;
+      if (mode == 0) p = c.project(x);
+      else if (mode == 1) p = c.project_near(x);
+      else p = c.project_from(x, hint[i]);
+      hint[i] = p.segment;
+      acc += p.distance;
+    }
+  }
+  benchmark::DoNotOptimize(acc);
+  st.SetLabel(mode == 0 ? "baseline: full scan" : mode == 1 ? "strided scan (project_near)" : "hinted descent (project_from)");
+  counters(st, sc.x.size());
+}
+BENCHMARK(BM_CatheterProjection)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
