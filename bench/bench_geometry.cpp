@@ -1,5 +1,6 @@
 // Wall queries per wire node, each against its straightforward baseline in the same run:
-//  * the artery wall: trilinear SDF grid value + normal (what a step pays) against the
+//  * the artery wall: trilinear SDF grid value + normal (what a node near the wall pays;
+//    farther than its radius only the value) against the
 //    exact signed distance to the centerline tube it was filled from (TubeDistance);
 //  * the catheter centerline: the per-node hinted descent (Centerline::project_from,
 //    what CatheterWall::sample_node pays) against the strided scan project_near and the
@@ -66,21 +67,27 @@ void BM_SdfGridQuery(benchmark::State& st) {
   }
   SdfGrid g = sdf_grid_box(lo, hi, h, 3e-3);
   fill_sdf(g, tube);
+  const bool value_only = st.range(1) == 1;
   Real acc = 0, shift = 0;
   for (auto _ : st) {
     shift = shift > 0 ? 0 : 1e-6;
     for (const Vec3& x : sc.x) {
-      Vec3 n;
-      acc += g.value_and_normal(x + Vec3(shift, 0, 0), n) + n.x();
+      if (value_only) {
+        acc += g.value(x + Vec3(shift, 0, 0));
+      } else {
+        Vec3 n;
+        acc += g.value_and_normal(x + Vec3(shift, 0, 0), n) + n.x();
+      }
     }
   }
   benchmark::DoNotOptimize(acc);
-  char label[64];
-  std::snprintf(label, sizeof label, "SdfGrid::value_and_normal, cell %.1f mm", st.range(0) / 10.0);
+  char label[80];
+  std::snprintf(label, sizeof label, "SdfGrid::%s, cell %.1f mm", value_only ? "value (far from the wall)" : "value_and_normal",
+                st.range(0) / 10.0);
   st.SetLabel(label);
   counters(st, sc.x.size());
 }
-BENCHMARK(BM_SdfGridQuery)->Arg(10)->Arg(5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SdfGridQuery)->Args({10, 0})->Args({5, 0})->Args({10, 1})->Unit(benchmark::kMicrosecond);
 
 void BM_ExactTubeDistance(benchmark::State& st) {
   const Scene& sc = scene();

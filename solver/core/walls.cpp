@@ -60,6 +60,12 @@ bool SdfWall::sample(const Vec3& x, Real, WallSample& out) const {
   return true;
 }
 
+bool SdfWall::sample_node(int, const Vec3& x, Real t, Real reach, WallSample& out) const {
+  out.distance = grid_->value(x);
+  if (out.distance > reach) return true;
+  return sample(x, t, out);
+}
+
 namespace {
 constexpr int kChunk = 8;  // segments per bounding sphere
 }

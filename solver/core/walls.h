@@ -45,6 +45,9 @@ class SdfWall : public Wall {
  public:
   explicit SdfWall(std::shared_ptr<const SdfGrid> grid);
   bool sample(const Vec3& x, Real t, WallSample& out) const override;
+  /// Farther than `reach` from the wall: the interpolated value only (no gradient), the
+  /// same number sample() gives.
+  bool sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const override;
   const SdfGrid& grid() const { return *grid_; }
 
  private:

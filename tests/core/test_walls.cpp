@@ -164,3 +164,28 @@ TEST(Walls, SdfGridOfCurvedTubeConvergesWithCellSize) {
   }
   EXPECT_LT(ev.back(), 5e-7);  // 0.5 um at h = 62.5 um
 }
+
+// The per-node query of a contact term (sample_node with a reach) gives the same distance
+// as sample() everywhere, and the same normal within reach, where it is used.
+TEST(Walls, SdfSampleNodeEqualsSample) {
+  const Torus T;
+  SdfWall w(torus_grid(T, 0.5e-3));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  const Real reach = 0.2e-3;
+  int near = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Real phi = 0.15 * u(rng), th = M_PI * u(rng), rho = T.R * (0.5 + 0.55 * std::abs(u(rng)));
+    const Vec3 er(std::cos(phi), 0, std::sin(phi));
+    const Vec3 x = T.Rc * er + rho * (std::cos(th) * er + std::sin(th) * Vec3::UnitY());
+    WallSample a, b;
+    ASSERT_TRUE(w.sample(x, 0, a));
+    ASSERT_TRUE(w.sample_node(k, x, 0, reach, b));
+    EXPECT_EQ(a.distance, b.distance);
+    if (a.distance <= reach) {
+      ++near;
+      EXPECT_EQ(a.normal, b.normal);
+    }
+  }
+  EXPECT_GT(near, 20);
+}

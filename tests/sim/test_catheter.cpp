@@ -85,3 +85,36 @@ TEST(Catheter, BendFollowsTheArtery) {
   ASSERT_TRUE(w.sample(c + Vec3(0, 0.2e-3, 0), 1.5, ws));
   EXPECT_GT(ws.velocity.x(), 0);
 }
+
+// The per-node hinted query equals the plain one: same distance (and, within reach of
+// the wall, normal and velocity) for nodes that move between calls, in every phase,
+// nothing beyond the tip, and hints that survive a changing (bending) centerline.
+TEST(Catheter, SampleNodeEqualsSample) {
+  CatheterWall w(CatheterPath(arc_line(94.0), 0), schedule());
+  const int n = 60;
+  w.bind_nodes(n);
+  const Real reach = 0.3e-3;
+  int within = 0, acting = 0;
+  for (Real t : {0.2, 0.9, 1.3, 1.7, 2.0, 2.4, 2.9}) {
+    w.update(t);
+    for (int i = 0; i < n; ++i) {
+      const Real s = -12e-3 + 24e-3 * i / (n - 1);
+      const Real r = (0.2 + 2.2 * ((i * 7) % 10) / 10.0) * 1e-3;
+      const Vec3 c = w.centerline().point(s);
+      const Vec3 x = c + r * Vec3(std::cos(i + t), std::sin(i + t), 0);
+      WallSample a, b;
+      const bool ka = w.sample(x, t, a), kb = w.sample_node(i, x, t, reach, b);
+      ASSERT_EQ(ka, kb) << "t " << t << " node " << i;
+      if (!ka) continue;
+      ++acting;
+      EXPECT_EQ(a.distance, b.distance);
+      if (a.distance <= reach) {
+        ++within;
+        EXPECT_LT((a.normal - b.normal).norm(), 1e-15);
+        EXPECT_LT((a.velocity - b.velocity).norm(), 1e-12 * (1 + a.velocity.norm()));
+      }
+    }
+  }
+  EXPECT_GT(acting, 100);
+  EXPECT_GT(within, 10);
+}
