@@ -1,6 +1,7 @@
 // Rod mechanics cost: the element force kernel, the assembled internal forces and one
 // full integrator step, on a stent-sized set of 24 helical wires x 200 elements (the
-// paper's wire, 0.15 mm elements), at 1 and 2 OpenMP threads.  Reported as
+// paper's wire, 0.15 mm elements), at 1 and 2 OpenMP threads; the step also for 2 to 48
+// wires (400 to 9,600 elements: cost against size, and where threads start to pay).  Reported as
 // ns_per_element (per element evaluation, or per element-step for the integrator).
 // The "naive" kernel forms the explicit 12x7 B matrix and multiplies (baseline).
 //
@@ -28,15 +29,17 @@ struct Stent {
 
 // 24 wires (12 per hand) on a 45 deg helix of radius 2.5 mm, 200 elements of ~0.15 mm,
 // deformed a little (random) so every element has non-zero forces.
-Stent stent() {
+// `wires` (even) of `elements` elements each: the cost-vs-size scaling.
+Stent stent(int n_wires = 24, int elements = 200) {
   Stent s;
   std::vector<WireInput> wires;
   const Real r = 2.5e-3, pitch = 2 * M_PI * r;  // 45 deg
-  const Real turns = 200 * 0.15e-3 / (std::sqrt(2.0) * 2 * M_PI * r);
-  for (int k = 0; k < 24; ++k) {
+  const Real turns = elements * 0.15e-3 / (std::sqrt(2.0) * 2 * M_PI * r);
+  const int half = n_wires / 2;
+  for (int k = 0; k < n_wires; ++k) {
     WireInput w;
-    const Real hand = k < 12 ? 1 : -1;
-    w.reference = helix_wire(Vec3::Zero(), r, hand * pitch, turns, 200, 2 * M_PI * (k % 12) / 12);
+    const Real hand = k < half ? 1 : -1;
+    w.reference = helix_wire(Vec3::Zero(), r, hand * pitch, turns, elements, 2 * M_PI * (k % half) / half);
     w.current = w.reference;
     w.hand = int(hand);
     wires.push_back(w);
@@ -104,9 +107,10 @@ void BM_InternalForces(benchmark::State& st) {
 }
 BENCHMARK(BM_InternalForces)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+// Args: threads, wires (elements per wire 200): cost against threads and model size.
 void BM_IntegratorStep(benchmark::State& st) {
   omp_set_num_threads(int(st.range(0)));
-  Stent s = stent();
+  Stent s = stent(int(st.range(1)));
   IntegratorSettings set;
   set.mode = IntegratorSettings::Mode::kFixed;
   set.dt = 1e-8;
@@ -115,7 +119,11 @@ void BM_IntegratorStep(benchmark::State& st) {
   for (auto _ : st) integ.step();
   per_element(st, s.model.num_elements());
 }
-BENCHMARK(BM_IntegratorStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_IntegratorStep)
+    ->ArgsProduct({{1, 2}, {2, 6, 12, 24, 48}})
+    ->ArgNames({"threads", "wires"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 
