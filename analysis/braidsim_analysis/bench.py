@@ -71,6 +71,12 @@ class BraidTheory:
             self.ei * (np.sin(b) - np.sin(b0)) ** 2 + self.gj * (np.cos(b) - np.cos(b0)) ** 2)
 
 
+def theory_from_attrs(a: dict) -> BraidTheory:
+    """The helical-spring theory of the stent a bench file describes (its attributes)."""
+    return BraidTheory.for_wire(int(a["n_wires"]), a["stent_outer_diameter"], a["stent_length"],
+                                a["braid_angle"], a["wire_diameter"], a["youngs_modulus"], a["shear_modulus"])
+
+
 @dataclass
 class Bench:
     """A radial-force result: per-sample arrays (loading, then unloading) and attributes."""
@@ -85,9 +91,7 @@ class Bench:
     attrs: dict
 
     def theory(self) -> BraidTheory:
-        a = self.attrs
-        return BraidTheory.for_wire(int(a["n_wires"]), a["stent_outer_diameter"], a["stent_length"],
-                                    a["braid_angle"], a["wire_diameter"], a["youngs_modulus"], a["shear_modulus"])
+        return theory_from_attrs(self.attrs)
 
     def at(self, phase: str, d: float, values: np.ndarray) -> float:
         """Linear interpolation of `values` at cylinder diameter d over one phase."""
@@ -121,9 +125,7 @@ class Flexural:
     attrs: dict
 
     def theory(self) -> BraidTheory:
-        a = self.attrs
-        return BraidTheory.for_wire(int(a["n_wires"]), a["stent_outer_diameter"], a["stent_length"],
-                                    a["braid_angle"], a["wire_diameter"], a["youngs_modulus"], a["shear_modulus"])
+        return theory_from_attrs(self.attrs)
 
 
 def _read(path):
