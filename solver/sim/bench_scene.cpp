@@ -119,6 +119,27 @@ std::string stent_path(const Config& cfg, const std::string& override_path) {
 
 /// The stent of a stent file as a rod model (axis z as in the file); `rho_max` = largest
 /// node distance from the axis [m].
+/// The root attributes both bench outputs carry: the stent's design and material (for
+/// the theory), the run's cost and provenance.
+void write_common_attrs(H5Writer& h5, const StentData& stent, Real mass_scaling, long steps, Real wall,
+                        const std::string& scene_text, const char* kind, const std::string& stent_file) {
+  h5.attr("/", "n_wires", int64_t(stent.n_wires));
+  h5.attr("/", "wire_diameter", stent.wire_diameter);
+  h5.attr("/", "braid_angle", stent.braid_angle);
+  h5.attr("/", "stent_outer_diameter", stent.outer_diameter);
+  h5.attr("/", "stent_length", stent.length);
+  h5.attr("/", "youngs_modulus", stent.youngs_modulus);
+  h5.attr("/", "shear_modulus", stent.shear_modulus);
+  h5.attr("/", "mass_scaling", mass_scaling);
+  h5.attr("/", "steps", int64_t(steps));
+  h5.attr("/", "wall_time", wall);
+  h5.attr("/", "scene", scene_text);
+  h5.attr("/", "scene_kind", kind);
+  h5.attr("/", "stent_file", stent_file);
+  h5.attr("/", "version", BRAID_VERSION);
+  h5.attr("/", "commit", BRAID_GIT_COMMIT);
+}
+
 RodModel stent_model(const StentData& stent, Real mass_scaling, Real sphere_radius, RodState& state, Real& rho_max) {
   const BraidGeometry& g = stent.geometry;
   std::vector<WireInput> wires(g.wire_first_node.size());
@@ -382,21 +403,8 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
   h5.attr("/", "radial_resistive_force", rrf);
   h5.attr("/", "radial_resistive_pressure", rrf_p);
   h5.attr("/", "max_kinetic_strain_ratio", max_ratio);
-  h5.attr("/", "mass_scaling", s.mass_scaling);
-  h5.attr("/", "wire_diameter", stent.wire_diameter);
-  h5.attr("/", "n_wires", int64_t(stent.n_wires));
-  h5.attr("/", "braid_angle", stent.braid_angle);
-  h5.attr("/", "stent_outer_diameter", stent.outer_diameter);
-  h5.attr("/", "stent_length", stent.length);
-  h5.attr("/", "youngs_modulus", stent.youngs_modulus);
-  h5.attr("/", "shear_modulus", stent.shear_modulus);
-  h5.attr("/", "steps", int64_t(integ.steps()));
-  h5.attr("/", "wall_time", progress.elapsed());
-  h5.attr("/", "scene", s.scene_text);
-  h5.attr("/", "scene_kind", "radial-force");
-  h5.attr("/", "stent_file", s.stent_file);
-  h5.attr("/", "version", BRAID_VERSION);
-  h5.attr("/", "commit", BRAID_GIT_COMMIT);
+  write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), progress.elapsed(), s.scene_text, "radial-force",
+                     s.stent_file);
 
   const std::string csv = s.csv_file.empty() ? csv_path_for(output) : s.csv_file;
   {
@@ -646,21 +654,8 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
   h5.attr("/", "flexural_rigidity", ei_fit);
   h5.attr("/", "flexural_rigidity_secant", ei_secant);
   h5.attr("/", "clamp_distance", L0);
-  h5.attr("/", "n_wires", int64_t(stent.n_wires));
-  h5.attr("/", "wire_diameter", stent.wire_diameter);
-  h5.attr("/", "braid_angle", stent.braid_angle);
-  h5.attr("/", "stent_outer_diameter", stent.outer_diameter);
-  h5.attr("/", "stent_length", stent.length);
-  h5.attr("/", "youngs_modulus", stent.youngs_modulus);
-  h5.attr("/", "shear_modulus", stent.shear_modulus);
-  h5.attr("/", "mass_scaling", s.mass_scaling);
-  h5.attr("/", "steps", int64_t(integ.steps()));
-  h5.attr("/", "wall_time", progress.elapsed());
-  h5.attr("/", "scene", s.scene_text);
-  h5.attr("/", "scene_kind", "flexural-rigidity");
-  h5.attr("/", "stent_file", s.stent_file);
-  h5.attr("/", "version", BRAID_VERSION);
-  h5.attr("/", "commit", BRAID_GIT_COMMIT);
+  write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), progress.elapsed(), s.scene_text,
+                     "flexural-rigidity", s.stent_file);
   h5.finish();
   char buf[200];
   std::snprintf(buf, sizeof buf, "done: %ld steps; flexural rigidity %.4g N m^2 (fit), %.4g N m^2 (secant at %.3g 1/m)",
