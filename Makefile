@@ -74,7 +74,7 @@ bench: build
 # The design study (braid angle, wire count and diameter, friction): deployment at
 # 0.094/mm and the bench tests per stent, figures in results/design_quick/report.html.
 design: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/design/braid_quick.yaml -c $(CORES) --set-threads sim=1 bench_test=1
+	$(SNAKE) -s workflow/Snakefile --configfile configs/design/braid_quick.yaml -c $(CORES) --set-threads sim=1 sdf=1 bench_test=1
 
 bench-tests: build
 	@mkdir -p results/bench_tests

@@ -39,6 +39,26 @@ def test_case_scene_paths_are_relative_to_the_scene_file(tmp_path):
     assert scene["artery"] == "artery.h5" and scene["sdf"] == "sdf.h5"
 
 
+def test_case_scene_main_merges_the_case_overrides_after_the_sweep_ones(tmp_path):
+    from types import SimpleNamespace
+    tpl = tmp_path / "tpl.yaml"
+    tpl.write_text("scene: deployment\nsolver: {mass_scaling: 100, integrator: {tolerance: 0.001}}\n"
+                   "procedure: {crimp_duration_s: 0.04}\n")
+    out = tmp_path / "cases/c/scene.yaml"
+    out.parent.mkdir(parents=True)
+    smk = SimpleNamespace(
+        input=SimpleNamespace(template=str(tpl)), output=SimpleNamespace(scene=str(out)), log=[str(tmp_path / "log")],
+        params=SimpleNamespace(stent=str(tmp_path / "s.h5"), artery=str(tmp_path / "a.h5"), sdf=str(tmp_path / "d.h5"),
+                               overrides={"solver": {"mass_scaling": 25}, "procedure": {"crimp_duration_s": 0.02}},
+                               case_overrides={"solver": {"mass_scaling": 400}}))
+    case_scene.main(smk)
+    import yaml
+    scene = yaml.safe_load(out.read_text())
+    assert scene["solver"] == {"mass_scaling": 400, "integrator": {"tolerance": 0.001}}  # the case wins
+    assert scene["procedure"] == {"crimp_duration_s": 0.02}                            # the sweep's stays
+    assert scene["stent"] == "../../s.h5"
+
+
 def test_case_scene_refuses_a_rods_scene():
     with pytest.raises(ValueError, match="deployment"):
         case_scene.case_scene({"scene": "rods"}, {}, {}, "scene.yaml")
