@@ -119,6 +119,27 @@ else
   sed -n '/affected files/,/^$/p' "$TMP/dry-repo.txt" | grep -v 'affected files' | sort -u | head -12 | sed 's/^ */   | missing: /'
 fi
 
+# the studies: per-case SDF cells and scene overrides reach the commands
+if (cd "$dir" && snake --configfile configs/bench/work_precision_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
+      >"$TMP/dry-wp.txt" 2>&1); then
+  n=$(grep -c 'rule sim:' "$TMP/dry-wp.txt" || true)
+  if [ "$n" -eq 21 ] && grep -q 'k0p094_sdf2/sdf.h5 --cell-mm 2.0' "$TMP/dry-wp.txt" \
+       && grep -q 'k0p094_ref/sdf.h5 --cell-mm 0.5' "$TMP/dry-wp.txt" \
+       && grep -q 'k0p094_default/sdf.h5 --cell-mm 1.0' "$TMP/dry-wp.txt"; then
+    ok "work-precision dry run: $n sims, per-case SDF cells"
+  else
+    fail "work-precision dry run: $n sims, or a per-case SDF cell not passed"
+  fi
+else
+  tail -20 "$TMP/dry-wp.txt"; fail "work-precision dry run"
+fi
+if (cd "$dir" && snake --configfile configs/design/braid_quick.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/dry-design.txt" 2>&1); then
+  nb=$(grep -c 'rule bench_test:' "$TMP/dry-design.txt" || true)
+  [ "$nb" -eq 12 ] && ok "design-study dry run: $nb bench tests (6 stents x 2)" || fail "design-study dry run: $nb bench tests, expected 12"
+else
+  tail -20 "$TMP/dry-design.txt"; fail "design-study dry run"
+fi
+
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
 dir=$(sandbox mock-quick placeholders)
