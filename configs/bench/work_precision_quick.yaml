@@ -97,5 +97,6 @@ cases:
     solver: {sphere_radius_mm: 0.2}
 sdf: {cell_mm: 1.0, padding_mm: 3.0, source_generated: tube, source_user: mesh}
 scene: configs/scenes/deploy_quick.yaml
-scene_overrides: {}
+scene_overrides:                 # the study was run with the wire-radius sphere as its default
+  solver: {sphere_radius_mm: 0}
 post: {station_spacing_mm: 0.5, bin_mm: 0.5}

@@ -22,6 +22,8 @@ contact:
   catheter: {mu_stick: 0.01, restitution: 0.1, stiffness_fraction: 0.01}   # paper
 solver:
   mass_scaling: 100             # choice, measured in the benchmarks (docs/deployment.md)
+  sphere_radius_mm: 0.2         # choice: l/2 of the 0.4 mm elements (rotational inertia J = 2/5 m r^2;
+                                #   docs/performance.md: 1.4x fewer steps, QoIs at kappa = 0 within 1 %)
   integrator:
     mode: adaptive
     tolerance: 1.0e-3
