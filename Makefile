@@ -68,7 +68,7 @@ bench: build
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
 	$(SNAKE) -s workflow/Snakefile --configfile configs/bench/work_precision_quick.yaml -c $(CORES) \
-	    --set-threads sim=1 --keep-going summaries
+	    --set-threads sim=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/wp_quick --out results/bench
 
 # The design study (braid angle, wire count and diameter, friction): deployment at
