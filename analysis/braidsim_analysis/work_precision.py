@@ -63,6 +63,10 @@ def run_from_summary(name: str, summary: dict) -> Run:
         "bend_energy": _num(e.get("bend")),
         "twist_energy": _num(e.get("twist")),
     }
+    rng = summary.get("final_stent_s_range_mm") or [None, None]
+    # where the deployed stent ended up along the vessel (it can be dragged by the
+    # catheter's friction): the midpoint of its s-range [mm]
+    qoi["stent_center_mm"] = 0.5 * (_num(rng[0]) + _num(rng[1]))
     s = np.asarray(summary.get("final_s_mm", []), dtype=float)
     phi = np.array([np.nan if v is None else v for v in summary.get("final_phi", [])], dtype=float)
     if s.shape != phi.shape:
@@ -119,19 +123,21 @@ def load_study(sweep_dir) -> List[Run]:
 
 
 def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
-    cols = ["group", "variant", "wall_time_s", "steps", "phi_max"] + [f"err_{k}" for k in QOIS]
+    cols = ["group", "variant", "wall_time_s", "steps", "phi_max", "stent_center_mm"] + [f"err_{k}" for k in QOIS]
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(cols)
         for r in runs:
-            w.writerow([r.group, r.variant, f"{r.wall_time_s:.1f}", r.steps, f"{r.qoi['phi_max']:.4f}"] +
+            w.writerow([r.group, r.variant, f"{r.wall_time_s:.1f}", r.steps, f"{r.qoi['phi_max']:.4f}",
+                        f"{r.qoi['stent_center_mm']:.2f}"] +
                        [f"{r.errors[k]:.4g}" for k in QOIS])
     with open(md_path, "w") as f:
-        f.write("| case | wall [s] | steps | φ_max | " + " | ".join(f"err {k}" for k in QOIS) + " |\n")
-        f.write("|---" * (4 + len(QOIS)) + "|\n")
+        f.write("| case | wall [s] | steps | φ_max | stent centre s [mm] | " + " | ".join(f"err {k}" for k in QOIS) + " |\n")
+        f.write("|---" * (5 + len(QOIS)) + "|\n")
         for r in runs:
             errs = " | ".join("–" if not math.isfinite(r.errors[k]) else f"{r.errors[k]:.3g}" for k in QOIS)
-            f.write(f"| {r.group}_{r.variant} | {r.wall_time_s:.0f} | {r.steps} | {r.qoi['phi_max']:.3f} | {errs} |\n")
+            f.write(f"| {r.group}_{r.variant} | {r.wall_time_s:.0f} | {r.steps} | {r.qoi['phi_max']:.3f} | "
+                    f"{r.qoi['stent_center_mm']:.1f} | {errs} |\n")
 
 
 def plot(runs: Sequence[Run], stem) -> List[Path]:
@@ -143,7 +149,8 @@ def plot(runs: Sequence[Run], stem) -> List[Path]:
     groups = sorted({r.group for r in runs})
     markers = ["o", "s", "^", "D", "v"]
     with figure_style():
-        fig, axes = plt.subplots(2, 3, figsize=(7.2, 4.8))
+        fig, axes = plt.subplots(2, 3, figsize=(9.0, 6.0))
+        fig.subplots_adjust(wspace=0.45, hspace=0.4)
         pal = colors()
         for ax, k in zip(axes.flat, QOIS):
             for gi, g in enumerate(groups):
@@ -164,6 +171,6 @@ def plot(runs: Sequence[Run], stem) -> List[Path]:
             ax.set_xlabel(QOI_LABELS[k])
             ax.set_ylabel("braid-sim wall time [s]")
         axes.flat[-1].axis("off")
-        axes.flat[0].legend(title="case (dashed: reference cost)", loc="best")
+        axes.flat[0].legend(title="group (dashed: its reference's cost)", loc="upper right", fontsize=6)
         fig.suptitle("Work-precision, quick stent (dotted: the 3 % target)")
         return save_figure(fig, stem)

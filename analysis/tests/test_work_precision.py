@@ -13,7 +13,7 @@ def _summary(phi_max, dp, dd, bend, twist, phi, wall=10.0, steps=100):
     return {"final_phi_max": phi_max, "wall_time_s": wall, "steps": steps,
             "fish_mouth": {"proximal_diameter_mm": dp, "distal_diameter_mm": dd},
             "energy_final_J": {"bend": bend, "twist": twist},
-            "final_s_mm": s, "final_phi": phi}
+            "final_s_mm": s, "final_phi": phi, "final_stent_s_range_mm": [-12.0, 10.0]}
 
 
 def _write(tmp_path, name, summary):
@@ -35,6 +35,7 @@ def test_errors_against_group_reference(tmp_path):
     assert e["twist_energy"] == pytest.approx(0.1)
     assert e["phi_profile"] == pytest.approx(0.1)            # three common stations, each off by 0.1
     assert runs["k0p094_ref"].errors["phi_max"] == 0         # against itself
+    assert runs["k0p094_ref"].qoi["stent_center_mm"] == -1.0
     assert runs["k0_ms400"].errors["phi_max"] == pytest.approx(0.01)  # by group, not across groups
     write_table(list(runs.values()), tmp_path / "t.csv", tmp_path / "t.md")
     assert "k0p094_ms400" in (tmp_path / "t.md").read_text()
