@@ -36,13 +36,18 @@ build-asan: setup
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DBRAID_SANITIZE=ON -DBRAID_BUILD_BENCH=OFF
 	cmake --build $(ASAN) -j $(JOBS) --target test_core test_io
 
+# Independent cases one thread each, side by side: on 2 shared cores two 1-thread jobs
+# beat one 2-thread job (docs/performance.md, bench_rods).  Empty it to give every
+# simulation all cores (e.g. a single case: make quick ONE_PER_CORE=).
+ONE_PER_CORE ?= --set-threads sim=1 sdf=1 bench_test=1
+
 quick: build
 	@if [ -f workflow/Snakefile ]; then \
-	  $(SNAKE) -s workflow/Snakefile --configfile configs/quick.yaml -c $(CORES) --keep-going; \
+	  $(SNAKE) -s workflow/Snakefile --configfile configs/quick.yaml -c $(CORES) --keep-going $(ONE_PER_CORE); \
 	else echo "workflow not implemented yet: built the executables in $(BUILD)/bin"; fi
 
 paper: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/paper.yaml -c $(CORES)
+	$(SNAKE) -s workflow/Snakefile --configfile configs/paper.yaml -c $(CORES) $(ONE_PER_CORE)
 
 test: test-cpp test-asan test-python test-workflow
 
