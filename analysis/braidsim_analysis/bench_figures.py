@@ -79,7 +79,8 @@ def bench_row(name: str, rf: Optional[Bench], fx: Optional[Flexural],
               deployments: Dict[str, float]) -> dict:
     """One stent's numbers: design, chronic outward force and radial resistive force at
     the chronic diameter (simulation and theory), foreshortening there, flexural
-    rigidity, and max flatness of each deployment case with this stent."""
+    rigidity, and max flatness and mid-section diameter of each deployment case with this
+    stent (`deployments`: case -> phi_max, or -> (phi_max, mid diameter [mm]))."""
     src = rf if rf is not None else fx
     row = {"stent": name}
     if src is not None:
@@ -101,8 +102,11 @@ def bench_row(name: str, rf: Optional[Bench], fx: Optional[Flexural],
     if fx is not None:
         row.update(flexural_rigidity_Nmm2=float(fx.attrs["flexural_rigidity"]) * MM * MM,
                    theory_flexural_rigidity_Nmm2=float(fx.theory().bending_rigidity()) * MM * MM)
-    for case, phi in sorted(deployments.items()):
+    for case, d in sorted(deployments.items()):
+        phi, mid = d if isinstance(d, tuple) else (d, None)
         row[f"phi_max[{case}]"] = phi
+        if mid is not None:
+            row[f"mid_diameter_mm[{case}]"] = mid
     return row
 
 
@@ -113,34 +117,38 @@ def fig_design(rows: Sequence[dict], stem) -> List[Path]:
     metrics = [("chronic_outward_force_N", "chronic outward force [N]"),
                ("radial_resistive_force_N", "radial resistive force [N]"),
                ("flexural_rigidity_Nmm2", "flexural rigidity [N mm²]")]
-    phi_keys = sorted({k for r in rows for k in r if k.startswith("phi_max[")})
+    panels = []  # deployment panels: (key prefix, label)
+    for prefix, lab in (("phi_max[", "deployment: max flatness φ_max [–]"),
+                        ("mid_diameter_mm[", "deployment: mid-section D [mm]")):
+        if any(k.startswith(prefix) for r in rows for k in r):
+            panels.append((prefix, lab))
     with figure_style():
-        n = len(metrics) + (1 if phi_keys else 0)
-        fig, axes = plt.subplots(1, n, figsize=(2.4 * n, 2.8))
+        n = len(metrics) + len(panels)
+        fig, axes = plt.subplots(1, n, figsize=(2.4 * n, 3.0))
         fig.subplots_adjust(wspace=0.65)
         x = np.arange(len(rows))
-        labels = [f"{r['stent']}\n{r.get('n_wires', '?')} w, {r.get('braid_angle_deg', float('nan')):.0f}°,"
+        labels = [f"{r['stent']}: {r.get('n_wires', '?')} w, {r.get('braid_angle_deg', float('nan')):.0f}°,"
                   f" {r.get('wire_diameter_mm', float('nan')) * 1e3:.0f} µm" for r in rows]
         for ax, (key, lab) in zip(axes, metrics):
             y = [r.get(key, np.nan) for r in rows]
             ax.bar(x, y, color=pal[0])
             ax.set_ylabel(lab)
-        if phi_keys:
-            ax = axes[-1]
+        for ax, (prefix, lab) in zip(axes[len(metrics):], panels):
             # each stent's deployment cases side by side within its slot
             for i, r in enumerate(rows):
-                ks = [k for k in phi_keys if k in r]
+                ks = sorted(k for k in r if k.startswith(prefix))
                 w = 0.8 / max(len(ks), 1)
                 for j, k in enumerate(ks):
                     xi = i + (j - (len(ks) - 1) / 2) * w
-                    ax.bar(xi, r[k], w, color=pal[(j + 1) % len(pal)])
+                    v = np.nan if r[k] is None else r[k]
+                    ax.bar(xi, v, w, color=pal[(j + 1) % len(pal)])
                     if len(ks) > 1:
-                        ax.annotate(k[len("phi_max["):-1], (xi, r[k]), fontsize=4, ha="center",
+                        ax.annotate(k[len(prefix):-1], (xi, v), fontsize=4, ha="center",
                                     xytext=(0, 1), textcoords="offset points")
-            ax.set_ylabel("deployment: max flatness φ_max [–]")
+            ax.set_ylabel(lab)
         for ax in axes:
             ax.set_xticks(x)
-            ax.set_xticklabels(labels, fontsize=5)
+            ax.set_xticklabels(labels, fontsize=5, rotation=60, ha="right")
         fig.suptitle("Design study: bench tests and deployment per stent")
         return save_figure(fig, stem)
 

@@ -45,7 +45,8 @@ def main(argv=None) -> int:
         for key, path in pairs(a.deployment):
             case, _, stent = key.partition(":")
             with open(path) as f:
-                deploy.setdefault(stent, {})[case] = json.load(f).get("final_phi_max")
+                s = json.load(f)
+            deploy.setdefault(stent, {})[case] = (s.get("final_phi_max"), s.get("fish_mouth", {}).get("mid_diameter_mm"))
     except (OSError, ValueError, KeyError) as e:
         print(f"bench_figures: {e}", file=sys.stderr)
         return 1
