@@ -67,7 +67,7 @@ test-workflow: build
 
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the quick stent's work-precision study (21
-# runs, ~40 min on 2 cores) and its table and plot, all into results/bench/.
+# runs, ~1 h on 2 cores: 6,360 s of single-thread runs, two at a time) and its table and plot, all into results/bench/.
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
