@@ -101,19 +101,6 @@ class Bench:
         return float(np.interp(d, x[order], y[order]))
 
 
-def load_bench(path) -> Bench:
-    with h5py.File(path, "r") as f:
-        kind = f.attrs.get("braidsim_kind")
-        kind = kind.decode() if isinstance(kind, bytes) else kind
-        if kind != "bench":
-            raise ValueError(f"{path}: is a braidsim {kind!r} file, expected a 'bench' file")
-        ph = np.array([p.decode() if isinstance(p, bytes) else p for p in f["phase"][()]])
-        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
-        g = lambda k: np.asarray(f[k][()], dtype=float)  # noqa: E731
-        return Bench(ph, g("diameter"), g("radial_force"), g("pressure"), g("length"), g("mean_diameter"),
-                     g("kinetic"), g("strain"), attrs)
-
-
 @dataclass
 class Flexural:
     """A flexural-rigidity result: end angle, mean curvature and moment per sample."""
@@ -128,28 +115,43 @@ class Flexural:
         return theory_from_attrs(self.attrs)
 
 
+def _text(v):
+    return v.decode() if isinstance(v, bytes) else v
+
+
 def _read(path):
+    """Open a braidsim bench file (kind "bench"); ValueError for any other kind."""
     f = h5py.File(path, "r")
-    kind = f.attrs.get("braidsim_kind")
-    kind = kind.decode() if isinstance(kind, bytes) else kind
+    kind = _text(f.attrs.get("braidsim_kind"))
     if kind != "bench":
         f.close()
         raise ValueError(f"{path}: is a braidsim {kind!r} file, expected a 'bench' file")
     return f
 
 
+def _contents(f):
+    """The per-sample phases, the root attributes (strings decoded) and a float reader."""
+    phase = np.array([_text(p) for p in f["phase"][()]])
+    attrs = {k: _text(v) for k, v in f.attrs.items()}
+    return phase, attrs, lambda k: np.asarray(f[k][()], dtype=float)
+
+
 def bench_kind(path) -> str:
     """'radial-force' or 'flexural-rigidity' (the scene_kind attribute of a bench file)."""
     with _read(path) as f:
-        k = f.attrs.get("scene_kind", "")
-        return k.decode() if isinstance(k, bytes) else str(k)
+        return str(_text(f.attrs.get("scene_kind", "")))
+
+
+def load_bench(path) -> Bench:
+    with _read(path) as f:
+        ph, attrs, g = _contents(f)
+        return Bench(ph, g("diameter"), g("radial_force"), g("pressure"), g("length"), g("mean_diameter"),
+                     g("kinetic"), g("strain"), attrs)
 
 
 def load_flexural(path) -> Flexural:
     with _read(path) as f:
-        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+        ph, attrs, g = _contents(f)
         if attrs.get("scene_kind") != "flexural-rigidity":
             raise ValueError(f"{path}: scene_kind {attrs.get('scene_kind')!r}, expected 'flexural-rigidity'")
-        ph = np.array([p.decode() if isinstance(p, bytes) else p for p in f["phase"][()]])
-        g = lambda k: np.asarray(f[k][()], dtype=float)  # noqa: E731
         return Flexural(ph, g("curvature"), g("moment"), g("kinetic"), g("strain"), attrs)

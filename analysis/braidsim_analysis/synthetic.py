@@ -191,6 +191,17 @@ def run_braid_post(case: Dict[str, Path], outdir=None, exe=None) -> Dict[str, Pa
     return out
 
 
+def bench_scene_kind(scene_path) -> str:
+    """'radial-force' or 'flexural-rigidity' when the scene YAML at scene_path is a bench
+    test, else '' (for the workflow tests' stand-in braid-sim, which must answer a bench
+    scene with a bench file)."""
+    import yaml
+
+    with open(scene_path) as f:
+        kind = (yaml.safe_load(f) or {}).get("scene", "")
+    return kind if kind in ("radial-force", "flexural-rigidity") else ""
+
+
 def write_bench(path, scene_kind: str, n_wires: int = 12, braid_angle_deg: float = 45.0) -> Path:
     """A bench-test file (kind "bench") whose curves are the helical-spring theory of the
     given stent (paper stent dimensions): for the workflow tests of the bench rules and

@@ -117,8 +117,6 @@ std::string stent_path(const Config& cfg, const std::string& override_path) {
   return override_path;
 }
 
-/// The stent of a stent file as a rod model (axis z as in the file); `rho_max` = largest
-/// node distance from the axis [m].
 /// The root attributes both bench outputs carry: the stent's design and material (for
 /// the theory), the run's cost and provenance.
 void write_common_attrs(H5Writer& h5, const StentData& stent, Real mass_scaling, long steps, Real wall,
@@ -140,6 +138,8 @@ void write_common_attrs(H5Writer& h5, const StentData& stent, Real mass_scaling,
   h5.attr("/", "commit", BRAID_GIT_COMMIT);
 }
 
+/// The stent of a stent file as a rod model (axis z as in the file); `rho_max` = largest
+/// node distance from the axis [m].
 RodModel stent_model(const StentData& stent, Real mass_scaling, Real sphere_radius, RodState& state, Real& rho_max) {
   const BraidGeometry& g = stent.geometry;
   std::vector<WireInput> wires(g.wire_first_node.size());
@@ -168,13 +168,40 @@ std::string csv_path_for(const std::string& output) {
   return output + ".csv";
 }
 
+/// The keys both bench scenes share, into either settings struct (the struct's own
+/// values are the defaults): the header (scene kind, stent), procedure, solver.
+template <class S>
+void read_bench_header(const Config& cfg, const char* kind, const std::string& stent_override, S& s) {
+  s.scene_text = file_text(cfg.file());
+  cfg.choice("scene", {kind});
+  s.stent_file = stent_path(cfg, stent_override);
+}
+
+template <class S>
+void read_bench_procedure(const Config& cfg, S& s) {
+  const Config proc = cfg.child("procedure");
+  s.settle_duration = proc.non_negative_or("settle_duration_s", s.settle_duration);
+  s.load_duration = proc.positive("loading_duration_s");
+  s.hold_duration = proc.non_negative_or("hold_duration_s", s.hold_duration);
+  s.unload_duration = proc.positive("unloading_duration_s");
+  s.samples_per_phase = proc.get_or<int>("samples_per_phase", s.samples_per_phase);
+  if (s.samples_per_phase < 2 || s.samples_per_phase > 100000) proc.fail("samples_per_phase", "must be in [2, 100000]");
+}
+
+template <class S>
+void read_bench_solver(const Config& cfg, S& s) {
+  if (!cfg.has("solver")) return;
+  const Config sol = cfg.child("solver");
+  s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
+  s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
+  if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
+}
+
 }  // namespace
 
 RadialForceSettings read_radial_force_settings(const Config& cfg, const std::string& stent_override) {
   RadialForceSettings s;
-  s.scene_text = file_text(cfg.file());
-  cfg.choice("scene", {"radial-force"});
-  s.stent_file = stent_path(cfg, stent_override);
+  read_bench_header(cfg, "radial-force", stent_override, s);
 
   const Config cyl = cfg.child("cylinder");
   s.initial_diameter = kMm * cyl.non_negative_or("initial_diameter_mm", 0.0);
@@ -186,13 +213,7 @@ RadialForceSettings read_radial_force_settings(const Config& cfg, const std::str
   if (s.final_diameter > 0 && s.final_diameter <= s.minimum_diameter)
     cyl.fail("final_diameter_mm", "must be larger than minimum_diameter_mm");
 
-  const Config proc = cfg.child("procedure");
-  s.settle_duration = proc.non_negative_or("settle_duration_s", s.settle_duration);
-  s.load_duration = proc.positive("loading_duration_s");
-  s.hold_duration = proc.non_negative_or("hold_duration_s", s.hold_duration);
-  s.unload_duration = proc.positive("unloading_duration_s");
-  s.samples_per_phase = proc.get_or<int>("samples_per_phase", s.samples_per_phase);
-  if (s.samples_per_phase < 2 || s.samples_per_phase > 100000) proc.fail("samples_per_phase", "must be in [2, 100000]");
+  read_bench_procedure(cfg, s);
 
   s.wall_contact.mu_stick = 0;  // frictionless unless set
   if (cfg.has("contact")) {
@@ -200,12 +221,7 @@ RadialForceSettings read_radial_force_settings(const Config& cfg, const std::str
     if (c.has("wire_wire")) read_wire_wire(c, s.wire_wire, s.wire_contact);
     if (c.has("cylinder")) read_contact_params(c.child("cylinder"), s.wall_contact);
   }
-  if (cfg.has("solver")) {
-    const Config sol = cfg.child("solver");
-    s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
-    s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
-    if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
-  }
+  read_bench_solver(cfg, s);
   cfg.check_unused();
   return s;
 }
@@ -479,29 +495,16 @@ class EndRotation : public Kinematics {
 
 FlexuralSettings read_flexural_settings(const Config& cfg, const std::string& stent_override) {
   FlexuralSettings s;
-  s.scene_text = file_text(cfg.file());
-  cfg.choice("scene", {"flexural-rigidity"});
-  s.stent_file = stent_path(cfg, stent_override);
+  read_bench_header(cfg, "flexural-rigidity", stent_override, s);
   const Config b = cfg.child("bending");
   s.end_angle = kPi / 180 * b.in_range("end_angle_deg", 1e-6, 45.0);
   s.clamp_length = kMm * b.positive_or("clamp_length_mm", 0.5);
-  const Config proc = cfg.child("procedure");
-  s.settle_duration = proc.non_negative_or("settle_duration_s", s.settle_duration);
-  s.load_duration = proc.positive("loading_duration_s");
-  s.hold_duration = proc.non_negative_or("hold_duration_s", s.hold_duration);
-  s.unload_duration = proc.positive("unloading_duration_s");
-  s.samples_per_phase = proc.get_or<int>("samples_per_phase", s.samples_per_phase);
-  if (s.samples_per_phase < 2 || s.samples_per_phase > 100000) proc.fail("samples_per_phase", "must be in [2, 100000]");
+  read_bench_procedure(cfg, s);
   if (cfg.has("contact")) {
     const Config c = cfg.child("contact");
     if (c.has("wire_wire")) read_wire_wire(c, s.wire_wire, s.wire_contact);
   }
-  if (cfg.has("solver")) {
-    const Config sol = cfg.child("solver");
-    s.mass_scaling = sol.positive_or("mass_scaling", 1.0);
-    s.sphere_radius = kMm * sol.non_negative_or("sphere_radius_mm", 0.0);
-    if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
-  }
+  read_bench_solver(cfg, s);
   cfg.check_unused();
   return s;
 }
