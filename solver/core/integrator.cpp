@@ -74,9 +74,13 @@ void Integrator::evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergie
   internal_forces(model_, s, out, &energies, &workspace_);
   for (ForceTerm* t : terms_) t->accumulate(model_, s, dt, out);
   const int n = model_.num_nodes();
-  for (int i = 0; i < n; ++i) {
-    if (!finite(out.f[i])) throw InstabilityError(at(i, "non-finite force", s.time));
-    if (!finite(out.m[i])) throw InstabilityError(at(i, "non-finite moment", s.time));
+  int bad = n;  // first node with a non-finite force or moment (same node at any thread count)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
+  for (int i = 0; i < n; ++i)
+    if (!finite(out.f[i]) || !finite(out.m[i])) bad = std::min(bad, i);
+  if (bad < n) {
+    if (!finite(out.f[bad])) throw InstabilityError(at(bad, "non-finite force", s.time));
+    throw InstabilityError(at(bad, "non-finite moment", s.time));
   }
 }
 
@@ -153,33 +157,40 @@ Real Integrator::step(Real dt_limit) {
       h = dt_limit;
       clipped = true;
     }
-    // predictor
-    trial_ = state_;
+    // predictor (fixed nodes keep their state; the kinematics moves them in evaluate)
+    if (static_cast<int>(trial_.x.size()) != n) trial_.resize(n);
     trial_.time = state_.time + h;
     const Real h2 = Real(0.5) * h * h;
+#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
     for (int i = 0; i < n; ++i) {
       if (!fixed_x_[i]) {
         trial_.x[i] = state_.x[i] + h * state_.v[i] + h2 * a_[i];
         trial_.v[i] = state_.v[i] + h * a_[i];
+      } else {
+        trial_.x[i] = state_.x[i];
+        trial_.v[i] = state_.v[i];
       }
       if (!fixed_r_[i]) {
         trial_.q[i] = rotate_spatial(state_.q[i], h * state_.w[i] + h2 * alpha_[i]);
         trial_.w[i] = state_.w[i] + h * alpha_[i];
+      } else {
+        trial_.q[i] = state_.q[i];
+        trial_.w[i] = state_.w[i];
       }
     }
     evaluate(trial_, h, trial_force_, trial_energies_);
     // corrector and error estimate
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
-    Real eta = 0;
-    int worst = -1;  // node with the largest error estimate (for the step-collapse diagnosis)
+    node_eta_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
     for (int i = 0; i < n; ++i) {
-      const Real eta_before = eta;
+      Real e = 0;
       if (!fixed_x_[i]) {
         const Vec3 fm = trial_force_.f[i] / model_.node_mass[i];
         const Vec3 v1 = (state_.v[i] + Real(0.5) * h * (a_[i] + fm)) * damp;
         trial_.v[i] = v1;
         a1[i] = fm - psi * v1;
-        eta = std::max(eta, (a1[i] - a_[i]).norm() / length_scale_[i]);
+        e = (a1[i] - a_[i]).norm() / length_scale_[i];
       } else {
         a1[i].setZero();
       }
@@ -188,12 +199,19 @@ Real Integrator::step(Real dt_limit) {
         const Vec3 w1 = (state_.w[i] + Real(0.5) * h * (alpha_[i] + mj)) * damp;
         trial_.w[i] = w1;
         al1[i] = mj - psi * w1;
-        eta = std::max(eta, (al1[i] - alpha_[i]).norm());
+        e = std::max(e, (al1[i] - alpha_[i]).norm());
       } else {
         al1[i].setZero();
       }
-      if (eta > eta_before) worst = i;
+      node_eta_[i] = e;
     }
+    Real eta = 0;
+    int worst = -1;  // first node with the largest error estimate (step-collapse diagnosis)
+    for (int i = 0; i < n; ++i)
+      if (node_eta_[i] > eta) {
+        eta = node_eta_[i];
+        worst = i;
+      }
     eta *= h * h / (6 * settings_.tolerance);
     if (adaptive && eta > 1 && h > settings_.dt_min) {
       ++rejected_;
@@ -206,27 +224,46 @@ Real Integrator::step(Real dt_limit) {
       }
       continue;
     }
-    // accept
+    // accept: each node's damping work (or support work, for fixed nodes) in parallel,
+    // summed in node order with the same operations as a serial loop, so the totals are
+    // bitwise the same at any thread count
+    int bad = n;
+    node_energy_.resize(n);
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
     for (int i = 0; i < n; ++i) {
-      if (!finite(trial_.x[i]) || !finite(trial_.v[i]))
-        throw InstabilityError(at(i, "non-finite position/velocity", trial_.time));
-      if (!finite(trial_.w[i]) || !std::isfinite(trial_.q[i].w()))
-        throw InstabilityError(at(i, "non-finite orientation/angular velocity", trial_.time));
+      if (!finite(trial_.x[i]) || !finite(trial_.v[i]) || !finite(trial_.w[i]) ||
+          !std::isfinite(trial_.q[i].w()))
+        bad = std::min(bad, i);
+      const Vec3 dx = trial_.x[i] - state_.x[i];
+      NodeWork& nw = node_energy_[i];
+      if (!fixed_x_[i])
+        nw.translation = psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
+      else
+        nw.translation = Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
+      if (!fixed_r_[i]) {
+        const Vec3 dth = h * state_.w[i] + h2 * alpha_[i];
+        nw.rotation = psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
+      } else {
+        const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
+        nw.rotation = Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
+      }
+    }
+    if (bad < n) {
+      if (!finite(trial_.x[bad]) || !finite(trial_.v[bad]))
+        throw InstabilityError(at(bad, "non-finite position/velocity", trial_.time));
+      throw InstabilityError(at(bad, "non-finite orientation/angular velocity", trial_.time));
     }
     Real dissipated = 0, support = 0;
     for (int i = 0; i < n; ++i) {
-      const Vec3 dx = trial_.x[i] - state_.x[i];
+      const NodeWork& nw = node_energy_[i];
       if (!fixed_x_[i])
-        dissipated += psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
+        dissipated += nw.translation;
       else
-        support -= Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
-      if (!fixed_r_[i]) {
-        const Vec3 dth = h * state_.w[i] + h2 * alpha_[i];
-        dissipated += psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
-      } else {
-        const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
-        support -= Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
-      }
+        support -= nw.translation;
+      if (!fixed_r_[i])
+        dissipated += nw.rotation;
+      else
+        support -= nw.rotation;
     }
     damping_dissipated_ += dissipated;
     support_work_ += support;

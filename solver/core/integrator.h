@@ -140,6 +140,14 @@ class Integrator {
   ElementEnergies element_energies_, trial_energies_;
   InternalForceWorkspace workspace_;
   RodState trial_;
+  // Per-node scratch of the parallel node loops (reduced in node order afterwards).
+  struct NodeWork {
+    Real translation = 0, rotation = 0;
+  };
+  std::vector<Real> node_eta_;
+  std::vector<NodeWork> node_energy_;
+  /// Node loops run on several threads from this many nodes (below it the fork costs more).
+  static constexpr int kParallelNodes = 2048;
   Real dt_ = 0, dt_stable_ = 0;
   Real damping_dissipated_ = 0, support_work_ = 0;
   long steps_ = 0, rejected_ = 0;

@@ -237,31 +237,38 @@ TEST(Integrator, StabilityBoundAtPaperScale) {
   EXPECT_THROW(for (int k = 0; k < 20000; ++k) bad.step(), InstabilityError);
 }
 
-// A whole run (800 elements, so internal_forces goes parallel) is bitwise identical at
-// 1 and 2 threads.
+// A whole run is bitwise identical at 1 and 2 threads: 12 wires x 200 elements (2,412
+// nodes), so both the element loops and the integrator's node loops (from
+// Integrator::kParallelNodes nodes) go parallel; the energy totals too.
 TEST(Integrator, RunIsBitwiseIndependentOfThreadCount) {
-  auto run = [](int threads) {
+  auto run = [](int threads, Real& damping) {
     omp_set_num_threads(threads);
     std::vector<WireInput> wires;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 12; ++k) {
       WireInput w;
-      w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 2);
+      w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 6);
       w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(0, 0, 1), 0.03, 200);
       wires.push_back(w);
     }
     RodState st;
     RodModel m = rod_model({paper_wire()}, wires, {}, st);
+    EXPECT_GE(m.num_nodes(), 2048);
     Integrator integ(m, st);
     for (int i = 0; i < 20; ++i) integ.step();
+    damping = integ.energies().damping_dissipated;
     return st;
   };
   const int saved = omp_get_max_threads();
-  const RodState a = run(1), b = run(2);
+  Real da = 0, db = 0;
+  const RodState a = run(1, da), b = run(2, db);
   omp_set_num_threads(saved);
   for (size_t i = 0; i < a.x.size(); ++i) {
     ASSERT_EQ(a.x[i], b.x[i]) << i;
     ASSERT_EQ(a.q[i].coeffs(), b.q[i].coeffs()) << i;
+    ASSERT_EQ(a.v[i], b.v[i]) << i;
   }
+  EXPECT_GT(da, 0);
+  EXPECT_EQ(da, db);
 }
 
 // The error estimator acts: a tip load and a kick at one node with a tight tolerance cause
