@@ -4,6 +4,7 @@
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
 #   make bench    the benchmarks (results/bench/)
 #   make design   the design study of braid angle, wires and friction (results/design_quick/)
+#   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -19,7 +20,7 @@ SNAKE   := $(PY) -m snakemake
 # shared with other jobs, spinning slows a run many times over (docs/model_rods.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening bench-tests stress fuzz clean
 
 all: quick
 
@@ -80,6 +81,14 @@ bench: build
 # 0.094/mm and the bench tests per stent, figures in results/design_quick/report.html.
 design: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/design/braid_quick.yaml -c $(CORES) --set-threads sim=1 sdf=1 bench_test=1
+
+# The flattening diagnosis (docs/deployment.md): six quick deployments, then the
+# wire-wire interpenetration / crossing-order check of every frame.
+FLAT_CASES := k0_default k0p094_default k0p094_mu0 k0p094_relax0p1 k0p094_relax0p3 k0p094_cath1p2
+flattening: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/flattening_quick.yaml -c $(CORES) --set-threads sim=1 sdf=1
+	$(PY) analysis/scripts/contact_check.py $(foreach c,$(FLAT_CASES),results/flat_quick/cases/$(c)/sim.h5 results/flat_quick/stents/quick/stent.h5) \
+		--out results/flat_quick/contact_check.md
 
 bench-tests: build
 	@mkdir -p results/bench_tests

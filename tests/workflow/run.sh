@@ -139,6 +139,12 @@ if (cd "$dir" && snake --configfile configs/design/braid_quick.yaml --config "${
 else
   tail -20 "$TMP/dry-design.txt"; fail "design-study dry run"
 fi
+if (cd "$dir" && snake --configfile configs/studies/flattening_quick.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/dry-flat.txt" 2>&1); then
+  n=$(grep -c 'rule sim:' "$TMP/dry-flat.txt" || true)
+  [ "$n" -eq 6 ] && ok "flattening-study dry run: $n sims" || fail "flattening-study dry run: $n sims, expected 6"
+else
+  tail -20 "$TMP/dry-flat.txt"; fail "flattening-study dry run"
+fi
 
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
