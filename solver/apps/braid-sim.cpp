@@ -10,7 +10,8 @@
 //   scene: flexural-rigidity  bench test: the free stent bent by prescribed end rotations;
 //                      moment vs curvature (docs/bench_tests.md)
 // Output: the simulation HDF5 of docs/formats.md (a bench HDF5 plus CSV for bench
-// scenes), written as <out>.part and renamed.
+// scenes), written as <out>.part and renamed.  Deployment and bench scenes checkpoint to
+// <out>.ckpt; --restart continues from it.
 //
 //   braid-sim configs/verification/end_moment.yaml -o results/verification/end_moment.h5
 //   braid-sim configs/verification/helix_relax.yaml -o /tmp/helix.h5 --threads 2
@@ -81,7 +82,8 @@ int run_rods(const braid::Config& cfg, const braid::Cli& cli, const Options& opt
 }  // namespace
 
 int main(int argc, char** argv) {
-  braid::Cli cli("braid-sim", "Run a braidsim scene (rods, deployment or radial-force)", kExamples);
+  braid::Cli cli("braid-sim", "Run a braidsim scene (rods, deployment, radial-force or flexural-rigidity)",
+                 kExamples);
   cli.add_io("scene YAML", "simulation HDF5 to write");
   cli.add_threads();
   Options opt;
@@ -95,23 +97,22 @@ int main(int argc, char** argv) {
     const braid::Config cfg = braid::Config::load(cli.inputs[0]);
     const std::string kind = cfg.choice("scene", {"rods", "deployment", "radial-force", "flexural-rigidity"});
     if (kind == "rods") return run_rods(cfg, cli, opt);
-    if (kind == "radial-force" || kind == "flexural-rigidity") {
-      // 1. strict config, 2. effective parameters printed by the run, 3. load/unload
-      if (!opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after)
-        throw braid::InputError("--artery/--sdf/--restart/--stop-after-steps do not apply to 'scene: " + kind + "'");
-      if (kind == "flexural-rigidity")
-        return braid::run_flexural(braid::read_flexural_settings(cfg, opt.stent), cli.output, cli.quiet);
-      const braid::RadialForceSettings s = braid::read_radial_force_settings(cfg, opt.stent);
-      return braid::run_radial_force(s, cli.output, cli.quiet);
-    }
-    // scene: deployment — 1. strict config, 2. effective parameters printed by the run,
-    // 3. crimp, bend, deploy, relax with frames/history/checkpoints
-    const braid::DeploySettings s = braid::read_deploy_settings(cfg, opt.stent, opt.artery, opt.sdf);
-    braid::DeployOptions o;
+    braid::RunOptions o;
     o.output = cli.output;
     o.restart = opt.restart;
     o.quiet = cli.quiet;
     o.stop_after_steps = opt.stop_after;
+    if (kind == "radial-force" || kind == "flexural-rigidity") {
+      // 1. strict config, 2. effective parameters printed by the run, 3. load/unload with
+      // checkpoints
+      if (!opt.artery.empty() || !opt.sdf.empty())
+        throw braid::InputError("--artery/--sdf do not apply to 'scene: " + kind + "'");
+      if (kind == "flexural-rigidity") return braid::run_flexural(braid::read_flexural_settings(cfg, opt.stent), o);
+      return braid::run_radial_force(braid::read_radial_force_settings(cfg, opt.stent), o);
+    }
+    // scene: deployment — 1. strict config, 2. effective parameters printed by the run,
+    // 3. crimp, bend, deploy, relax with frames/history/checkpoints
+    const braid::DeploySettings s = braid::read_deploy_settings(cfg, opt.stent, opt.artery, opt.sdf);
     return braid::run_deployment(s, o);
   });
 }

@@ -17,6 +17,7 @@
 #include "io/h5.h"
 #include "io/stent_file.h"
 #include "io/version.h"
+#include "sim/checkpoint.h"
 #include "sim/progress.h"
 #include "sim/rod_scene.h"
 
@@ -88,6 +89,31 @@ Real interpolate(const std::vector<Sample>& rows, int phase, Real x, Real Sample
     prev = &r;
   }
   return std::numeric_limits<Real>::quiet_NaN();
+}
+
+// A sample as a checkpoint row, and back.
+constexpr size_t kSampleWidth = 14;
+std::vector<double> pack_sample(const Sample& r) {
+  return {r.time,     r.diameter, r.force,    r.pressure, r.length,   r.mean_diameter,   r.contact_length,
+          r.kinetic,  r.strain,   r.friction, r.damping,  r.external, double(r.contacts), double(r.phase)};
+}
+Sample unpack_sample(const double* v) {
+  Sample r;
+  r.time = v[0];
+  r.diameter = v[1];
+  r.force = v[2];
+  r.pressure = v[3];
+  r.length = v[4];
+  r.mean_diameter = v[5];
+  r.contact_length = v[6];
+  r.kinetic = v[7];
+  r.strain = v[8];
+  r.friction = v[9];
+  r.damping = v[10];
+  r.external = v[11];
+  r.contacts = static_cast<int>(v[12]);
+  r.phase = static_cast<int>(v[13]);
+  return r;
 }
 
 void read_wire_wire(const Config& c, bool& enabled, WireContactParams& wp) {
@@ -197,6 +223,152 @@ void read_bench_solver(const Config& cfg, S& s) {
   if (sol.has("integrator")) read_integrator_settings(sol.child("integrator"), s.integrator);
 }
 
+template <class S>
+void read_bench_output(const Config& cfg, S& s) {
+  if (!cfg.has("output")) return;
+  const Config o = cfg.child("output");
+  s.checkpoint_every_wall_s = o.positive_or("checkpoint_every_wall_s", s.checkpoint_every_wall_s);
+}
+
+/// The march both bench scenes share, with checkpoints: through a list of sample times,
+/// each followed by what the scene records there.  A checkpoint holds the integrator
+/// (with every contact history), the index of the next sample time, the wall time so far
+/// and what the scene adds through `save` (its per-step tallies, the samples and frames
+/// so far); --restart rebuilds the scene from its inputs, loads the checkpoint (`load`
+/// replays the frames into the new output) and continues where it was taken, bitwise as
+/// an uninterrupted run at the same thread count.
+class BenchRun {
+ public:
+  struct Target {
+    Real time;                     ///< march to this time [s]
+    std::function<void()> record;  ///< then take the sample or write the frame
+  };
+  BenchRun(const char* kind, Integrator& integ, const RodState& state, const RunOptions& opt,
+           double checkpoint_every_wall_s)
+      : kind_(kind), integ_(integ), state_(state), opt_(opt), control_(opt, checkpoint_every_wall_s) {}
+
+  std::vector<Target> targets;
+  std::function<void(Real)> after_step;           ///< after every accepted step (its size [s])
+  std::function<void(H5Writer&)> save;            ///< the scene's part of a checkpoint
+  std::function<void(const H5Reader&)> load;      ///< ... and back
+
+  /// Catch SIGINT/SIGTERM; with --restart, load the checkpoint.  Call once the scene,
+  /// its targets and its output are set up.
+  void start();
+  /// March through the targets not reached yet; false if stopped by a signal or
+  /// --stop-after-steps (checkpoint written, message printed).  An instability is
+  /// rethrown with the step and a checkpoint of the last accepted state.
+  bool march();
+  /// The result is written: the checkpoint is no longer needed.
+  void finish() const { std::remove(control_.checkpoint().c_str()); }
+  double wall() const { return control_.wall(); }
+
+ private:
+  bool pause();
+  void save_checkpoint();
+  std::string kind_;
+  Integrator& integ_;
+  const RodState& state_;
+  const RunOptions& opt_;
+  RunControl control_;
+  size_t next_ = 0;  // targets recorded (checkpointed)
+};
+
+void BenchRun::save_checkpoint() {
+  H5Writer w(control_.checkpoint(), "checkpoint");
+  write_checkpoint_scene(w, kind_);
+  std::vector<Real> st;
+  integ_.save_state(st);
+  w.write("/integrator", st);
+  w.write("/run", std::vector<double>{double(next_), double(targets.size()), control_.wall()});
+  if (save) save(w);
+  w.finish();
+  control_.checkpointed();
+}
+
+void BenchRun::start() {
+  catch_stop_signals();
+  if (!opt_.restart) return;
+  control_.require_checkpoint();
+  H5Reader r(control_.checkpoint());
+  r.expect_kind("checkpoint");
+  expect_checkpoint_scene(r, kind_);
+  integ_.load_state(r.doubles("/integrator"));
+  const std::vector<double> run = r.doubles("/run", std::vector<long>{3});
+  if (run[1] != double(targets.size()) || !(run[0] >= 0 && run[0] <= run[1]))
+    throw InputError(r.path() + ": checkpoint of a scene with " + std::to_string(long(run[1])) +
+                     " sample times, this one has " + std::to_string(targets.size()) +
+                     " (restart with the scene that wrote it)");
+  next_ = static_cast<size_t>(run[0]);
+  control_.wall_before = run[2];
+  if (load) load(r);
+  if (!opt_.quiet)
+    std::cerr << "braid-sim: restarted from " << control_.checkpoint() << " at t = " << state_.time << " s\n";
+}
+
+// The radial-force sample reads the per-node wall forces of the last force evaluation,
+// which a checkpoint does not hold; so pause() is only called where a step still follows
+// before the next sample: after a restart that step recomputes them.
+bool BenchRun::pause() {
+  const std::string why = control_.stop_reason(integ_.steps());
+  if (!why.empty()) {
+    save_checkpoint();
+    control_.report_stop(why, state_.time);
+    return true;
+  }
+  if (control_.checkpoint_due()) save_checkpoint();
+  return false;
+}
+
+bool BenchRun::march() {
+  try {
+    while (next_ < targets.size()) {
+      const Real t_end = targets[next_].time;
+      while (state_.time < t_end) {
+        const Real h = integ_.step(t_end - state_.time);
+        if (after_step) after_step(h);
+        if (state_.time < t_end && pause()) return false;
+      }
+      targets[next_].record();
+      ++next_;
+      if (next_ < targets.size() && targets[next_].time > state_.time && pause()) return false;
+    }
+    return true;
+  } catch (const InstabilityError& e) {
+    std::ostringstream os;
+    os << e.what() << " [before sample time " << next_ + 1 << " of " << targets.size() << ", step "
+       << integ_.steps() << "]";
+    // The integrator never accepts a non-finite step, so the state is the last accepted one.
+    try {
+      save_checkpoint();
+      os << "; last accepted state (t = " << state_.time << " s) checkpointed to " << control_.checkpoint();
+    } catch (const std::exception& ce) {
+      os << "; the checkpoint could not be written: " << ce.what();
+    }
+    os << "; no result written";
+    throw InstabilityError(os.str());
+  }
+}
+
+/// Samples as the rows of an (n x width) checkpoint dataset, and back.
+template <class T, class Pack>
+void write_rows(H5Writer& w, const std::string& name, const std::vector<T>& rows, size_t width, Pack pack) {
+  std::vector<double> v;
+  for (const T& r : rows) {
+    const std::vector<double> p = pack(r);
+    v.insert(v.end(), p.begin(), p.end());
+  }
+  w.write(name, v, {rows.size(), width});
+}
+
+template <class T, class Unpack>
+std::vector<T> read_rows(const H5Reader& r, const std::string& name, size_t width, Unpack unpack) {
+  const std::vector<double> v = r.doubles(name, std::vector<long>{-1, long(width)});
+  std::vector<T> rows;
+  for (size_t k = 0; k + width <= v.size(); k += width) rows.push_back(unpack(&v[k]));
+  return rows;
+}
+
 }  // namespace
 
 RadialForceSettings read_radial_force_settings(const Config& cfg, const std::string& stent_override) {
@@ -222,6 +394,7 @@ RadialForceSettings read_radial_force_settings(const Config& cfg, const std::str
     if (c.has("cylinder")) read_contact_params(c.child("cylinder"), s.wall_contact);
   }
   read_bench_solver(cfg, s);
+  read_bench_output(cfg, s);
   cfg.check_unused();
   return s;
 }
@@ -240,11 +413,12 @@ std::string describe(const RadialForceSettings& s) {
      << ", e " << s.wire_contact.contact.restitution << "\n"
      << "  cylinder contact: mu_stick " << s.wall_contact.mu_stick << ", e " << s.wall_contact.restitution << "\n"
      << "  mass scaling " << s.mass_scaling << ", psi " << s.integrator.psi << " 1/s, tolerance "
-     << s.integrator.tolerance << "\n";
+     << s.integrator.tolerance << "\n  checkpoint every " << s.checkpoint_every_wall_s << " s wall\n";
   return os.str();
 }
 
-int run_radial_force(const RadialForceSettings& s, const std::string& output, bool quiet) {
+int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
+  const bool quiet = opt.quiet;
   // 1. the stent, axis z as in the file
   const StentData stent = read_stent(s.stent_file);
   const Real rw = 0.5 * stent.wire_diameter;
@@ -285,27 +459,36 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
 
   // 4. march, sampling at equally spaced diameters of the load and unload phases
   Progress progress(2.0, quiet);
-  H5Writer h5(output, "bench");
-  auto frame = [&](const std::string& label) {
+  BenchRun run("radial-force", integ, state, opt, s.checkpoint_every_wall_s);
+  H5Writer h5(opt.output, "bench");
+  struct Frame {
+    std::string label;
     std::vector<double> x;
-    for (const Vec3& p : state.x) x.insert(x.end(), {p.x(), p.y(), p.z()});
-    h5.write("/frames/" + label + "/position", x, {size_t(n), 3});
-    h5.attr("/frames/" + label, "time", state.time);
-    h5.attr("/frames/" + label, "diameter", 2 * sched.radius(state.time));
+    Real time, diameter;
+  };
+  std::vector<Frame> frames;
+  auto put_frame = [&](Frame f) {
+    h5.write("/frames/" + f.label + "/position", f.x, {size_t(n), 3});
+    h5.attr("/frames/" + f.label, "time", f.time);
+    h5.attr("/frames/" + f.label, "diameter", f.diameter);
+    frames.push_back(std::move(f));
+  };
+  auto frame = [&](const std::string& label) {
+    Frame f{label, {}, state.time, 2 * sched.radius(state.time)};
+    for (const Vec3& p : state.x) f.x.insert(f.x.end(), {p.x(), p.y(), p.z()});
+    put_frame(std::move(f));
   };
   // The wall force is averaged over the interval since the previous sample (impulse /
   // time): the instantaneous sum chatters as single nodes touch and leave the wall.
   Real impulse = 0, t_last = state.time;
-  auto march_to = [&](Real t_end) {
-    while (state.time < t_end) {
-      const Real h = integ.step(t_end - state.time);
-      impulse += h * walls.total_normal_force(0);
-      if (!state.x[0].allFinite()) throw InstabilityError("node 0 position is not finite at t = " + std::to_string(state.time) + " s");
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "t %.4g s | D %.4g mm | dt %.3g s | steps %ld", state.time,
-                    2e3 * sched.radius(state.time), integ.next_dt(), integ.steps());
-      progress.update(state.time / sched.t_unload, buf);
-    }
+  run.after_step = [&](Real h) {
+    impulse += h * walls.total_normal_force(0);
+    if (!state.x[0].allFinite())
+      throw InstabilityError("node 0 position is not finite at t = " + std::to_string(state.time) + " s");
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "t %.4g s | D %.4g mm | dt %.3g s | steps %ld", state.time,
+                  2e3 * sched.radius(state.time), integ.next_dt(), integ.steps());
+    progress.update(state.time / sched.t_unload, buf);
   };
   auto measure = [&](int phase) {
     Sample r;
@@ -345,10 +528,7 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
     return r;
   };
 
-  frame("initial");
-  march_to(sched.t_settle);
-  const Sample settled = measure(0);
-  frame("settled");
+  Sample settled;
   std::vector<Sample> rows;
   const int m = s.samples_per_phase;
   // time at which a smoothstep ramp has covered the fraction f (Newton on 3u^2 - 2u^3 = f)
@@ -361,17 +541,48 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
     }
     return u;
   };
-  for (int k = 0; k < m; ++k) {
-    march_to(sched.t_settle + (sched.t_load - sched.t_settle) * ramp_time(Real(k) / (m - 1)));
-    rows.push_back(measure(0));
-  }
-  march_to(sched.t_hold);
-  frame("minimum");
-  for (int k = 0; k < m; ++k) {
-    march_to(sched.t_hold + (sched.t_unload - sched.t_hold) * ramp_time(Real(k) / (m - 1)));
-    rows.push_back(measure(1));
-  }
-  frame("final");
+  run.targets.push_back({state.time, [&] { frame("initial"); }});
+  run.targets.push_back({sched.t_settle, [&] {
+                           settled = measure(0);
+                           frame("settled");
+                         }});
+  for (int k = 0; k < m; ++k)
+    run.targets.push_back({sched.t_settle + (sched.t_load - sched.t_settle) * ramp_time(Real(k) / (m - 1)),
+                           [&] { rows.push_back(measure(0)); }});
+  run.targets.push_back({sched.t_hold, [&] { frame("minimum"); }});
+  for (int k = 0; k < m; ++k)
+    run.targets.push_back({sched.t_hold + (sched.t_unload - sched.t_hold) * ramp_time(Real(k) / (m - 1)),
+                           [&] { rows.push_back(measure(1)); }});
+  run.targets.push_back({run.targets.back().time, [&] { frame("final"); }});
+
+  run.save = [&](H5Writer& w) {
+    w.write("/scene/tallies", std::vector<double>{impulse, t_last});
+    write_rows(w, "/scene/settled", std::vector<Sample>{settled}, kSampleWidth, pack_sample);
+    write_rows(w, "/scene/samples", rows, kSampleWidth, pack_sample);
+    for (size_t k = 0; k < frames.size(); ++k) {
+      const std::string g = "/frames/" + std::to_string(k);
+      w.write(g + "/position", frames[k].x, {size_t(n), 3});
+      w.attr(g, "label", frames[k].label);
+      w.attr(g, "time", frames[k].time);
+      w.attr(g, "diameter", frames[k].diameter);
+    }
+  };
+  run.load = [&](const H5Reader& r) {
+    const std::vector<double> t = r.doubles("/scene/tallies", std::vector<long>{2});
+    impulse = t[0];
+    t_last = t[1];
+    const std::vector<Sample> one = read_rows<Sample>(r, "/scene/settled", kSampleWidth, unpack_sample);
+    if (one.size() != 1) throw InputError(r.path() + ": dataset /scene/settled must hold one sample");
+    settled = one[0];
+    rows = read_rows<Sample>(r, "/scene/samples", kSampleWidth, unpack_sample);
+    for (size_t k = 0; r.has("/frames/" + std::to_string(k)); ++k) {
+      const std::string g = "/frames/" + std::to_string(k);
+      put_frame({r.attr_string(g, "label"), r.doubles(g + "/position", std::vector<long>{n, 3}),
+                 r.attr_double(g, "time"), r.attr_double(g, "diameter")});
+    }
+  };
+  run.start();
+  if (!run.march()) return kExitRuntime;
 
   // 5. derived numbers, then write the HDF5 and the CSV
   // quasi-static check over the samples that carry load (strain > 1 % of its peak)
@@ -419,10 +630,10 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
   h5.attr("/", "radial_resistive_force", rrf);
   h5.attr("/", "radial_resistive_pressure", rrf_p);
   h5.attr("/", "max_kinetic_strain_ratio", max_ratio);
-  write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), progress.elapsed(), s.scene_text, "radial-force",
+  write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text, "radial-force",
                      s.stent_file);
 
-  const std::string csv = s.csv_file.empty() ? csv_path_for(output) : s.csv_file;
+  const std::string csv = s.csv_file.empty() ? csv_path_for(opt.output) : s.csv_file;
   {
     std::ofstream out(csv + ".part");
     out << "phase,time_s,diameter_mm,radial_force_N,pressure_Pa,length_mm,foreshortening,mean_diameter_mm,"
@@ -439,6 +650,7 @@ int run_radial_force(const RadialForceSettings& s, const std::string& output, bo
   }
   h5.finish();
   if (std::rename((csv + ".part").c_str(), csv.c_str()) != 0) throw RuntimeError(csv + ": cannot rename");
+  run.finish();
 
   char buf[320];
   std::snprintf(buf, sizeof buf,
@@ -505,11 +717,13 @@ FlexuralSettings read_flexural_settings(const Config& cfg, const std::string& st
     if (c.has("wire_wire")) read_wire_wire(c, s.wire_wire, s.wire_contact);
   }
   read_bench_solver(cfg, s);
+  read_bench_output(cfg, s);
   cfg.check_unused();
   return s;
 }
 
-int run_flexural(const FlexuralSettings& s, const std::string& output, bool quiet) {
+int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
+  const bool quiet = opt.quiet;
   // 1. the stent and its clamps
   const StentData stent = read_stent(s.stent_file);
   RodState state;
@@ -566,24 +780,16 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
   if (!quiet)
     std::cerr << "flexural-rigidity scene (SI units)\n  stent " << s.stent_file << "\n  end angle " << s.end_angle
               << " rad, clamp length " << s.clamp_length << " m, " << nodes.size() << " clamped nodes, L0 " << L0
-              << " m\n  mass scaling " << s.mass_scaling << ", psi " << s.integrator.psi << " 1/s\n";
+              << " m\n  mass scaling " << s.mass_scaling << ", psi " << s.integrator.psi << " 1/s; checkpoint every "
+              << s.checkpoint_every_wall_s << " s wall\n";
 
   // 3. march and sample at equally spaced angles
   Progress progress(2.0, quiet);
+  BenchRun run("flexural-rigidity", integ, state, opt, s.checkpoint_every_wall_s);
+  H5Writer h5(opt.output, "bench");
   // End moments averaged over the interval since the previous sample (as the radial force).
   Real imp_prox = 0, imp_dist = 0, t_last = state.time;
-  std::function<Real(int)> moment;
-  auto march_to = [&](Real t_end) {
-    while (state.time < t_end) {
-      const Real h = integ.step(t_end - state.time);
-      imp_prox += h * moment(-1);
-      imp_dist += h * moment(+1);
-      char buf[120];
-      std::snprintf(buf, sizeof buf, "t %.4g s | phi %.4g rad | steps %ld", state.time, phi(state.time), integ.steps());
-      progress.update(state.time / t4, buf);
-    }
-  };
-  moment = [&](int which) {  // y-moment of the clamp reactions about the end centre
+  auto moment = [&](int which) {  // y-moment of the clamp reactions about the end centre
     const NodalForces& f = integ.forces();
     Real m = 0;
     for (size_t k = 0; k < nodes.size(); ++k) {
@@ -592,6 +798,13 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
       m -= ((state.x[i] - centre[k]).cross(f.f[i]) + f.m[i]).y();
     }
     return m;
+  };
+  run.after_step = [&](Real h) {
+    imp_prox += h * moment(-1);
+    imp_dist += h * moment(+1);
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "t %.4g s | phi %.4g rad | steps %ld", state.time, phi(state.time), integ.steps());
+    progress.update(state.time / t4, buf);
   };
   auto ramp_inverse = [&](Real fr) {
     Real u = fr;
@@ -621,18 +834,35 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
     phase.push_back(ph);
     if (!std::isfinite(md) || !std::isfinite(e.strain())) throw InstabilityError("moment or energy is not finite");
   };
-  march_to(t1);
-  imp_prox = imp_dist = 0;
-  t_last = state.time;
   const int m = s.samples_per_phase;
-  for (int k = 0; k < m; ++k) {
-    march_to(t1 + (t2 - t1) * ramp_inverse(Real(k) / (m - 1)));
-    sample("loading");
-  }
-  for (int k = 0; k < m; ++k) {
-    march_to(t3 + (t4 - t3) * ramp_inverse(Real(k) / (m - 1)));
-    sample("unloading");
-  }
+  run.targets.push_back({t1, [&] {
+                           imp_prox = imp_dist = 0;
+                           t_last = state.time;
+                         }});
+  for (int k = 0; k < m; ++k)
+    run.targets.push_back({t1 + (t2 - t1) * ramp_inverse(Real(k) / (m - 1)), [&] { sample("loading"); }});
+  for (int k = 0; k < m; ++k)
+    run.targets.push_back({t3 + (t4 - t3) * ramp_inverse(Real(k) / (m - 1)), [&] { sample("unloading"); }});
+  // the samples so far, in the checkpoint under their output names
+  const std::vector<std::pair<const char*, std::vector<double>*>> columns = {
+      {"time", &time}, {"end_angle", &angle}, {"curvature", &curvature}, {"moment_proximal", &m_prox},
+      {"moment_distal", &m_dist}, {"moment", &m_mean}, {"kinetic", &kinetic}, {"strain", &strain}};
+  run.save = [&](H5Writer& w) {
+    w.write("/scene/tallies", std::vector<double>{imp_prox, imp_dist, t_last});
+    for (const auto& c : columns) w.write(std::string("/scene/") + c.first, *c.second);
+    w.write_strings("/scene/phase", phase);
+  };
+  run.load = [&](const H5Reader& r) {
+    const std::vector<double> t = r.doubles("/scene/tallies", std::vector<long>{3});
+    imp_prox = t[0];
+    imp_dist = t[1];
+    t_last = t[2];
+    phase = r.strings("/scene/phase");
+    for (const auto& c : columns)
+      *c.second = r.doubles(std::string("/scene/") + c.first, std::vector<long>{long(phase.size())});
+  };
+  run.start();
+  if (!run.march()) return kExitRuntime;
   // flexural rigidity: secant at the largest angle, and the least-squares slope through 0
   // of the loading samples
   Real sxx = 0, sxy = 0;
@@ -644,7 +874,6 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
   const Real ei_secant = curvature[m - 1] > 0 ? m_mean[m - 1] / curvature[m - 1] : 0;
 
   // 4. write
-  H5Writer h5(output, "bench");
   h5.write("/time", time);
   h5.write("/end_angle", angle);
   h5.write("/curvature", curvature);
@@ -657,9 +886,10 @@ int run_flexural(const FlexuralSettings& s, const std::string& output, bool quie
   h5.attr("/", "flexural_rigidity", ei_fit);
   h5.attr("/", "flexural_rigidity_secant", ei_secant);
   h5.attr("/", "clamp_distance", L0);
-  write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), progress.elapsed(), s.scene_text,
+  write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text,
                      "flexural-rigidity", s.stent_file);
   h5.finish();
+  run.finish();
   char buf[200];
   std::snprintf(buf, sizeof buf, "done: %ld steps; flexural rigidity %.4g N m^2 (fit), %.4g N m^2 (secant at %.3g 1/m)",
                 integ.steps(), ei_fit, ei_secant, curvature[m - 1]);

@@ -23,7 +23,9 @@
 // makes loading and unloading differ (hysteresis); the chronic outward force (COF) is
 // the unloading force at the artery diameter.
 //
-// Output: HDF5 of kind "bench" (docs/formats.md) and the same table as CSV.
+// Output: HDF5 of kind "bench" (docs/formats.md) and the same table as CSV.  Both bench
+// scenes write periodic checkpoints (and one on SIGINT/SIGTERM, --stop-after-steps or an
+// instability); `--restart` continues from the last one, bitwise at the same thread count.
 #pragma once
 
 #include <string>
@@ -31,6 +33,7 @@
 #include "core/contact_law.h"
 #include "core/integrator.h"
 #include "core/wire_contact.h"
+#include "sim/checkpoint.h"
 
 namespace braid {
 
@@ -57,6 +60,7 @@ struct RadialForceSettings {
   Real mass_scaling = 1;             ///< [-]
   Real sphere_radius = 0;            ///< [m]; 0 = wire radius
   IntegratorSettings integrator;
+  Real checkpoint_every_wall_s = 300;///< wall-clock interval between checkpoints [s]
   std::string csv_file;              ///< "" = the output with extension .csv
   std::string scene_text;
 };
@@ -67,9 +71,10 @@ RadialForceSettings read_radial_force_settings(const Config& cfg, const std::str
 /// The effective parameters, one per line.
 std::string describe(const RadialForceSettings& s);
 
-/// Run the test; writes `output` (HDF5) and the CSV.  Returns the exit code; errors are
-/// thrown (errors.h).
-int run_radial_force(const RadialForceSettings& s, const std::string& output, bool quiet);
+/// Run the test; writes `opt.output` (HDF5) and the CSV.  Returns the exit code (0, or 1
+/// if interrupted by SIGINT/SIGTERM or --stop-after-steps after writing a checkpoint;
+/// `opt.restart` continues from it); errors are thrown (errors.h).
+int run_radial_force(const RadialForceSettings& s, const RunOptions& opt);
 
 /// `scene: flexural-rigidity` — bending test of the free stent: the nodes within
 /// `clamp_length` of each end are rotated rigidly about the y axis through the end's
@@ -92,10 +97,12 @@ struct FlexuralSettings {
   Real mass_scaling = 1;             ///< [-]
   Real sphere_radius = 0;            ///< [m]
   IntegratorSettings integrator;
+  Real checkpoint_every_wall_s = 300;///< [s]
   std::string scene_text;
 };
 
 FlexuralSettings read_flexural_settings(const Config& cfg, const std::string& stent_override);
-int run_flexural(const FlexuralSettings& s, const std::string& output, bool quiet);
+/// As run_radial_force (checkpoints and restart included), without a CSV.
+int run_flexural(const FlexuralSettings& s, const RunOptions& opt);
 
 }  // namespace braid

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -21,6 +20,7 @@
 #include "io/sdf_file.h"
 #include "io/stent_file.h"
 #include "sim/catheter.h"
+#include "sim/checkpoint.h"
 #include "sim/progress.h"
 #include "sim/rod_scene.h"
 #include "sim/sim_writer.h"
@@ -33,11 +33,6 @@ constexpr Real kMm = 1e-3;
 
 // ------------------------------------------------------------------ config
 
-
-// ------------------------------------------------------------------ signals
-
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_signal(int sig) { g_stop = sig; }
 
 // A force term that can be switched off for whole phases and that prepares a moving wall
 // before the node queries of every force evaluation.
@@ -185,7 +180,7 @@ namespace {
 
 class Deployment {
  public:
-  Deployment(const DeploySettings& s, const DeployOptions& o) : s_(s), o_(o) {}
+  Deployment(const DeploySettings& s, const RunOptions& o) : s_(s), o_(o) {}
   int run();
   /// run(), turning an InstabilityError into a diagnosis with the phase, the deployment
   /// and a checkpoint of the last accepted (finite) state.
@@ -204,7 +199,7 @@ class Deployment {
   bool interrupted();
 
   const DeploySettings& s_;
-  const DeployOptions& o_;
+  const RunOptions& o_;
   RodModel model_;
   RodState state_;
   std::unique_ptr<Integrator> integ_;
@@ -213,6 +208,7 @@ class Deployment {
   std::unique_ptr<PhaseTerm> catheter_term_, artery_term_;
   std::unique_ptr<SimWriter> writer_;
   std::unique_ptr<Progress> progress_;
+  std::unique_ptr<RunControl> control_;  // checkpoint path, interruption, wall time (checkpointed)
   ArteryData artery_;
   CatheterSchedule sched_;
   // scene progress (checkpointed)
@@ -224,9 +220,6 @@ class Deployment {
   std::array<Real, 4> max_ratio_{{0, 0, 0, 0}};  // per phase, from the history rows
   std::vector<HistoryRow> rows_;
   std::vector<FrameRecord> frames_;
-  double wall_before_ = 0;  // wall time of the run before a restart
-  std::string checkpoint_;
-  double last_checkpoint_ = 0;
   bool warned_ = false;
   Real energy_bound_ = 0;  // [J], see DeploySettings::energy_bound_factor
 };
@@ -400,26 +393,24 @@ void Deployment::status() {
 }
 
 bool Deployment::interrupted() {
-  const bool injected = o_.stop_after_steps > 0 && integ_->steps() >= o_.stop_after_steps;
-  if (!g_stop && !injected) return false;
+  const std::string why = control_->stop_reason(integ_->steps());
+  if (why.empty()) return false;
   save_checkpoint();
-  std::cerr << "braid-sim: interrupted by " << (injected ? std::string("--stop-after-steps")
-                                                      : "signal " + std::to_string(int(g_stop)))
-            << " at t = " << state_.time
-            << " s; checkpoint written to " << checkpoint_ << " (continue with --restart)\n";
+  control_->report_stop(why, state_.time);
   return true;
 }
 
 // Checkpoint: integrator state (with every term's history), scene progress, the history
 // rows and the frames written so far; restart replays rows and frames into a new file.
 void Deployment::save_checkpoint() {
-  H5Writer w(checkpoint_, "checkpoint");
+  H5Writer w(control_->checkpoint(), "checkpoint");
+  write_checkpoint_scene(w, "deployment");
   std::vector<Real> st;
   integ_->save_state(st);
   w.write("/integrator", st);
   w.write("/scene", std::vector<double>{double(phase_), s_distal_, s_proximal_, double(next_frame_),
                                         double(last_history_step_), double(last_frame_step_),
-                                        wall_before_ + progress_->elapsed(), max_ratio_phase_,
+                                        control_->wall(), max_ratio_phase_,
                                         sched_.tip_start, sched_.tip_end});
   std::vector<double> rows;
   for (const auto& r : rows_) {
@@ -448,12 +439,13 @@ void Deployment::save_checkpoint() {
     w.attr(g, "label", f.label);
   }
   w.finish();
-  last_checkpoint_ = progress_->elapsed();
+  control_->checkpointed();
 }
 
 void Deployment::load_checkpoint() {
-  H5Reader r(checkpoint_);
+  H5Reader r(control_->checkpoint());
   r.expect_kind("checkpoint");
+  expect_checkpoint_scene(r, "deployment", true);
   integ_->load_state(r.doubles("/integrator"));
   const std::vector<double> sc = r.doubles("/scene", std::vector<long>{10});
   set_phase(static_cast<int>(sc[0]));
@@ -462,7 +454,7 @@ void Deployment::load_checkpoint() {
   next_frame_ = static_cast<size_t>(sc[3]);
   last_history_step_ = static_cast<long>(sc[4]);
   last_frame_step_ = static_cast<long>(sc[5]);
-  wall_before_ = sc[6];
+  control_->wall_before = sc[6];
   max_ratio_phase_ = sc[7];
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
@@ -516,8 +508,8 @@ void Deployment::load_checkpoint() {
 int Deployment::run() {
   // 1. build the scene
   build();
-  checkpoint_ = o_.checkpoint.empty() ? o_.output + ".ckpt" : o_.checkpoint;
   progress_ = std::make_unique<Progress>(2.0, o_.quiet);
+  control_ = std::make_unique<RunControl>(o_, s_.checkpoint_every_wall_s);
   writer_ = std::make_unique<SimWriter>(o_.output, model_);
   if (!o_.quiet) {
     std::cerr << describe(s_) << "  model: " << model_.wires.size() << " wires, " << model_.num_nodes()
@@ -525,15 +517,15 @@ int Deployment::run() {
               << integ_->stable_dt() << " s\n";
   }
   if (o_.restart) {
-    if (!std::ifstream(checkpoint_)) throw InputError(checkpoint_ + ": no checkpoint to restart from");
+    control_->require_checkpoint();
     load_checkpoint();
-    if (!o_.quiet) std::cerr << "braid-sim: restarted from " << checkpoint_ << " at t = " << state_.time << " s\n";
+    if (!o_.quiet)
+      std::cerr << "braid-sim: restarted from " << control_->checkpoint() << " at t = " << state_.time << " s\n";
   } else {
     record_history();
     write_frame(-1, "initial");
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  catch_stop_signals();
 
   // 2. march through the phases
   auto periodic = [&]() {
@@ -543,7 +535,7 @@ int Deployment::run() {
       std::snprintf(lab, sizeof lab, "step_%09ld", integ_->steps());
       write_frame(phase_ == 2 ? deployment_percent(catheter_->tip(state_.time)) : -1, lab);
     }
-    if (progress_->elapsed() - last_checkpoint_ >= s_.checkpoint_every_wall_s) save_checkpoint();
+    if (control_->checkpoint_due()) save_checkpoint();
     status();
   };
   auto march_to = [&](Real t_end) -> bool {
@@ -618,7 +610,7 @@ int Deployment::run() {
   // 3. finish: attributes, rename; the checkpoint is no longer needed
   Real fres = 0, mres = 0;
   integ_->residual(fres, mres);
-  const double wall = wall_before_ + progress_->elapsed();
+  const double wall = control_->wall();
   writer_->finish({{"wall_time", wall},
                    {"stable_dt", integ_->stable_dt()},
                    {"rejected_steps", double(integ_->rejected_steps())},
@@ -636,7 +628,7 @@ int Deployment::run() {
                    {"stent_file", s_.stent_file},
                    {"artery_file", s_.artery_file},
                    {"sdf_file", s_.sdf_file}});
-  std::remove(checkpoint_.c_str());
+  std::remove(control_->checkpoint().c_str());
   if (progress_) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "done: %ld steps (%ld rejected), t = %.4g s, max kinetic/strain %.3g",
@@ -652,7 +644,7 @@ int Deployment::run_guarded() {
   try {
     return run();
   } catch (const InstabilityError& e) {
-    if (!progress_ || !integ_) throw;  // before the first step: nothing to checkpoint
+    if (!control_ || !integ_) throw;  // before the first step: nothing to checkpoint
     std::ostringstream os;
     os << e.what() << " [phase " << kPhaseNames[phase_];
     if (phase_ == 2) os << ", deployment " << deployment_percent(catheter_->tip(state_.time)) << " %";
@@ -660,7 +652,7 @@ int Deployment::run_guarded() {
     // The integrator never accepts a non-finite step, so state_ is the last accepted one.
     try {
       save_checkpoint();
-      os << "; last accepted state (t = " << state_.time << " s) checkpointed to " << checkpoint_;
+      os << "; last accepted state (t = " << state_.time << " s) checkpointed to " << control_->checkpoint();
     } catch (const std::exception& ce) {
       os << "; the checkpoint could not be written: " << ce.what();
     }
@@ -669,7 +661,7 @@ int Deployment::run_guarded() {
   }
 }
 
-int run_deployment(const DeploySettings& s, const DeployOptions& opt) {
+int run_deployment(const DeploySettings& s, const RunOptions& opt) {
   Deployment d(s, opt);
   return d.run_guarded();
 }

@@ -19,6 +19,7 @@
 #include "core/contact_law.h"
 #include "core/integrator.h"
 #include "core/wire_contact.h"
+#include "sim/checkpoint.h"
 
 namespace braid {
 
@@ -66,17 +67,8 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
 /// The effective parameters, one per line.
 std::string describe(const DeploySettings& s);
 
-struct DeployOptions {
-  std::string output;           ///< simulation HDF5
-  std::string checkpoint;       ///< checkpoint file ("" = output + ".ckpt")
-  bool restart = false;         ///< continue from the checkpoint
-  bool quiet = false;
-  /// Fault injection (tests): behave as if interrupted once this many steps are done.
-  long stop_after_steps = 0;
-};
-
 /// Run the whole procedure.  Returns the process exit code (0, or 1 if interrupted by
 /// SIGINT/SIGTERM after writing a checkpoint); errors are thrown (errors.h).
-int run_deployment(const DeploySettings& s, const DeployOptions& opt);
+int run_deployment(const DeploySettings& s, const RunOptions& opt);
 
 }  // namespace braid

@@ -20,9 +20,11 @@ rule bench_test:
         f"{LOGS}/bench/{{stent}}_{{test}}.log",
     benchmark:
         f"{OUT}/benchmarks/bench/{{stent}}_{{test}}.tsv"
+    # A killed run continues from its checkpoint, as rule sim does.
     shell:
+        "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
         "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
-        " --threads {threads} > {log} 2>&1"
+        " --threads {threads} $restart > {log} 2>&1"
 
 
 rule bench_figures:

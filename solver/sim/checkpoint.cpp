@@ -1,0 +1,65 @@
+#include "sim/checkpoint.h"
+
+#include <csignal>
+#include <fstream>
+#include <iostream>
+
+#include "core/errors.h"
+#include "io/h5.h"
+
+namespace braid {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_signal(int sig) { g_stop = sig; }
+
+}  // namespace
+
+void catch_stop_signals() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+RunControl::RunControl(const RunOptions& opt, double checkpoint_every_wall_s)
+    : opt_(opt), checkpoint_(opt.checkpoint.empty() ? opt.output + ".ckpt" : opt.checkpoint),
+      every_(checkpoint_every_wall_s), start_(std::chrono::steady_clock::now()) {}
+
+double RunControl::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+double RunControl::wall() const { return wall_before + elapsed(); }
+
+void RunControl::require_checkpoint() const {
+  if (!std::ifstream(checkpoint_)) throw InputError(checkpoint_ + ": no checkpoint to restart from");
+}
+
+std::string RunControl::stop_reason(long steps) const {
+  if (opt_.stop_after_steps > 0 && steps >= opt_.stop_after_steps) return "--stop-after-steps";
+  if (g_stop) return "signal " + std::to_string(int(g_stop));
+  return "";
+}
+
+bool RunControl::checkpoint_due() const { return elapsed() - last_ >= every_; }
+
+void RunControl::checkpointed() { last_ = elapsed(); }
+
+void RunControl::report_stop(const std::string& reason, Real time) const {
+  std::cerr << "braid-sim: interrupted by " << reason << " at t = " << time << " s; checkpoint written to "
+            << checkpoint_ << " (continue with --restart)\n";
+}
+
+void write_checkpoint_scene(H5Writer& w, const std::string& scene_kind) { w.attr("/", "scene_kind", scene_kind); }
+
+void expect_checkpoint_scene(const H5Reader& r, const std::string& scene_kind, bool legacy_ok) {
+  if (!r.has_attr("/", "scene_kind")) {
+    if (legacy_ok) return;
+    throw InputError(r.path() + ": checkpoint does not name its scene (written by another kind of run)");
+  }
+  const std::string k = r.attr_string("/", "scene_kind");
+  if (k != scene_kind)
+    throw InputError(r.path() + ": checkpoint of a 'scene: " + k + "' run, not of 'scene: " + scene_kind + "'");
+}
+
+}  // namespace braid

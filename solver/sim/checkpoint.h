@@ -1,0 +1,71 @@
+// Interruption and checkpoint bookkeeping shared by the long scenes (deployment, bench
+// tests).  What a checkpoint holds is the scene's business; this is when it is written
+// and what the run says about it:
+//   - SIGINT/SIGTERM, once catch_stop_signals() ran, only set a flag: the run writes a
+//     checkpoint after its current step and exits 1 (kExitRuntime) naming the file;
+//   - --stop-after-steps N does the same once N steps are done (fault injection, tests);
+//   - every `checkpoint_every_wall_s` of wall time a checkpoint is written and the run goes on;
+//   - the wall time of a run restarted from a checkpoint includes the runs before it.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "core/types.h"
+
+namespace braid {
+
+class H5Reader;
+class H5Writer;
+
+/// How braid-sim runs a checkpointing scene (from the command line).
+struct RunOptions {
+  std::string output;           ///< result file
+  std::string checkpoint;       ///< checkpoint file ("" = output + ".ckpt")
+  bool restart = false;         ///< continue from the checkpoint
+  bool quiet = false;
+  /// Fault injection (tests): behave as if interrupted once this many steps are done.
+  long stop_after_steps = 0;
+};
+
+/// From now on SIGINT and SIGTERM set a flag that RunControl::stop_reason() reports.
+void catch_stop_signals();
+
+class RunControl {
+ public:
+  /// Starts the wall clock of this process's part of the run.
+  RunControl(const RunOptions& opt, double checkpoint_every_wall_s);
+
+  const std::string& checkpoint() const { return checkpoint_; }
+  /// InputError unless there is a checkpoint to restart from.
+  void require_checkpoint() const;
+  /// After a step: why the run must stop now ("--stop-after-steps", "signal 15"), or "".
+  std::string stop_reason(long steps) const;
+  /// The periodic checkpoint is due.
+  bool checkpoint_due() const;
+  /// A checkpoint was just written (restarts the periodic interval).
+  void checkpointed();
+  /// The message of an interrupted run, after its checkpoint was written.
+  void report_stop(const std::string& reason, Real time) const;
+
+  /// Wall time of the whole run [s]: this process plus `wall_before`.
+  double wall() const;
+  /// Wall time of the runs before a restart (kept in the checkpoint) [s].
+  double wall_before = 0;
+
+ private:
+  double elapsed() const;
+  const RunOptions& opt_;
+  std::string checkpoint_;
+  double every_, last_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Mark a checkpoint with the scene kind that wrote it.
+void write_checkpoint_scene(H5Writer& w, const std::string& scene_kind);
+/// InputError (naming the file) if the checkpoint was written by another kind of scene;
+/// one without the mark is accepted only if `legacy_ok` (deployment checkpoints written
+/// before the mark existed).
+void expect_checkpoint_scene(const H5Reader& r, const std::string& scene_kind, bool legacy_ok = false);
+
+}  // namespace braid
