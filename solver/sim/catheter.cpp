@@ -65,6 +65,12 @@ void CatheterWall::update(Real t) {
   t_ = t;
 }
 
+void CatheterWall::reset(const CatheterPath& path, const CatheterSchedule& schedule) {
+  const int n = bound_nodes();
+  *this = CatheterWall(path, schedule);
+  bind_nodes(n);
+}
+
 Real CatheterWall::radius_at(Real s) const {
   const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
   if (u <= 0) return r_;

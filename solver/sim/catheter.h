@@ -54,6 +54,12 @@ class CatheterWall : public Wall {
   /// velocity only within `reach` of the wall.
   bool sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const override;
   void bind_nodes(int num_nodes) const override { hint_.assign(num_nodes, -1); }
+  /// Number of nodes bound for hinted queries (0: every sample_node call scans the path).
+  int bound_nodes() const { return static_cast<int>(hint_.size()); }
+  /// Replace path and schedule (the deployment's switch to the withdrawal range after the
+  /// bend, or a restart), keeping the node binding: a plain assignment of a new wall would
+  /// drop it and send every later query through the path scan (6x dearer per node).
+  void reset(const CatheterPath& path, const CatheterSchedule& schedule);
 
   Real radius(Real t) const;      ///< r(t) of the straight part [m]
   Real bend(Real t) const;        ///< bend fraction in [0, 1]

@@ -458,7 +458,7 @@ void Deployment::load_checkpoint() {
   max_ratio_phase_ = sc[7];
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
-  *catheter_ = CatheterWall(CatheterPath(artery_.centerline(), 0.0), sched_);
+  catheter_->reset(CatheterPath(artery_.centerline(), 0.0), sched_);
   const std::vector<double> rows = r.doubles("/history", std::vector<long>{-1, 14});
   for (size_t k = 0; k + 14 <= rows.size(); k += 14) {
     HistoryRow h;
@@ -570,7 +570,7 @@ int Deployment::run() {
     if (sched_.tip_end < c.s_begin())
       throw InputError(s_.artery_file + ": the centerline's proximal part is too short for the catheter: it needs "
                        "to reach s = " + std::to_string(sched_.tip_end * 1e3) + " mm");
-    *catheter_ = CatheterWall(CatheterPath(artery_.centerline(), 0.0), sched_);
+    catheter_->reset(CatheterPath(artery_.centerline(), 0.0), sched_);
     catheter_->update(state_.time);
     set_phase(2);
   }

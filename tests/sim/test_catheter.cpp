@@ -118,3 +118,27 @@ TEST(Catheter, SampleNodeEqualsSample) {
   EXPECT_GT(acting, 100);
   EXPECT_GT(within, 10);
 }
+
+// The deployment replaces the catheter's path and schedule after the bend (and on a
+// restart); the node binding must survive, or every later query scans the whole path
+// (measured: 43 % of a paper deployment step).  reset() keeps it; the queries after it
+// still equal the unhinted ones.
+TEST(Catheter, ResetKeepsTheNodeBinding) {
+  CatheterWall w(CatheterPath(arc_line(94.0), 0), schedule());
+  w.bind_nodes(25);
+  w.update(0.9);
+  w.reset(CatheterPath(arc_line(50.0), 0), schedule());
+  EXPECT_EQ(w.bound_nodes(), 25);
+  w.update(2.0);
+  for (int i = 0; i < 25; ++i) {
+    const Vec3 x = w.centerline().point(-10e-3 + 20e-3 * i / 24.0) + 0.3e-3 * Vec3(std::cos(i), std::sin(i), 0);
+    WallSample a, b;
+    const bool ka = w.sample(x, 2.0, a), kb = w.sample_node(i, x, 2.0, 1.0, b);
+    ASSERT_EQ(ka, kb) << i;
+    if (ka) {
+      EXPECT_EQ(a.distance, b.distance) << i;
+    }
+  }
+  CatheterWall fresh(CatheterPath(arc_line(50.0), 0), schedule());
+  EXPECT_EQ(fresh.bound_nodes(), 0);
+}
