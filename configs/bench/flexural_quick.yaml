@@ -16,6 +16,8 @@ contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper
 solver:
   mass_scaling: 100
+  sphere_radius_mm: 0.2        # l/2, as deploy_quick.yaml: 1.39x fewer steps; COF -1.5 %, RRF -0.9 %,
+                               #   EI -0.2 % against the wire radius (docs/bench_tests.md)
   integrator:
     mode: adaptive
     tolerance: 1.0e-3
