@@ -91,28 +91,27 @@ Real interpolate(const std::vector<Sample>& rows, int phase, Real x, Real Sample
   return std::numeric_limits<Real>::quiet_NaN();
 }
 
-// A sample as a checkpoint row, and back.
-constexpr size_t kSampleWidth = 14;
+// A sample as a checkpoint row, and back: its real fields in this order, then the two
+// integers.
+constexpr Real Sample::*kSampleReals[] = {
+    &Sample::time,           &Sample::diameter, &Sample::force,    &Sample::pressure,
+    &Sample::length,         &Sample::mean_diameter, &Sample::contact_length, &Sample::kinetic,
+    &Sample::strain,         &Sample::friction, &Sample::damping,  &Sample::external};
+constexpr size_t kSampleReal = sizeof kSampleReals / sizeof kSampleReals[0];
+constexpr size_t kSampleWidth = kSampleReal + 2;
 std::vector<double> pack_sample(const Sample& r) {
-  return {r.time,     r.diameter, r.force,    r.pressure, r.length,   r.mean_diameter,   r.contact_length,
-          r.kinetic,  r.strain,   r.friction, r.damping,  r.external, double(r.contacts), double(r.phase)};
+  std::vector<double> v;
+  v.reserve(kSampleWidth);
+  for (Real Sample::*m : kSampleReals) v.push_back(r.*m);
+  v.push_back(double(r.contacts));
+  v.push_back(double(r.phase));
+  return v;
 }
 Sample unpack_sample(const double* v) {
   Sample r;
-  r.time = v[0];
-  r.diameter = v[1];
-  r.force = v[2];
-  r.pressure = v[3];
-  r.length = v[4];
-  r.mean_diameter = v[5];
-  r.contact_length = v[6];
-  r.kinetic = v[7];
-  r.strain = v[8];
-  r.friction = v[9];
-  r.damping = v[10];
-  r.external = v[11];
-  r.contacts = static_cast<int>(v[12]);
-  r.phase = static_cast<int>(v[13]);
+  for (size_t k = 0; k < kSampleReal; ++k) r.*kSampleReals[k] = v[k];
+  r.contacts = static_cast<int>(v[kSampleReal]);
+  r.phase = static_cast<int>(v[kSampleReal + 1]);
   return r;
 }
 

@@ -74,6 +74,15 @@ class BenchCli : public braid_test::ScratchTest {
       EXPECT_FALSE(fs::exists(csv_of(out)));
     }
   }
+  // The uninterrupted reference run into full.h5: it finishes without a checkpoint left
+  // and is long enough to be stopped twice.
+  void run_full(const std::string& sc, long& steps) {
+    const auto full = run(kBin + "/braid-sim " + sc + " -o " + at("full.h5") + " --threads 1 -q");
+    ASSERT_EQ(full.code, 0) << full.err;
+    EXPECT_FALSE(fs::exists(at("full.h5.ckpt")));
+    steps = braid::H5Reader(at("full.h5")).attr_int("/", "steps");
+    ASSERT_GT(steps, 1000);
+  }
   // The scene `sc` run to `out` in legs: stopped after each of `stops` steps, then
   // restarted to the end.
   void run_split(const std::string& sc, const std::string& out, const std::vector<long>& stops, bool csv) {
@@ -293,11 +302,9 @@ TEST_F(BenchCli, FlexuralMomentsBalanceAndDoTheStoredWork) {
 TEST_F(BenchCli, RadialForceStopsAndRestartsBitwise) {
   make_stent();
   const std::string sc = short_radial();
-  const auto full = run(kBin + "/braid-sim " + sc + " -o " + at("full.h5") + " --threads 1 -q");
-  ASSERT_EQ(full.code, 0) << full.err;
-  EXPECT_FALSE(fs::exists(at("full.h5.ckpt")));
-  const long steps = braid::H5Reader(at("full.h5")).attr_int("/", "steps");
-  ASSERT_GT(steps, 1000);
+  long steps = 0;
+  run_full(sc, steps);
+  if (HasFatalFailure()) return;
   const std::vector<std::string> attrs = {"settled_length",        "settled_mean_diameter",    "chronic_outward_force",
                                           "radial_resistive_force", "max_kinetic_strain_ratio"};
   // stopped twice (the second leg restarts from a restarted run), then to the end
@@ -322,11 +329,9 @@ TEST_F(BenchCli, RadialForceStopsAndRestartsBitwise) {
 TEST_F(BenchCli, FlexuralStopsAndRestartsBitwise) {
   make_stent();
   const std::string sc = short_flexural();
-  const auto full = run(kBin + "/braid-sim " + sc + " -o " + at("full.h5") + " --threads 1 -q");
-  ASSERT_EQ(full.code, 0) << full.err;
-  EXPECT_FALSE(fs::exists(at("full.h5.ckpt")));
-  const long steps = braid::H5Reader(at("full.h5")).attr_int("/", "steps");
-  ASSERT_GT(steps, 1000);
+  long steps = 0;
+  run_full(sc, steps);
+  if (HasFatalFailure()) return;
   const std::vector<std::string> attrs = {"flexural_rigidity", "flexural_rigidity_secant", "clamp_distance"};
   run_split(sc, at("split.h5"), {steps / 3, 2 * steps / 3}, false);
   expect_same_bench(at("full.h5"), at("split.h5"), attrs);
