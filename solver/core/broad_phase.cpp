@@ -17,6 +17,9 @@ BroadPhase::BroadPhase(const RodModel& model, const BroadPhaseParams& params)
     : model_(&model), params_(params) {
   if (!(params.skin > 0)) throw InputError("broad phase: skin must be > 0");
   if (params.exclude_neighbours < 1) throw InputError("broad phase: exclude_neighbours must be >= 1");
+  if (!(params.inner_skin >= 0 && params.inner_skin < params.skin))
+    throw InputError("broad phase: inner_skin must be >= 0 (0 = off) and < skin");
+  inner_ = params.inner_skin > 0;
   const int E = model.num_elements();
   radius_.resize(E);
   wire_.resize(E);
@@ -42,15 +45,52 @@ bool BroadPhase::update(const std::vector<Vec3>& x) {
     build(x);
     return true;
   }
-  Real m2 = 0;
+  Real m2 = 0, f2 = 0;
   const int n = static_cast<int>(x.size());
-  for (int i = 0; i < n; ++i) m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+  if (inner_) {
+#pragma omp parallel for schedule(static) reduction(max : m2, f2) if (n >= 2048)
+    for (int i = 0; i < n; ++i) {
+      m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+      f2 = std::max(f2, (x[i] - x_filter_[i]).squaredNorm());
+    }
+  } else {
+#pragma omp parallel for schedule(static) reduction(max : m2) if (n >= 2048)
+    for (int i = 0; i < n; ++i) m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+  }
   last_max_disp_ = std::sqrt(m2);
   if (last_max_disp_ > 0.5 * params_.skin) {
     build(x);
     return true;
   }
+  if (inner_ && std::sqrt(f2) > 0.5 * params_.inner_skin) {
+    filter(x);
+    return true;
+  }
   return false;
+}
+
+void BroadPhase::filter(const std::vector<Vec3>& x) {
+  ++filters_;
+  x_filter_ = x;
+  const RodModel& m = *model_;
+  const int P = static_cast<int>(outer_.size());
+  // Static schedule, per-thread lists joined in thread order: the outer order (sorted).
+  const int T = omp_get_max_threads();
+  std::vector<std::vector<ElementPair>> local(T);
+#pragma omp parallel if (P > 4096)
+  {
+    std::vector<ElementPair>& out = local[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (int k = 0; k < P; ++k) {
+      const int a = outer_[k].first, b = outer_[k].second;
+      const auto& na = m.elements[a].nodes;
+      const auto& nb = m.elements[b].nodes;
+      const Real cut = radius_[a] + radius_[b] + params_.inner_skin;
+      if (segment_closest(x[na[0]], x[na[1]], x[nb[0]], x[nb[1]]).distance <= cut) out.push_back(outer_[k]);
+    }
+  }
+  pairs_.clear();
+  for (auto& l : local) pairs_.insert(pairs_.end(), l.begin(), l.end());
 }
 
 namespace {
@@ -69,7 +109,11 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
   const RodModel& m = *model_;
   const int E = m.num_elements();
   pairs_.clear();
-  if (E < 2) return;
+  outer_.clear();
+  if (E < 2) {
+    if (inner_) filter(x);
+    return;
+  }
   // 1. Inflated boxes and the cell size.
   std::vector<Box> box(E);
   Real h = 0;
@@ -142,6 +186,10 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
   }
   for (auto& l : local) pairs_.insert(pairs_.end(), l.begin(), l.end());
   std::sort(pairs_.begin(), pairs_.end());
+  if (inner_) {
+    outer_.swap(pairs_);
+    filter(x);
+  }
 }
 
 std::vector<ElementPair> brute_force_pairs(const RodModel& model, const std::vector<Vec3>& x,

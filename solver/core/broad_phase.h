@@ -10,6 +10,14 @@
 //            the list can come closer than r_a + r_b (each segment point moves <= skin/2),
 //            so the list stays a superset of the contacting pairs.  update() measures the
 //            largest node displacement and rebuilds only when it exceeds skin/2.
+//   inner:   optional second level (inner_skin in (0, skin)): pairs() is the subset of
+//            the cell-list pairs with segment distance <= r_a + r_b + inner_skin, refiltered
+//            from the (kept) outer list whenever some node has moved more than
+//            inner_skin/2 since the last filter.  A pair left out had distance
+//            > r_a + r_b + inner_skin at the filter (or > r_a + r_b + skin at the build),
+//            so by the same argument it cannot be in contact: pairs() stays a superset of
+//            the contacting pairs, with far fewer far pairs, for one pass over the outer
+//            list per filter instead of a cell-list build.
 //
 // Exclusion: two elements of the same wire whose indices along the wire differ by
 // <= exclude_neighbours (>= 1: elements sharing a node are always excluded).
@@ -27,6 +35,7 @@ namespace braid {
 struct BroadPhaseParams {
   Real skin = 0;               ///< Verlet skin [m] (> 0)
   int exclude_neighbours = 1;  ///< same-wire exclusion half-width, in elements (>= 1) [-]
+  Real inner_skin = 0;         ///< second-level skin [m]: 0 = off, else in (0, skin)
 };
 
 using ElementPair = std::pair<int, int>;
@@ -36,13 +45,18 @@ class BroadPhase {
   BroadPhase() = default;
   BroadPhase(const RodModel& model, const BroadPhaseParams& params);
 
-  /// Rebuild if some node moved more than skin/2 since the last build (or never built).
-  /// Returns true if it rebuilt.
+  /// Rebuild if some node moved more than skin/2 since the last build (or never built);
+  /// with an inner skin, refilter if some node moved more than inner_skin/2 since the
+  /// last filter.  Returns true if pairs() changed (rebuilt or refiltered).
   bool update(const std::vector<Vec3>& x);
-  /// Unconditional rebuild at positions x.
+  /// Unconditional rebuild (and filter) at positions x.
   void build(const std::vector<Vec3>& x);
 
+  /// Candidate pairs: a superset of the pairs in contact, sorted (a < b).
   const std::vector<ElementPair>& pairs() const { return pairs_; }
+  /// The cell-list pairs (within r_a + r_b + skin at the last build); = pairs() without
+  /// an inner skin.
+  const std::vector<ElementPair>& outer_pairs() const { return inner_ ? outer_ : pairs_; }
   const BroadPhaseParams& params() const { return params_; }
   bool excluded(int a, int b) const;
   /// Contact radius of element e (max of its nodes' radii) [m].
@@ -50,6 +64,7 @@ class BroadPhase {
 
   // Statistics.
   long builds() const { return builds_; }
+  long filters() const { return filters_; }  ///< inner-list filters, including those of builds
   long updates() const { return updates_; }
   Real last_max_displacement() const { return last_max_disp_; }  ///< [m]
   int cells() const { return cells_; }
@@ -59,9 +74,13 @@ class BroadPhase {
   BroadPhaseParams params_;
   std::vector<Real> radius_;
   std::vector<int> wire_, local_;  // wire and index along it, per element
-  std::vector<Vec3> x_build_;
-  std::vector<ElementPair> pairs_;
-  long builds_ = 0, updates_ = 0;
+  void filter(const std::vector<Vec3>& x);
+
+  std::vector<Vec3> x_build_, x_filter_;
+  std::vector<ElementPair> pairs_;  // the list in use (inner if enabled)
+  std::vector<ElementPair> outer_;  // the cell-list pairs, when inner_
+  bool inner_ = false;
+  long builds_ = 0, filters_ = 0, updates_ = 0;
   Real last_max_disp_ = 0;
   int cells_ = 0;
 };

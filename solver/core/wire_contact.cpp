@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/errors.h"
 #include "core/segment_distance.h"
@@ -19,7 +20,18 @@ BroadPhaseParams broad_params(const RodModel& m, const WireContactParams& p) {
     for (Real x : m.node_radius) r = std::max(r, x);
     b.skin = 2 * r;
   }
+  b.inner_skin = p.inner_skin < 0 ? 0.25 * b.skin : p.inner_skin;
   return b;
+}
+// True when the two segments' bounding boxes are more than `gap` apart along some axis:
+// then no point of one is within `gap` of the other (a cheap exact test before the
+// segment closest points).
+inline bool boxes_apart(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1, Real gap) {
+  for (int i = 0; i < 3; ++i) {
+    if (std::min(a0[i], a1[i]) - std::max(b0[i], b1[i]) > gap) return true;
+    if (std::min(b0[i], b1[i]) - std::max(a0[i], a1[i]) > gap) return true;
+  }
+  return false;
 }
 }  // namespace
 
@@ -35,28 +47,37 @@ WireContact::WireContact(const RodModel& model, const WireContactParams& params)
   }
 }
 
-const WireContact::Hist* WireContact::find(uint64_t k) const {
-  auto it = std::lower_bound(hist_.begin(), hist_.end(), k, [](const Hist& h, uint64_t v) { return h.key < v; });
-  return (it != hist_.end() && it->key == k) ? &*it : nullptr;
+void WireContact::remap(const std::vector<ElementPair>& pairs) {
+  // Both lists are sorted by key (pairs lexicographically, keys a * E + b), so one merge.
+  hist_of_.assign(pairs.size(), -1);
+  size_t j = 0;
+  for (size_t k = 0; k < pairs.size() && j < hist_.size(); ++k) {
+    const uint64_t kk = key(pairs[k].first, pairs[k].second);
+    while (j < hist_.size() && hist_[j].key < kk) ++j;
+    if (j < hist_.size() && hist_[j].key == kk) hist_of_[k] = static_cast<int>(j);
+  }
+  remap_ = false;
 }
 
 void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, NodalForces& out) {
-  bp_.update(s.x);
-  staged_pairs_ = bp_.pairs();
-  const int P = static_cast<int>(staged_pairs_.size());
-  slots_.resize(P);
+  const bool rebuilt = bp_.update(s.x);
+  const std::vector<ElementPair>& pairs = bp_.pairs();
+  const int P = static_cast<int>(pairs.size());
   const ContactParams& cp = p_.contact;
   const bool fric = cp.has_friction();
+  if (fric && (rebuilt || remap_ || hist_of_.size() != pairs.size())) remap(pairs);
+  slots_.resize(P);
+  active_.resize(P);
   const Real ps = p_.parallel_sin;
 #pragma omp parallel for schedule(dynamic, 64) if (P > 512)
   for (int k = 0; k < P; ++k) {
-    Slot& sl = slots_[k];
-    sl.active = false;
-    const int a = staged_pairs_[k].first, b = staged_pairs_[k].second;
+    active_[k] = 0;
+    const int a = pairs[k].first, b = pairs[k].second;
     const Element& ea = m.elements[a];
     const Element& eb = m.elements[b];
     const int a0 = ea.nodes[0], a1 = ea.nodes[1], b0 = eb.nodes[0], b1 = eb.nodes[1];
     const Real ra = bp_.element_radius(a), rb = bp_.element_radius(b);
+    if (boxes_apart(s.x[a0], s.x[a1], s.x[b0], s.x[b1], (ra + rb) * (1 + 1e-9))) continue;
     SegmentClosest sc = segment_closest(s.x[a0], s.x[a1], s.x[b0], s.x[b1]);
     if (sc.distance >= ra + rb) continue;  // the closest distance bounds every rule below
     // Weight: crossing rule (ownership of end points) blended with the parallel rule.
@@ -98,11 +119,11 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     const Vec3 va = (1 - sc.s) * s.v[a0] + sc.s * s.v[a1];
     const Vec3 vb = (1 - sc.t) * s.v[b0] + sc.t * s.v[b1];
     Vec3 xi_old = Vec3::Zero();
-    if (fric)
-      if (const Hist* h = find(key(a, b))) xi_old = h->xi;
+    if (fric && hist_of_[k] >= 0) xi_old = hist_[hist_of_[k]].xi;
     ContactResult r;
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
-    sl.active = true;
+    active_[k] = 1;
+    Slot& sl = slots_[k];
     sl.c = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
     sl.xi = r.xi;
     sl.e_t = fric ? 0.5 * c.k_t * r.xi.squaredNorm() : 0;
@@ -113,8 +134,8 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   // Ordered gather.
   Real el = 0, dd = 0, df = 0;
   for (int k = 0; k < P; ++k) {
+    if (!active_[k]) continue;
     const Slot& sl = slots_[k];
-    if (!sl.active) continue;
     const Element& ea = m.elements[sl.c.a];
     const Element& eb = m.elements[sl.c.b];
     const Vec3& F = sl.c.force;
@@ -137,9 +158,19 @@ void WireContact::commit() {
   staged_ = false;
   Real released = 0;
   if (p_.contact.has_friction()) {
-    std::vector<Hist> next;
-    for (size_t k = 0; k < slots_.size(); ++k)
-      if (slots_[k].active) next.push_back(Hist{key(staged_pairs_[k].first, staged_pairs_[k].second), slots_[k].xi, slots_[k].e_t});
+    // The pairs of the last accumulate(): the list only changes inside accumulate().
+    const std::vector<ElementPair>& pairs = bp_.pairs();
+    if (pairs.size() != active_.size()) throw std::logic_error("wire contact: commit without a matching accumulate");
+    std::vector<Hist>& next = next_;
+    next.clear();
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      if (active_[k]) {
+        hist_of_[k] = static_cast<int>(next.size());
+        next.push_back(Hist{key(pairs[k].first, pairs[k].second), slots_[k].xi, slots_[k].e_t});
+      } else {
+        hist_of_[k] = -1;
+      }
+    }
     // Springs of pairs that separated: their energy is dissipated.
     size_t j = 0;
     for (const Hist& h : hist_) {
@@ -162,8 +193,8 @@ void WireContact::add_energies(EnergyTally& t) const {
 
 std::vector<WireContactPoint> WireContact::contacts() const {
   std::vector<WireContactPoint> out;
-  for (const Slot& s : slots_)
-    if (s.active) out.push_back(s.c);
+  for (size_t k = 0; k < active_.size(); ++k)
+    if (active_[k]) out.push_back(slots_[k].c);
   return out;
 }
 
@@ -188,7 +219,8 @@ void WireContact::load_state(const std::vector<Real>& in) {
     hist_[i] = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4]};
   }
   slots_.clear();
-  staged_pairs_.clear();
+  active_.clear();
+  remap_ = true;  // the candidate list is rebuilt at the next accumulate()
   staged_ = false;
 }
 

@@ -45,6 +45,9 @@ struct WireContactParams {
   ContactParams contact = default_wire_contact();
   /// Verlet skin [m]; <= 0 selects 2 x the largest node radius.
   Real skin = 0;
+  /// Second-level skin of the broad phase [m] (broad_phase.h): < 0 selects skin / 4,
+  /// 0 switches the second list off; otherwise it must be < skin.
+  Real inner_skin = -1;
   /// Same-wire elements whose indices differ by <= this never touch (>= 1) [-].
   int exclude_neighbours = 1;
   /// |sin angle| below which two segments are treated as parallel (line contact) [-].
@@ -89,23 +92,27 @@ class WireContact : public ForceTerm {
     Vec3 xi = Vec3::Zero();
     Real energy = 0;  // 1/2 k_t |xi|^2 [J]
   };
-  struct Slot {
+  struct Slot {  // valid where active_[k]
     WireContactPoint c;
-    bool active = false;
     Vec3 xi = Vec3::Zero();
     Real e_t = 0, elastic = 0, damping = 0, friction = 0;
   };
   uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
-  const Hist* find(uint64_t k) const;
+  /// hist_of_ for a new candidate list (one merge of the two sorted key sequences).
+  void remap(const std::vector<ElementPair>& pairs);
 
   WireContactParams p_;
   int num_elements_ = 0;
   Real zeta_ = 0;
   std::vector<Real> elem_k_;  // EA/l_e per element [N/m]
   BroadPhase bp_;
-  std::vector<ElementPair> staged_pairs_;
+  // Per candidate pair of bp_.pairs() (which changes only inside accumulate()):
   std::vector<Slot> slots_;
+  std::vector<unsigned char> active_;  // in contact at the last accumulate()
+  std::vector<int> hist_of_;           // index of its committed spring in hist_, or -1
+  bool remap_ = true;                  // hist_of_ must be rebuilt before use
   std::vector<Hist> hist_;  // committed, sorted by key
+  std::vector<Hist> next_;  // commit() scratch
   Real damping_ = 0, friction_ = 0, elastic_ = 0;
   Real d_damping_ = 0, d_friction_ = 0, elastic_staged_ = 0;
   bool staged_ = false;  // an accumulate() since the last commit()/load_state()

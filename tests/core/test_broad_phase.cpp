@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/broad_phase.h"
+#include "core/errors.h"
 #include "core/segment_distance.h"
 #include "test_contact_util.h"
 
@@ -95,4 +96,50 @@ TEST(BroadPhase, RebuildsOnlyAfterHalfSkinAndStaysSuperset) {
   // Every node moves 0.03 skin per call: a rebuild every 17 calls (0.51 > 0.5 skin).
   EXPECT_EQ(rebuilds, 100 / 17);
   EXPECT_EQ(bp.builds(), 1 + 100 / 17);
+}
+
+// The second-level list: right after a build it is exactly the brute-force list with the
+// inner skin; under motion it is refiltered after inner_skin/2 and stays a superset of the
+// pairs in contact, while the cell list is rebuilt only after skin/2.
+TEST(BroadPhase, InnerListIsFilteredAndStaysSuperset) {
+  Scene sc = random_wires(11, 8, 30, 0.4e-3);
+  const Real skin = 4e-5, inner = 1e-5;
+  BroadPhaseParams p{skin, 1, inner};
+  BroadPhase bp(sc.model, p);
+  EXPECT_TRUE(bp.update(sc.state.x));
+  EXPECT_EQ(bp.pairs(), brute_force_pairs(sc.model, sc.state.x, BroadPhaseParams{inner, 1}));
+  EXPECT_EQ(bp.outer_pairs(), brute_force_pairs(sc.model, sc.state.x, BroadPhaseParams{skin, 1}));
+  ASSERT_LT(bp.pairs().size(), bp.outer_pairs().size());
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<Real> d(-1, 1);
+  std::vector<Vec3> x = sc.state.x, dir(x.size());
+  for (auto& v : dir) v = Vec3(d(rng), d(rng), d(rng)).normalized();
+  const Real step = 0.03 * inner;
+  int changes = 0;
+  for (int k = 1; k <= 100; ++k) {
+    for (size_t i = 0; i < x.size(); ++i) x[i] = sc.state.x[i] + k * step * dir[i];
+    changes += bp.update(x);
+    for (int a = 0; a < sc.model.num_elements(); ++a)
+      for (int b = a + 1; b < sc.model.num_elements(); ++b) {
+        if (bp.excluded(a, b)) continue;
+        const auto& ea = sc.model.elements[a].nodes;
+        const auto& eb = sc.model.elements[b].nodes;
+        const Real dist = segment_closest(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]).distance;
+        if (dist <= bp.element_radius(a) + bp.element_radius(b)) {
+          ASSERT_TRUE(std::binary_search(bp.pairs().begin(), bp.pairs().end(), ElementPair(a, b))) << k;
+        }
+      }
+  }
+  // Every node moves 0.03 inner = 0.0075 skin per call: the cell list is rebuilt after
+  // 67 calls (0.5025 skin), the inner list refiltered every 17 calls (0.51 inner).
+  // Filters: at the builds (k = 0, 67) and at k = 17, 34, 51, 84.
+  EXPECT_EQ(bp.builds(), 2);
+  EXPECT_EQ(bp.filters(), 6);
+  EXPECT_EQ(changes, 5);  // every change of pairs() inside the loop is reported
+}
+
+TEST(BroadPhase, RejectsAnInnerSkinNotBelowTheSkin) {
+  Scene sc = random_wires(1, 2, 5, 0.4e-3);
+  EXPECT_THROW(BroadPhase(sc.model, BroadPhaseParams{1e-5, 1, 1e-5}), InputError);
+  EXPECT_THROW(BroadPhase(sc.model, BroadPhaseParams{1e-5, 1, -1e-6}), InputError);
 }

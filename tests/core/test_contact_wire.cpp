@@ -206,24 +206,28 @@ Scene jumble(unsigned seed) {
   return sc;
 }
 
-std::vector<Vec3> run_jumble(int threads, Real skin, int steps, std::vector<Real>* state = nullptr) {
+// `move` scales the position update per step (1: the velocities over dt = 1e-8 s).
+std::vector<Vec3> run_jumble(int threads, Real skin, int steps, std::vector<Real>* state = nullptr,
+                             Real move = 1, Real inner_skin = 0) {
   omp_set_num_threads(threads);
   Scene sc = jumble(5);
   WireContactParams wp;
   wp.skin = skin;
+  wp.inner_skin = inner_skin;
   WireContact wc(sc.model, wp);
   NodalForces f;
   for (int s = 0; s < steps; ++s) {
     f.reset(sc.model.num_nodes());
     wc.accumulate(sc.model, sc.state, 1e-8, f);
     wc.commit();
-    for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e-8 * sc.state.v[i];
+    for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += move * 1e-8 * sc.state.v[i];
   }
   EnergyTally t;
   wc.add_energies(t);
   f.f.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
   if (state) wc.save_state(*state);
-  f.f.push_back(Vec3(wc.broad_phase().pairs().size(), wc.contacts().size(), 0));
+  f.f.push_back(Vec3(wc.broad_phase().pairs().size(), wc.contacts().size(),
+                     wc.broad_phase().builds() + 1000 * wc.broad_phase().filters()));
   return f.f;
 }
 }  // namespace
@@ -232,13 +236,38 @@ TEST(WireContact, BitwiseIndependentOfThreadsAndCandidateList) {
   const int n0 = omp_get_max_threads();
   const auto a = run_jumble(1, 1.5e-4, 20);
   const auto b = run_jumble(2, 1.5e-4, 20);
-  const auto c = run_jumble(2, 4e-4, 20);  // a much larger skin: a different candidate superset
+  const auto c = run_jumble(2, 4e-4, 20, nullptr, 1, 1e-4);  // larger skins: a different superset
   omp_set_num_threads(n0);
   ASSERT_GT(a.back().y(), 20);   // the scene has contacts
   ASSERT_GT(a.back().x(), 512);  // enough candidates for the threaded path
   EXPECT_EQ(a, b);
   EXPECT_EQ(std::vector<Vec3>(a.begin(), a.end() - 1), std::vector<Vec3>(c.begin(), c.end() - 1));
-  EXPECT_GT(c.back().x(), a.back().x());  // c really had a different candidate list
+  EXPECT_NE(c.back().x(), a.back().x());  // c really had a different candidate list
+  EXPECT_GT(c.back().x(), 512);           // and took the threaded path
+}
+
+// Friction springs are looked up by their index in the candidate list; a rebuild of the
+// list mid-contact must carry every spring over to its pair's new index.
+TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
+  const int n0 = omp_get_max_threads();
+  std::vector<Real> sa, sb, sc;
+  const auto a = run_jumble(1, 1e-7, 40, &sa, 1e3);  // nodes move 1e-8 m per step: rebuilds
+  const auto b = run_jumble(1, 4e-4, 40, &sb, 1e3);  // moves stay inside the skin: one build
+  // One build, the second-level list refiltered every few steps, on two threads.
+  const auto c = run_jumble(2, 4e-4, 40, &sc, 1e3, 1e-7);
+  omp_set_num_threads(n0);
+  ASSERT_GE(a.back().z(), 5);  // builds (no filters: inner list off)
+  ASSERT_EQ(b.back().z(), 1);
+  ASSERT_GE(c.back().z(), 1 + 1000 * 5);  // one build, >= 5 filters
+  ASSERT_LT(c.back().z(), 2000 * 1000);
+  ASSERT_GT(a.back().y(), 20);
+  ASSERT_GT(sa.size(), 4u + 5 * 20);  // > 20 committed springs
+  const std::vector<Vec3> fa(a.begin(), a.end() - 1);
+  EXPECT_EQ(fa, std::vector<Vec3>(b.begin(), b.end() - 1));
+  EXPECT_EQ(fa, std::vector<Vec3>(c.begin(), c.end() - 1));
+  EXPECT_EQ(sa, sb);
+  EXPECT_EQ(sa, sc);
+  EXPECT_LT(c.back().x(), b.back().x());  // the filtered list is shorter
 }
 
 TEST(WireContact, CheckpointRoundTripIsBitwise) {
