@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdlib>
 #include <limits>
+#include <string>
 
 #include <omp.h>
 
@@ -18,7 +19,8 @@ BroadPhase::BroadPhase(const RodModel& model, const BroadPhaseParams& params)
   if (!(params.skin > 0)) throw InputError("broad phase: skin must be > 0");
   if (params.exclude_neighbours < 1) throw InputError("broad phase: exclude_neighbours must be >= 1");
   if (!(params.inner_skin >= 0 && params.inner_skin < params.skin))
-    throw InputError("broad phase: inner_skin must be >= 0 (0 = off) and < skin");
+    throw InputError("wire contact: the inner skin (" + std::to_string(params.inner_skin * 1e3) +
+                     " mm) must be >= 0 (0 = off) and < the skin (" + std::to_string(params.skin * 1e3) + " mm)");
   inner_ = params.inner_skin > 0;
   const int E = model.num_elements();
   radius_.resize(E);

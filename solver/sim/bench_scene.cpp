@@ -118,10 +118,7 @@ Sample unpack_sample(const double* v) {
 void read_wire_wire(const Config& c, bool& enabled, WireContactParams& wp) {
   const Config w = c.child("wire_wire");
   enabled = w.get_or<bool>("enabled", true);
-  read_contact_params(w, wp.contact);
-  wp.skin = kMm * w.non_negative_or("skin_mm", 0.0);
-  wp.exclude_neighbours = w.get_or<int>("exclude_neighbours", wp.exclude_neighbours);
-  if (wp.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
+  read_wire_contact_params(w, wp);
 }
 
 std::string file_text(const std::string& path) {

@@ -111,10 +111,7 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
     if (c.has("wire_wire")) {
       const Config w = c.child("wire_wire");
       s.wire_wire = w.get_or<bool>("enabled", true);
-      read_contact_params(w, s.wire_contact.contact);
-      s.wire_contact.skin = kMm * w.non_negative_or("skin_mm", 0.0);
-      s.wire_contact.exclude_neighbours = w.get_or<int>("exclude_neighbours", s.wire_contact.exclude_neighbours);
-      if (s.wire_contact.exclude_neighbours < 1) w.fail("exclude_neighbours", "must be >= 1");
+      read_wire_contact_params(w, s.wire_contact);
     }
     if (c.has("artery")) read_contact_params(c.child("artery"), s.artery_contact);
     if (c.has("catheter")) read_contact_params(c.child("catheter"), s.catheter_contact);

@@ -1,6 +1,7 @@
 #include "sim/rod_scene.h"
 
 #include "core/contact_law.h"
+#include "core/wire_contact.h"
 
 #include <algorithm>
 #include <cmath>
@@ -126,6 +127,17 @@ int RodScene::node_index(int rod, int node) const {
   const int k = node < 0 ? w.node_count + node : node;
   if (k < 0 || k >= w.node_count) return -1;
   return w.first_node + k;
+}
+
+void read_wire_contact_params(const Config& c, WireContactParams& p) {
+  read_contact_params(c, p.contact);
+  p.skin = kMm * c.non_negative_or("skin_mm", 0.0);
+  if (c.has("inner_skin_mm")) {
+    p.inner_skin = kMm * c.non_negative_or("inner_skin_mm", 0.0);
+    if (p.skin > 0 && !(p.inner_skin < p.skin)) c.fail("inner_skin_mm", "must be < skin_mm (0 = off)");
+  }
+  p.exclude_neighbours = c.get_or<int>("exclude_neighbours", p.exclude_neighbours);
+  if (p.exclude_neighbours < 1) c.fail("exclude_neighbours", "must be >= 1");
 }
 
 RodScene read_rod_scene(const Config& cfg) {

@@ -22,6 +22,7 @@ namespace braid {
 
 class Config;
 struct ContactParams;
+struct WireContactParams;
 class Progress;
 class SimWriter;
 
@@ -51,6 +52,11 @@ void read_integrator_settings(const Config& c, IntegratorSettings& s);
 /// stiffness_N_per_m, tangential_stiffness_ratio, tangential_damping_ratio, eps_t_m_per_s)
 /// into `p`, validated; shared by the deployment and bench scenes.
 void read_contact_params(const Config& c, ContactParams& p);
+
+/// Wire-wire keys: the contact keys above plus skin_mm, inner_skin_mm (the broad phase's
+/// second-level skin: absent = skin/4, 0 = off, else < the skin) and exclude_neighbours,
+/// into `p`; shared by the deployment and bench scenes.
+void read_wire_contact_params(const Config& c, WireContactParams& p);
 
 /// Read and validate a `scene: rods` config (the `scene` key is consumed here).
 RodScene read_rod_scene(const Config& cfg);

@@ -178,3 +178,20 @@ TEST_F(BadInputs, StepFloorAboveTheStabilityCap) {
   expect_refused(kBin + "/braid-sim " + write("floor.yaml", t) + " -o " + at("sim.h5"), at("sim.h5"),
                  {"dt_min_s", "stability bound"});
 }
+
+// The broad phase's second-level skin must be below the skin: named by file and key when
+// the skin is given, by both values when the skin is the default (known only with the model).
+TEST_F(BadInputs, InnerSkinNotBelowTheSkin) {
+  make_case();
+  const std::string head =
+      "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
+      "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
+      "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015}\n"
+      "solver: {mass_scaling: 1000}\n";
+  const std::string given = write("inner1.yaml", head + "contact: {wire_wire: {skin_mm: 0.04, inner_skin_mm: 0.04}}\n");
+  expect_refused(kBin + "/braid-sim " + given + " -o " + at("sim.h5"), at("sim.h5"),
+                 {"inner1.yaml", "inner_skin_mm", "must be < skin_mm"});
+  const std::string dflt = write("inner2.yaml", head + "contact: {wire_wire: {inner_skin_mm: 0.5}}\n");
+  expect_refused(kBin + "/braid-sim " + dflt + " -o " + at("sim.h5"), at("sim.h5"),
+                 {"inner skin (0.500000 mm)", "the skin (0.040000 mm)"});
+}
