@@ -5,6 +5,7 @@
 #   make bench    the benchmarks (results/bench/)
 #   make design   the design study of braid angle, wires and friction (results/design_quick/)
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
+#   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -20,7 +21,7 @@ SNAKE   := $(PY) -m snakemake
 # shared with other jobs, spinning slows a run many times over (docs/model_rods.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity bench-tests stress fuzz clean
 
 all: quick
 
@@ -89,6 +90,13 @@ flattening: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/flattening_quick.yaml -c $(CORES) --set-threads sim=1 sdf=1
 	$(PY) analysis/scripts/contact_check.py $(foreach c,$(FLAT_CASES),results/flat_quick/cases/$(c)/sim.h5 results/flat_quick/stents/quick/stent.h5) \
 		--out results/flat_quick/contact_check.md
+
+# The step sensitivity of the quick stent (docs/performance.md section 6): 8 deployments
+# that change only the stability factor, and their spread against the default.
+step-sensitivity: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/step_sensitivity_quick.yaml -c $(CORES) \
+	    --set-threads sim=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/work_precision.py results/step_sens_quick --out results/step_sens_quick
 
 bench-tests: build
 	@mkdir -p results/bench_tests

@@ -145,6 +145,13 @@ if (cd "$dir" && snake --configfile configs/studies/flattening_quick.yaml --conf
 else
   tail -20 "$TMP/dry-flat.txt"; fail "flattening-study dry run"
 fi
+if (cd "$dir" && snake --configfile configs/studies/step_sensitivity_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
+      >"$TMP/dry-sens.txt" 2>&1); then
+  n=$(grep -c 'rule sim:' "$TMP/dry-sens.txt" || true)
+  [ "$n" -eq 8 ] && ok "step-sensitivity dry run: $n sims" || fail "step-sensitivity dry run: $n sims, expected 8"
+else
+  tail -20 "$TMP/dry-sens.txt"; fail "step-sensitivity dry run"
+fi
 
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
