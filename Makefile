@@ -91,7 +91,7 @@ flattening: build
 	$(PY) analysis/scripts/contact_check.py $(foreach c,$(FLAT_CASES),results/flat_quick/cases/$(c)/sim.h5 results/flat_quick/stents/quick/stent.h5) \
 		--out results/flat_quick/contact_check.md
 
-# The step sensitivity of the quick stent (docs/performance.md section 6): 8 deployments
+# The step sensitivity of the quick stent (docs/performance.md section 6): 12 deployments
 # that change only the stability factor, and their spread against the default.
 step-sensitivity: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/step_sensitivity_quick.yaml -c $(CORES) \

@@ -148,7 +148,7 @@ fi
 if (cd "$dir" && snake --configfile configs/studies/step_sensitivity_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
       >"$TMP/dry-sens.txt" 2>&1); then
   n=$(grep -c 'rule sim:' "$TMP/dry-sens.txt" || true)
-  [ "$n" -eq 8 ] && ok "step-sensitivity dry run: $n sims" || fail "step-sensitivity dry run: $n sims, expected 8"
+  [ "$n" -eq 12 ] && ok "step-sensitivity dry run: $n sims" || fail "step-sensitivity dry run: $n sims, expected 12"
 else
   tail -20 "$TMP/dry-sens.txt"; fail "step-sensitivity dry run"
 fi
