@@ -15,11 +15,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "core/artery_geometry.h"
 #include "core/centerline.h"
 #include "core/sdf_fill.h"
 #include "core/sdf_grid.h"
+#include "core/walls.h"
 
 using namespace braid;
 
@@ -88,6 +90,38 @@ void BM_SdfGridQuery(benchmark::State& st) {
   counters(st, sc.x.size());
 }
 BENCHMARK(BM_SdfGridQuery)->Args({10, 0})->Args({5, 0})->Args({10, 1})->Unit(benchmark::kMicrosecond);
+
+// What a wire node of radius 20 um costs the artery wall per step: SdfWall::sample_node
+// unbound (the grid value for every node) against bound nodes (the Lipschitz bound of the
+// node's last lookup skips the grid while the node stays out of reach).
+void BM_SdfWallNode(benchmark::State& st) {
+  const Scene& sc = scene();
+  TubeDistance tube(sc.c.point, std::vector<Real>(sc.c.point.size(), 2e-3), 10e-3);
+  Vec3 lo = sc.x[0], hi = sc.x[0];
+  for (const Vec3& x : sc.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  auto g = std::make_shared<SdfGrid>(sdf_grid_box(lo, hi, 1e-3, 3e-3));
+  fill_sdf(*g, tube);
+  SdfWall wall(g);
+  const bool bound = st.range(0) == 1;
+  const int n = static_cast<int>(sc.x.size());
+  if (bound) wall.bind_nodes(n);
+  Real acc = 0, shift = 0;
+  WallSample ws;
+  for (auto _ : st) {
+    shift = shift > 0 ? 0 : 1e-6;
+    for (int i = 0; i < n; ++i) {
+      wall.sample_node(bound ? i : -1, sc.x[i] + Vec3(shift, 0, 0), 0, 20e-6, ws);
+      acc += ws.distance;
+    }
+  }
+  benchmark::DoNotOptimize(acc);
+  st.SetLabel(bound ? "SdfWall::sample_node, bound nodes (Lipschitz skip)" : "SdfWall::sample_node, unbound (grid value)");
+  counters(st, sc.x.size());
+}
+BENCHMARK(BM_SdfWallNode)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_ExactTubeDistance(benchmark::State& st) {
   const Scene& sc = scene();

@@ -27,9 +27,11 @@ class Wall {
   /// The same query made for wire node `node` of a model with `num_nodes` nodes (set by
   /// bind_nodes before the first such query), by a caller that needs the normal and the
   /// velocity only where out.distance <= reach (a node of radius `reach` touches the
-  /// wall): farther away a wall may set out.distance alone.  A wall may also keep a
-  /// per-node search hint; the answer must equal sample()'s.  Calls for different nodes
-  /// may run concurrently; calls for one node never do.
+  /// wall): farther away a wall may set out.distance alone, to sample()'s distance or to
+  /// any lower bound of it that is still > reach.  Within reach (and for the return
+  /// value) the answer must equal sample()'s.  A wall may keep per-node state (a search
+  /// hint, a bound); calls for different nodes may run concurrently, calls for one node
+  /// never do.
   virtual bool sample_node(int /*node*/, const Vec3& x, Real t, Real /*reach*/, WallSample& out) const {
     return sample(x, t, out);
   }

@@ -52,7 +52,21 @@ bool CylinderWall::sample(const Vec3& x, Real, WallSample& out) const {
 SdfWall::SdfWall(std::shared_ptr<const SdfGrid> grid) : grid_(std::move(grid)) {
   if (!grid_) throw InputError("SDF wall: no grid");
   grid_->validate();
+  const SdfGrid& g = *grid_;
+  Real slope[3] = {0, 0, 0};
+  for (int i = 0; i < g.dims[0]; ++i)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int k = 0; k < g.dims[2]; ++k) {
+        const Real v = g.values[g.index(i, j, k)];
+        if (i + 1 < g.dims[0]) slope[0] = std::max(slope[0], std::abs(g.values[g.index(i + 1, j, k)] - v));
+        if (j + 1 < g.dims[1]) slope[1] = std::max(slope[1], std::abs(g.values[g.index(i, j + 1, k)] - v));
+        if (k + 1 < g.dims[2]) slope[2] = std::max(slope[2], std::abs(g.values[g.index(i, j, k + 1)] - v));
+      }
+  lipschitz_ = std::sqrt(slope[0] * slope[0] + slope[1] * slope[1] + slope[2] * slope[2]) / g.spacing + 1;
+  if (!std::isfinite(lipschitz_)) throw InputError("SDF wall: the grid has non-finite values");
 }
+
+void SdfWall::bind_nodes(int num_nodes) const { bound_.assign(num_nodes, NodeBound()); }
 
 bool SdfWall::sample(const Vec3& x, Real, WallSample& out) const {
   out.distance = grid_->value_and_normal(x, out.normal);
@@ -60,8 +74,20 @@ bool SdfWall::sample(const Vec3& x, Real, WallSample& out) const {
   return true;
 }
 
-bool SdfWall::sample_node(int, const Vec3& x, Real t, Real reach, WallSample& out) const {
+bool SdfWall::sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const {
+  NodeBound* nb = node >= 0 && node < static_cast<int>(bound_.size()) ? &bound_[node] : nullptr;
+  if (nb) {
+    const Real room = nb->value - reach - 1e-9 * (std::abs(nb->value) + std::abs(reach));
+    if (room > 0) {
+      const Real moved2 = (x - nb->x).squaredNorm();
+      if (lipschitz_ * lipschitz_ * moved2 < room * room) {
+        out.distance = nb->value - room;  // > reach and <= value - L |x - x_last|: a lower bound
+        return true;
+      }
+    }
+  }
   out.distance = grid_->value(x);
+  if (nb) *nb = NodeBound{x, out.distance};
   if (out.distance > reach) return true;
   return sample(x, t, out);
 }

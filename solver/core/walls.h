@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -45,13 +46,31 @@ class SdfWall : public Wall {
  public:
   explicit SdfWall(std::shared_ptr<const SdfGrid> grid);
   bool sample(const Vec3& x, Real t, WallSample& out) const override;
-  /// Farther than `reach` from the wall: the interpolated value only (no gradient), the
-  /// same number sample() gives.
+  /// Farther than `reach` from the wall: no gradient, and for a bound node (bind_nodes)
+  /// often not even the value.  Each bound node keeps the point and value of its last
+  /// interpolation; while value - L |x - x_last| (L = lipschitz()) still exceeds `reach`
+  /// (with a 1e-9 relative margin for rounding), the node cannot touch the wall and
+  /// out.distance is set to a lower bound just above reach, without a grid lookup.
+  /// Otherwise the value
+  /// (and, within reach, the normal) are exactly sample()'s.
   bool sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const override;
+  void bind_nodes(int num_nodes) const override;
   const SdfGrid& grid() const { return *grid_; }
+  /// A Lipschitz constant of the interpolated field, outside rule included:
+  /// |value(x) - value(y)| <= L |x - y|, with L = sqrt(Lx^2 + Ly^2 + Lz^2) + 1 and L_a the
+  /// largest |difference| / h of neighbouring grid values along axis a (an exact distance
+  /// grid has L_a <= 1).  Trilinear interpolation bounds each partial derivative by L_a;
+  /// the outside rule subtracts the distance to the box, which adds at most 1.
+  Real lipschitz() const { return lipschitz_; }
 
  private:
+  struct NodeBound {
+    Vec3 x = Vec3::Zero();
+    Real value = -std::numeric_limits<Real>::infinity();  // -inf: none yet
+  };
   std::shared_ptr<const SdfGrid> grid_;
+  Real lipschitz_ = 0;
+  mutable std::vector<NodeBound> bound_;  ///< per bound node: last interpolated point and value
 };
 
 /// Motion of a tube wall: all functions of time t [s].

@@ -189,3 +189,44 @@ TEST(Walls, SdfSampleNodeEqualsSample) {
   }
   EXPECT_GT(near, 20);
 }
+
+// Bound nodes skip the grid while a Lipschitz bound keeps them out of reach: along random
+// walks the touch decision, and within reach the distance and normal, are exactly
+// sample()'s; farther away the distance is a lower bound > reach; and the walks both skip
+// and look up.
+TEST(Walls, SdfBoundNodesSkipOnlyWhereTheBoundHolds) {
+  const Torus T;
+  SdfWall w(torus_grid(T, 0.5e-3));
+  EXPECT_GT(w.lipschitz(), 1.0);
+  EXPECT_LT(w.lipschitz(), std::sqrt(3.0) + 1 + 1e-9);  // an exact distance grid
+  const int n = 40;
+  w.bind_nodes(n);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  std::vector<Vec3> x(n);
+  for (int i = 0; i < n; ++i) {
+    const Real phi = 0.15 * u(rng), th = M_PI * u(rng), rho = T.R * (0.2 + 0.7 * std::abs(u(rng)));
+    const Vec3 er(std::cos(phi), 0, std::sin(phi));
+    x[i] = T.Rc * er + rho * (std::cos(th) * er + std::sin(th) * Vec3::UnitY());
+  }
+  const Real reach = 0.2e-3;
+  int skipped = 0, near = 0;
+  for (int step = 0; step < 400; ++step)
+    for (int i = 0; i < n; ++i) {
+      x[i] += 2e-5 * Vec3(u(rng), u(rng), u(rng));
+      WallSample a, b;
+      ASSERT_TRUE(w.sample(x[i], 0, a));
+      ASSERT_TRUE(w.sample_node(i, x[i], 0, reach, b));
+      ASSERT_EQ(a.distance > reach, b.distance > reach) << step << " " << i;
+      if (a.distance <= reach) {
+        ++near;
+        EXPECT_EQ(a.distance, b.distance);
+        EXPECT_EQ(a.normal, b.normal);
+      } else {
+        EXPECT_LE(b.distance, a.distance);
+        skipped += b.distance < a.distance;
+      }
+    }
+  EXPECT_GT(near, 100);
+  EXPECT_GT(skipped, 1000);
+}
