@@ -71,28 +71,38 @@ bool BroadPhase::update(const std::vector<Vec3>& x) {
   return false;
 }
 
-void BroadPhase::filter(const std::vector<Vec3>& x) {
-  ++filters_;
-  x_filter_ = x;
-  const RodModel& m = *model_;
-  const int P = static_cast<int>(outer_.size());
-  // Static schedule, per-thread lists joined in thread order: the outer order (sorted).
-  const int T = omp_get_max_threads();
-  std::vector<std::vector<ElementPair>> local(T);
-#pragma omp parallel if (P > 4096)
+namespace {
+// body(k, out) for k in [0, n), on OpenMP threads when `parallel`; the per-thread outputs
+// are joined in thread order, which with the static schedule (contiguous blocks in thread
+// order) is k order: the result does not depend on the thread count.
+template <class Body>
+std::vector<ElementPair> collect_in_order(int n, bool parallel, Body body) {
+  std::vector<std::vector<ElementPair>> local(omp_get_max_threads());
+#pragma omp parallel if (parallel)
   {
     std::vector<ElementPair>& out = local[omp_get_thread_num()];
 #pragma omp for schedule(static)
-    for (int k = 0; k < P; ++k) {
-      const int a = outer_[k].first, b = outer_[k].second;
-      const auto& na = m.elements[a].nodes;
-      const auto& nb = m.elements[b].nodes;
-      const Real cut = radius_[a] + radius_[b] + params_.inner_skin;
-      if (segment_closest(x[na[0]], x[na[1]], x[nb[0]], x[nb[1]]).distance <= cut) out.push_back(outer_[k]);
-    }
+    for (int k = 0; k < n; ++k) body(k, out);
   }
-  pairs_.clear();
-  for (auto& l : local) pairs_.insert(pairs_.end(), l.begin(), l.end());
+  std::vector<ElementPair> all;
+  for (auto& l : local) all.insert(all.end(), l.begin(), l.end());
+  return all;
+}
+}  // namespace
+
+bool BroadPhase::within(const std::vector<Vec3>& x, int a, int b, Real skin) const {
+  const auto& na = model_->elements[a].nodes;
+  const auto& nb = model_->elements[b].nodes;
+  return segment_closest(x[na[0]], x[na[1]], x[nb[0]], x[nb[1]]).distance <= radius_[a] + radius_[b] + skin;
+}
+
+void BroadPhase::filter(const std::vector<Vec3>& x) {
+  ++filters_;
+  x_filter_ = x;
+  pairs_ = collect_in_order(static_cast<int>(outer_.size()), outer_.size() > 4096,
+                            [&](int k, std::vector<ElementPair>& out) {
+                              if (within(x, outer_[k].first, outer_[k].second, params_.inner_skin)) out.push_back(outer_[k]);
+                            });
 }
 
 namespace {
@@ -160,33 +170,20 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
     for (int e = 0; e < E; ++e) members[fill[cell_of[e]]++] = e;
   }
   // 3. Pairs: 27-cell stencil, box test, then the exact segment distance cut.
-  const int T = omp_get_max_threads();
-  std::vector<std::vector<ElementPair>> local(T);
-#pragma omp parallel if (E > 1024)
-  {
-    std::vector<ElementPair>& out = local[omp_get_thread_num()];
-#pragma omp for schedule(static)
-    for (int a = 0; a < E; ++a) {
-      const long c = cell_of[a];
-      const long ci = c / (n[1] * n[2]), cj = (c / n[2]) % n[1], ck = c % n[2];
-      const Vec3& p0 = x[m.elements[a].nodes[0]];
-      const Vec3& p1 = x[m.elements[a].nodes[1]];
-      for (long i = std::max<long>(ci - 1, 0); i <= std::min(ci + 1, n[0] - 1); ++i)
-        for (long j = std::max<long>(cj - 1, 0); j <= std::min(cj + 1, n[1] - 1); ++j)
-          for (long k = std::max<long>(ck - 1, 0); k <= std::min(ck + 1, n[2] - 1); ++k) {
-            const long cc = (i * n[1] + j) * n[2] + k;
-            for (int idx = start[cc]; idx < start[cc + 1]; ++idx) {
-              const int b = members[idx];
-              if (b <= a || !overlap(box[a], box[b]) || excluded(a, b)) continue;
-              const Real cut = radius_[a] + radius_[b] + params_.skin;
-              const SegmentClosest sc =
-                  segment_closest(p0, p1, x[m.elements[b].nodes[0]], x[m.elements[b].nodes[1]]);
-              if (sc.distance <= cut) out.emplace_back(a, b);
-            }
+  pairs_ = collect_in_order(E, E > 1024, [&](int a, std::vector<ElementPair>& out) {
+    const long c = cell_of[a];
+    const long ci = c / (n[1] * n[2]), cj = (c / n[2]) % n[1], ck = c % n[2];
+    for (long i = std::max<long>(ci - 1, 0); i <= std::min(ci + 1, n[0] - 1); ++i)
+      for (long j = std::max<long>(cj - 1, 0); j <= std::min(cj + 1, n[1] - 1); ++j)
+        for (long k = std::max<long>(ck - 1, 0); k <= std::min(ck + 1, n[2] - 1); ++k) {
+          const long cc = (i * n[1] + j) * n[2] + k;
+          for (int idx = start[cc]; idx < start[cc + 1]; ++idx) {
+            const int b = members[idx];
+            if (b <= a || !overlap(box[a], box[b]) || excluded(a, b)) continue;
+            if (within(x, a, b, params_.skin)) out.emplace_back(a, b);
           }
-    }
-  }
-  for (auto& l : local) pairs_.insert(pairs_.end(), l.begin(), l.end());
+        }
+  });
   std::sort(pairs_.begin(), pairs_.end());
   if (inner_) {
     outer_.swap(pairs_);

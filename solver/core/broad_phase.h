@@ -75,6 +75,8 @@ class BroadPhase {
   std::vector<Real> radius_;
   std::vector<int> wire_, local_;  // wire and index along it, per element
   void filter(const std::vector<Vec3>& x);
+  /// Segment distance of elements a and b at positions x <= r_a + r_b + skin.
+  bool within(const std::vector<Vec3>& x, int a, int b, Real skin) const;
 
   std::vector<Vec3> x_build_, x_filter_;
   std::vector<ElementPair> pairs_;  // the list in use (inner if enabled)

@@ -3,6 +3,7 @@
 // moved more than half the skin, and the list stays a superset of contacts until then.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "core/broad_phase.h"
@@ -30,6 +31,30 @@ Scene random_wires(unsigned seed, int wires, int elems, Real L) {
     braid::testing::add_wire(sc, pts);
   }
   return sc;
+}
+
+// Unit directions for moving every node of `sc` along its own straight line.
+std::vector<Vec3> random_directions(const Scene& sc, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> d(-1, 1);
+  std::vector<Vec3> dir(sc.state.x.size());
+  for (auto& v : dir) v = Vec3(d(rng), d(rng), d(rng)).normalized();
+  return dir;
+}
+
+// Every non-excluded pair within contact distance at x (brute force) is in bp.pairs().
+::testing::AssertionResult lists_every_contact(const BroadPhase& bp, const Scene& sc, const std::vector<Vec3>& x) {
+  for (int a = 0; a < sc.model.num_elements(); ++a)
+    for (int b = a + 1; b < sc.model.num_elements(); ++b) {
+      if (bp.excluded(a, b)) continue;
+      const auto& ea = sc.model.elements[a].nodes;
+      const auto& eb = sc.model.elements[b].nodes;
+      const Real dist = segment_closest(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]).distance;
+      if (dist <= bp.element_radius(a) + bp.element_radius(b) &&
+          !std::binary_search(bp.pairs().begin(), bp.pairs().end(), ElementPair(a, b)))
+        return ::testing::AssertionFailure() << "pair (" << a << ", " << b << ") in contact but not listed";
+    }
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace
@@ -70,28 +95,15 @@ TEST(BroadPhase, RebuildsOnlyAfterHalfSkinAndStaysSuperset) {
   BroadPhaseParams p{skin, 1};
   BroadPhase bp(sc.model, p);
   EXPECT_TRUE(bp.update(sc.state.x));  // first call builds
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<Real> d(-1, 1);
   std::vector<Vec3> x = sc.state.x;
-  std::vector<Vec3> dir(x.size());
-  for (auto& v : dir) v = Vec3(d(rng), d(rng), d(rng)).normalized();
+  const std::vector<Vec3> dir = random_directions(sc, 3);
   const Real step = 0.03 * skin;
   int rebuilds = 0;
   for (int k = 1; k <= 100; ++k) {
     for (size_t i = 0; i < x.size(); ++i) x[i] = sc.state.x[i] + k * step * dir[i];
     const bool rebuilt = bp.update(x);
     rebuilds += rebuilt;
-    // Every pair actually within contact distance is listed.
-    for (int a = 0; a < sc.model.num_elements(); ++a)
-      for (int b = a + 1; b < sc.model.num_elements(); ++b) {
-        if (bp.excluded(a, b)) continue;
-        const auto& ea = sc.model.elements[a].nodes;
-        const auto& eb = sc.model.elements[b].nodes;
-        const Real dist = segment_closest(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]).distance;
-        if (dist <= bp.element_radius(a) + bp.element_radius(b)) {
-          ASSERT_TRUE(std::binary_search(bp.pairs().begin(), bp.pairs().end(), ElementPair(a, b))) << k;
-        }
-      }
+    ASSERT_TRUE(lists_every_contact(bp, sc, x)) << k;
   }
   // Every node moves 0.03 skin per call: a rebuild every 17 calls (0.51 > 0.5 skin).
   EXPECT_EQ(rebuilds, 100 / 17);
@@ -110,25 +122,14 @@ TEST(BroadPhase, InnerListIsFilteredAndStaysSuperset) {
   EXPECT_EQ(bp.pairs(), brute_force_pairs(sc.model, sc.state.x, BroadPhaseParams{inner, 1}));
   EXPECT_EQ(bp.outer_pairs(), brute_force_pairs(sc.model, sc.state.x, BroadPhaseParams{skin, 1}));
   ASSERT_LT(bp.pairs().size(), bp.outer_pairs().size());
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<Real> d(-1, 1);
-  std::vector<Vec3> x = sc.state.x, dir(x.size());
-  for (auto& v : dir) v = Vec3(d(rng), d(rng), d(rng)).normalized();
+  std::vector<Vec3> x = sc.state.x;
+  const std::vector<Vec3> dir = random_directions(sc, 4);
   const Real step = 0.03 * inner;
   int changes = 0;
   for (int k = 1; k <= 100; ++k) {
     for (size_t i = 0; i < x.size(); ++i) x[i] = sc.state.x[i] + k * step * dir[i];
     changes += bp.update(x);
-    for (int a = 0; a < sc.model.num_elements(); ++a)
-      for (int b = a + 1; b < sc.model.num_elements(); ++b) {
-        if (bp.excluded(a, b)) continue;
-        const auto& ea = sc.model.elements[a].nodes;
-        const auto& eb = sc.model.elements[b].nodes;
-        const Real dist = segment_closest(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]).distance;
-        if (dist <= bp.element_radius(a) + bp.element_radius(b)) {
-          ASSERT_TRUE(std::binary_search(bp.pairs().begin(), bp.pairs().end(), ElementPair(a, b))) << k;
-        }
-      }
+    ASSERT_TRUE(lists_every_contact(bp, sc, x)) << k;
   }
   // Every node moves 0.03 inner = 0.0075 skin per call: the cell list is rebuilt after
   // 67 calls (0.5025 skin), the inner list refiltered every 17 calls (0.51 inner).
