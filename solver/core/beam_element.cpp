@@ -171,10 +171,13 @@ Eigen::Matrix<Real, 12, 7> transformation_matrix(const Element& e, const Vec3& x
 
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Quat& qa, const Quat& qb, ElementForces& out) {
+  beam_forces(s, e, xa, xb, Mat3(qa.toRotationMatrix()), Mat3(qb.toRotationMatrix()), out);
+}
+
+void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
+                 const Mat3& Ra, const Mat3& Rb, ElementForces& out) {
   // Same algebra as local_deformations / local_energy / local_forces, written with
   // reciprocals (divisions dominate otherwise).
-  const Mat3 Ra = qa.toRotationMatrix();
-  const Mat3 Rb = qb.toRotationMatrix();
   const Vec3 dx = xb - xa;
   const Real l = dx.norm();
   const Real inv_l = 1 / l;

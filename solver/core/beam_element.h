@@ -71,6 +71,10 @@ Eigen::Matrix<Real, 12, 7> transformation_matrix(const Element& e, const Vec3& x
 /// Equivalent to -B f_l, evaluated without forming B.
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Quat& qa, const Quat& qb, ElementForces& out);
+/// The same kernel from the nodes' rotation matrices (Ra = qa.toRotationMatrix(), ...):
+/// the assembly converts every node once instead of once per adjacent element.
+void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
+                 const Mat3& Ra, const Mat3& Rb, ElementForces& out);
 
 /// Energy only (for finite-difference checks).
 Real beam_energy(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,

@@ -33,13 +33,19 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
   }
   const Element* el = model.elements.data();
   ElementForces* buf = w.element.data();
+  w.rotation.resize(nn);
+  Mat3* R = w.rotation.data();
 #pragma omp parallel if (ne >= 512)
   {
+    // Each node's matrix once (an interior node is the end of two elements); the same
+    // conversion the kernel would do, so the forces are bitwise those of the quaternion call.
+#pragma omp for schedule(static)
+    for (int n = 0; n < nn; ++n) R[n] = s.q[n].toRotationMatrix();
 #pragma omp for schedule(static)
     for (int e = 0; e < ne; ++e) {
       const Element& E = el[e];
       const int a = E.nodes[0], b = E.nodes[1];
-      beam_forces(model.sections[E.section], E, s.x[a], s.x[b], s.q[a], s.q[b], buf[e]);
+      beam_forces(model.sections[E.section], E, s.x[a], s.x[b], R[a], R[b], buf[e]);
     }
 #pragma omp for schedule(static)
     for (int n = 0; n < nn; ++n) {

@@ -26,6 +26,7 @@ struct InternalForceWorkspace {
   std::vector<ElementForces> element;  ///< #E
   std::vector<int> node_begin;         ///< #N+1 offsets into node_slot
   std::vector<int> node_slot;          ///< 2 e + end, increasing e for every node
+  std::vector<Mat3> rotation;          ///< #N: every node's triad as a matrix, per call
   void prepare(const RodModel& model);
 };
 

@@ -91,6 +91,7 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
     w.d_damping = dd;
     w.d_friction = df;
     w.d_external = de;
+    w.staged = true;
   }
 }
 
@@ -101,7 +102,8 @@ void WallContact::commit() {
     w.external += w.d_external;
     w.elastic = w.elastic_staged;
     w.d_damping = w.d_friction = w.d_external = 0;
-    if (w.params.has_friction()) w.xi = w.xi_staged;
+    if (w.params.has_friction() && w.staged) w.xi.swap(w.xi_staged);
+    w.staged = false;
   }
 }
 
@@ -155,6 +157,7 @@ void WallContact::load_state(const std::vector<Real>& in) {
       k += 3;
     }
     w.xi_staged = w.xi;
+    w.staged = false;
   }
 }
 

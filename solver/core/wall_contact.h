@@ -63,6 +63,9 @@ class WallContact : public ForceTerm {
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;
     Real d_damping = 0, d_friction = 0, d_external = 0, elastic_staged = 0;
+    // accumulate() writes every node's xi_staged, so commit() swaps the two lists instead of
+    // copying them; `staged` makes a second commit() without an accumulate() a no-op.
+    bool staged = false;
   };
   int n_ = 0;
   std::vector<Real> default_k_;  // stiffness_fraction = 1 version: mean EA/l_e per node [N/m]

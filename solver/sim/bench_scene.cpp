@@ -247,6 +247,7 @@ class BenchRun {
   std::function<void(Real)> after_step;           ///< after every accepted step (its size [s])
   std::function<void(H5Writer&)> save;            ///< the scene's part of a checkpoint
   std::function<void(const H5Reader&)> load;      ///< ... and back
+  RunInputs inputs;                               ///< what the run reads (checked on restart)
 
   /// Catch SIGINT/SIGTERM; with --restart, load the checkpoint.  Call once the scene,
   /// its targets and its output are set up.
@@ -273,6 +274,7 @@ class BenchRun {
 void BenchRun::save_checkpoint() {
   H5Writer w(control_.checkpoint(), "checkpoint");
   write_checkpoint_scene(w, kind_);
+  write_checkpoint_inputs(w, inputs);
   std::vector<Real> st;
   integ_.save_state(st);
   w.write("/integrator", st);
@@ -289,6 +291,7 @@ void BenchRun::start() {
   H5Reader r(control_.checkpoint());
   r.expect_kind("checkpoint");
   expect_checkpoint_scene(r, kind_);
+  expect_checkpoint_inputs(r, inputs);
   integ_.load_state(r.doubles("/integrator"));
   const std::vector<double> run = r.doubles("/run", std::vector<long>{3});
   if (run[1] != double(targets.size()) || !(run[0] >= 0 && run[0] <= run[1]))
@@ -456,6 +459,8 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   // 4. march, sampling at equally spaced diameters of the load and unload phases
   Progress progress(2.0, quiet);
   BenchRun run("radial-force", integ, state, opt, s.checkpoint_every_wall_s);
+  run.inputs.add_text("scene", s.scene_text);
+  run.inputs.add_file("stent", s.stent_file);
   H5Writer h5(opt.output, "bench");
   struct Frame {
     std::string label;
@@ -782,6 +787,8 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   // 3. march and sample at equally spaced angles
   Progress progress(2.0, quiet);
   BenchRun run("flexural-rigidity", integ, state, opt, s.checkpoint_every_wall_s);
+  run.inputs.add_text("scene", s.scene_text);
+  run.inputs.add_file("stent", s.stent_file);
   H5Writer h5(opt.output, "bench");
   // End moments averaged over the interval since the previous sample (as the radial force).
   Real imp_prox = 0, imp_dist = 0, t_last = state.time;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 namespace braid {
 
 Real smoothstep(Real u) {
@@ -55,12 +57,27 @@ void CatheterWall::update(Real t) {
   tip_rate_ = tip_speed(t);
   const Real b = bend(t);
   moving_path_ = t > sched_.crimp_end && t < sched_.bend_end;
-  if (b != bend(t_) || t_ < 0) current_ = path_.at(b);
+  const bool rebuild = b != bend(t_) || t_ < 0;
   if (moving_path_) {
     // Path velocity by a backward difference over a fixed interval: a function of t only,
     // so a restarted run sees exactly the same wall.
     path_dt_ = 1e-3 * (sched_.bend_end - sched_.crimp_end);
-    previous_ = path_.at(bend(t - path_dt_));
+    const Real b_prev = bend(t - path_dt_);
+    // The two paths are independent: on two threads they are built side by side (this is
+    // serial work of every force evaluation in the bend).
+#pragma omp parallel sections num_threads(2) if (rebuild && omp_get_max_threads() > 1)
+    {
+#pragma omp section
+      {
+        if (rebuild) current_ = path_.at(b);
+      }
+#pragma omp section
+      {
+        previous_ = path_.at(b_prev);
+      }
+    }
+  } else if (rebuild) {
+    current_ = path_.at(b);
   }
   t_ = t;
 }

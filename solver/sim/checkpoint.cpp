@@ -1,8 +1,11 @@
 #include "sim/checkpoint.h"
 
 #include <csignal>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "core/errors.h"
 #include "io/h5.h"
@@ -10,6 +13,22 @@
 namespace braid {
 
 namespace {
+
+// 64-bit FNV-1a (Fowler, Noll, Vo): a content fingerprint, not a cryptographic hash.
+struct Fnv1a {
+  uint64_t h = 14695981039346656037ull;
+  void add(const char* p, size_t n) {
+    for (size_t i = 0; i < n; ++i) {
+      h ^= static_cast<unsigned char>(p[i]);
+      h *= 1099511628211ull;
+    }
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+  }
+};
 
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void on_signal(int sig) { g_stop = sig; }
@@ -48,6 +67,62 @@ void RunControl::checkpointed() { last_ = elapsed(); }
 void RunControl::report_stop(const std::string& reason, Real time) const {
   std::cerr << "braid-sim: interrupted by " << reason << " at t = " << time << " s; checkpoint written to "
             << checkpoint_ << " (continue with --restart)\n";
+}
+
+void RunInputs::add_text(const std::string& label, const std::string& text) {
+  Fnv1a f;
+  f.add(text.data(), text.size());
+  items_.push_back({label, f.hex(), ""});
+}
+
+void RunInputs::add_file(const std::string& label, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the " + label + " input");
+  Fnv1a f;
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    f.add(buf.data(), static_cast<size_t>(in.gcount()));
+  }
+  items_.push_back({label, f.hex(), path});
+}
+
+std::string RunInputs::fingerprint() const {
+  std::string out;
+  for (const Item& it : items_) out += it.label + "=" + it.hash + ";";
+  return out;
+}
+
+std::vector<std::string> RunInputs::changed_since(const std::string& fingerprint) const {
+  const std::string all = ";" + fingerprint;  // every item then reads ";label=hash;"
+  std::vector<std::string> changed;
+  for (const Item& it : items_)
+    if (all.find(";" + it.label + "=" + it.hash + ";") == std::string::npos) changed.push_back(it.label);
+  return changed;
+}
+
+std::string RunInputs::path_of(const std::string& label) const {
+  for (const Item& it : items_)
+    if (it.label == label) return it.path;
+  return "";
+}
+
+void write_checkpoint_inputs(H5Writer& w, const RunInputs& inputs) {
+  w.attr("/", "inputs", inputs.fingerprint());
+}
+
+void expect_checkpoint_inputs(const H5Reader& r, const RunInputs& inputs) {
+  if (!r.has_attr("/", "inputs")) return;
+  const std::vector<std::string> changed = inputs.changed_since(r.attr_string("/", "inputs"));
+  if (changed.empty()) return;
+  std::ostringstream os;
+  os << r.path() << ": checkpoint written for other inputs; changed since: ";
+  for (size_t i = 0; i < changed.size(); ++i) {
+    const std::string path = inputs.path_of(changed[i]);
+    os << (i ? ", " : "") << changed[i] << (path.empty() ? "" : " (" + path + ")");
+  }
+  os << ".  Delete the checkpoint to run from the start, or restore the inputs that wrote it";
+  throw InputError(os.str());
 }
 
 void write_checkpoint_scene(H5Writer& w, const std::string& scene_kind) { w.attr("/", "scene_kind", scene_kind); }

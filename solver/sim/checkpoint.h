@@ -10,6 +10,8 @@
 
 #include <chrono>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/types.h"
 
@@ -60,6 +62,35 @@ class RunControl {
   double every_, last_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
+
+/// What a run reads, by content: the scene text and its input files, each as a 64-bit
+/// FNV-1a hash of the bytes.  Every checkpoint records it, and a restart refuses a
+/// checkpoint written for other inputs (an edited scene, a regenerated stent, artery or
+/// SDF), naming the input that changed: continuing would silently mix two runs.
+class RunInputs {
+ public:
+  void add_text(const std::string& label, const std::string& text);
+  /// InputError naming the file if it cannot be read.
+  void add_file(const std::string& label, const std::string& path);
+  /// "label=hash;label=hash;..." in the order added.
+  std::string fingerprint() const;
+  /// The labelled inputs whose hash differs from (or is missing in) `fingerprint`.
+  std::vector<std::string> changed_since(const std::string& fingerprint) const;
+  /// The path of a file input ("" for a text input or an unknown label).
+  std::string path_of(const std::string& label) const;
+
+ private:
+  struct Item {
+    std::string label, hash, path;
+  };
+  std::vector<Item> items_;
+};
+
+void write_checkpoint_inputs(H5Writer& w, const RunInputs& inputs);
+/// InputError (naming the checkpoint, what changed, and what to do) if the checkpoint
+/// was written for other inputs.  A checkpoint without the record (written before it
+/// existed) is accepted.
+void expect_checkpoint_inputs(const H5Reader& r, const RunInputs& inputs);
 
 /// Mark a checkpoint with the scene kind that wrote it.
 void write_checkpoint_scene(H5Writer& w, const std::string& scene_kind);

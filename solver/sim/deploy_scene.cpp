@@ -206,6 +206,7 @@ class Deployment {
   std::unique_ptr<SimWriter> writer_;
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<RunControl> control_;  // checkpoint path, interruption, wall time (checkpointed)
+  RunInputs inputs_;                      // what the run reads, by content (in every checkpoint)
   ArteryData artery_;
   CatheterSchedule sched_;
   // scene progress (checkpointed)
@@ -296,6 +297,12 @@ void Deployment::build() {
   integ_->add_term(artery_term_.get());
   set_phase(0);
   integ_->initialize();
+  // what the run read, by content: a restart refuses a checkpoint of other inputs
+  inputs_ = RunInputs();
+  inputs_.add_text("scene", s_.scene_text);
+  inputs_.add_file("stent", s_.stent_file);
+  inputs_.add_file("artery", s_.artery_file);
+  inputs_.add_file("sdf", s_.sdf_file);
 }
 
 void Deployment::set_phase(int phase) {
@@ -402,6 +409,7 @@ bool Deployment::interrupted() {
 void Deployment::save_checkpoint() {
   H5Writer w(control_->checkpoint(), "checkpoint");
   write_checkpoint_scene(w, "deployment");
+  write_checkpoint_inputs(w, inputs_);
   std::vector<Real> st;
   integ_->save_state(st);
   w.write("/integrator", st);
@@ -443,6 +451,7 @@ void Deployment::load_checkpoint() {
   H5Reader r(control_->checkpoint());
   r.expect_kind("checkpoint");
   expect_checkpoint_scene(r, "deployment", true);
+  expect_checkpoint_inputs(r, inputs_);
   integ_->load_state(r.doubles("/integrator"));
   const std::vector<double> sc = r.doubles("/scene", std::vector<long>{10});
   set_phase(static_cast<int>(sc[0]));

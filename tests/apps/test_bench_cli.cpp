@@ -326,6 +326,43 @@ TEST_F(BenchCli, RadialForceStopsAndRestartsBitwise) {
   EXPECT_FALSE(fs::exists(at("none.h5")));
 }
 
+// A checkpoint belongs to the inputs that wrote it: after the scene was edited, or the
+// stent regenerated, a restart exits 2 naming the checkpoint and what changed, writes no
+// output and keeps the checkpoint; with the inputs restored it continues.
+TEST_F(BenchCli, RestartRefusesACheckpointOfOtherInputs) {
+  make_stent();
+  const std::string sc = short_radial();
+  const auto stop = run(kBin + "/braid-sim " + sc + " -o " + at("r.h5") + " -q --threads 1 --stop-after-steps 200");
+  ASSERT_EQ(stop.code, 1) << stop.err;
+  ASSERT_TRUE(fs::exists(at("r.h5.ckpt")));
+  const std::string original = text(sc);
+  write("short_rf.yaml", original + "contact: {cylinder: {mu_stick: 0.2}}\n");
+  const auto edited = run(kBin + "/braid-sim " + sc + " -o " + at("r.h5") + " -q --threads 1 --restart");
+  EXPECT_EQ(edited.code, 2) << edited.err;
+  EXPECT_NE(edited.err.find("r.h5.ckpt"), std::string::npos) << edited.err;
+  EXPECT_NE(edited.err.find("checkpoint written for other inputs; changed since: scene."), std::string::npos)
+      << edited.err;
+  EXPECT_FALSE(fs::exists(at("r.h5")));
+  EXPECT_TRUE(fs::exists(at("r.h5.ckpt")));
+  // the scene restored, the stent regenerated with other elements: the stent is named
+  write("short_rf.yaml", original);
+  const std::string stent_yaml = text(at("stent.yaml"));
+  write("stent.yaml", std::string(stent_yaml).replace(stent_yaml.find("element_length_mm: 1.0"), 22,
+                                                      "element_length_mm: 0.9"));
+  ASSERT_EQ(run(kBin + "/braid-geometry " + at("stent.yaml") + " -o " + at("stent.h5")).code, 0);
+  const auto regenerated = run(kBin + "/braid-sim " + sc + " -o " + at("r.h5") + " -q --threads 1 --restart");
+  EXPECT_EQ(regenerated.code, 2) << regenerated.err;
+  EXPECT_NE(regenerated.err.find("changed since: stent (" + at("stent.h5") + ")."), std::string::npos)
+      << regenerated.err;
+  EXPECT_FALSE(fs::exists(at("r.h5")));
+  // both restored: the restart goes through
+  write("stent.yaml", stent_yaml);
+  ASSERT_EQ(run(kBin + "/braid-geometry " + at("stent.yaml") + " -o " + at("stent.h5")).code, 0);
+  const auto restored = run(kBin + "/braid-sim " + sc + " -o " + at("r.h5") + " -q --threads 1 --restart");
+  EXPECT_EQ(restored.code, 0) << restored.err;
+  EXPECT_TRUE(fs::exists(at("r.h5")));
+}
+
 TEST_F(BenchCli, FlexuralStopsAndRestartsBitwise) {
   make_stent();
   const std::string sc = short_flexural();

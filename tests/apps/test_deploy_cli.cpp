@@ -2,7 +2,8 @@
 // scaled) in a straight artery: the crimped stent lies inside the catheter, the released
 // stent expands towards the wall, stored energy falls during release, a run stopped
 // mid-way and restarted from its checkpoint ends bitwise identical to an uninterrupted
-// run, and bad scenes exit 2 naming the key with no output left behind.
+// run (and refuses a checkpoint once the scene was edited), and bad scenes exit 2 naming
+// the key with no output left behind.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,6 +97,15 @@ TEST_F(DeployCli, CrimpsDeploysAndRestartsBitwise) {
   EXPECT_FALSE(braid_test::fs::exists(at("split.h5")));
   EXPECT_FALSE(braid_test::fs::exists(at("split.h5.part")));
   ASSERT_TRUE(braid_test::fs::exists(at("split.h5.ckpt")));
+  // the scene edited in between: the checkpoint is refused, naming it and the scene
+  scene("contact: {catheter: {mu_stick: 0.05}}\n");
+  const auto edited = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
+  EXPECT_EQ(edited.code, 2) << edited.err;
+  EXPECT_NE(edited.err.find("split.h5.ckpt: checkpoint written for other inputs; changed since: scene"),
+            std::string::npos) << edited.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("split.h5")));
+  ASSERT_TRUE(braid_test::fs::exists(at("split.h5.ckpt")));
+  ASSERT_EQ(scene(), sc);  // restored: the restart below continues bitwise
   const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
   ASSERT_EQ(rest.code, 0) << rest.err;
   EXPECT_FALSE(braid_test::fs::exists(at("split.h5.ckpt")));

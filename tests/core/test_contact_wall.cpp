@@ -1,5 +1,5 @@
 // WallContact: static force = k_n delta with the SPEC default stiffness, staged history
-// (a rejected trial leaves no trace), release of the spring on separation, moving-wall
+// (a rejected trial leaves no trace, a repeated commit changes nothing), release of the spring on separation, moving-wall
 // relative velocity and external work, checkpoint round trip, frictionless = no state,
 // thread-count independence.
 #include <gtest/gtest.h>
@@ -88,6 +88,42 @@ TEST(WallContact, RejectedTrialLeavesNoTrace) {
   b.add_energies(tb);
   EXPECT_EQ(ta.friction_dissipated, tb.friction_dissipated);
   EXPECT_EQ(ta.contact, tb.contact);
+}
+
+// commit() swaps the staged springs in (no copy): a second commit() without an
+// accumulate() in between must leave the committed springs and energies as they were
+// (a swap back would restore the previous step's springs).
+TEST(WallContact, RepeatedCommitKeepsTheCommittedSprings) {
+  Scene sc = rod_on_plane(-1e-7);
+  for (Vec3& v : sc.state.v) v = Vec3(1e-4, 0, 0);
+  NodalForces f, g;
+  auto steps = [&](WallContact& wc, NodalForces& out, int n) {  // n accepted steps
+    for (int step = 0; step < n; ++step) {
+      out.reset(sc.model.num_nodes());
+      wc.accumulate(sc.model, sc.state, 1e-8, out);
+      wc.commit();
+    }
+  };
+  WallContact wc(sc.model), ref(sc.model);
+  wc.add_wall(floor_plane(), default_artery_contact());
+  ref.add_wall(floor_plane(), default_artery_contact());
+  steps(wc, f, 3);
+  const std::vector<Vec3> springs = wc.tangential_spring(0);
+  ASSERT_GT(springs[2].norm(), 0);
+  EnergyTally t0;
+  wc.add_energies(t0);
+  wc.commit();
+  wc.commit();
+  EXPECT_EQ(wc.tangential_spring(0), springs);
+  EnergyTally t1;
+  wc.add_energies(t1);
+  EXPECT_EQ(t1.contact, t0.contact);
+  EXPECT_EQ(t1.friction_dissipated, t0.friction_dissipated);
+  // and the next step loads the springs from the committed ones, as without the extra commits
+  steps(ref, g, 4);
+  steps(wc, f, 1);
+  EXPECT_EQ(wc.tangential_spring(0), ref.tangential_spring(0));
+  for (int i = 0; i < sc.model.num_nodes(); ++i) EXPECT_EQ(f.f[i], g.f[i]);
 }
 
 TEST(WallContact, SpringReleasedOnSeparationAndEnergyBooked) {

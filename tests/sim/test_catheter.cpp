@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <omp.h>
+
 #include "sim/catheter.h"
 
 using namespace braid;
@@ -84,6 +86,32 @@ TEST(Catheter, BendFollowsTheArtery) {
   const Vec3 c = w.centerline().point(10e-3);
   ASSERT_TRUE(w.sample(c + Vec3(0, 0.2e-3, 0), 1.5, ws));
   EXPECT_GT(ws.velocity.x(), 0);
+}
+
+// In the bend the current and the lagged path are rebuilt side by side on two threads:
+// the wall (centerline and the path velocity of the samples) is bitwise that of one thread.
+TEST(Catheter, BendPathIsTheSameOnOneAndTwoThreads) {
+  const int threads = omp_get_max_threads();
+  CatheterWall one(CatheterPath(arc_line(94.0), 0), schedule());
+  CatheterWall two(CatheterPath(arc_line(94.0), 0), schedule());
+  int moving = 0;
+  for (Real t : {0.5, 1.05, 1.3, 1.3, 1.5001, 1.77, 1.99, 2.0, 2.5}) {
+    omp_set_num_threads(1);
+    one.update(t);
+    omp_set_num_threads(2);
+    two.update(t);
+    ASSERT_EQ(one.centerline().points(), two.centerline().points()) << "t " << t;
+    for (int i = 0; i < 12; ++i) {
+      const Vec3 x = one.centerline().point(-10e-3 + 2e-3 * i) + 0.3e-3 * Vec3(std::cos(i), std::sin(i), 0);
+      WallSample a, b;
+      ASSERT_EQ(one.sample(x, t, a), two.sample(x, t, b));
+      EXPECT_EQ(a.distance, b.distance);
+      EXPECT_EQ(a.velocity, b.velocity) << "t " << t << " point " << i;
+      moving += t > 1 && t < 2 && a.velocity.norm() > 0;
+    }
+  }
+  omp_set_num_threads(threads);
+  EXPECT_GT(moving, 30);
 }
 
 // The per-node hinted query equals the plain one: same distance (and, within reach of
