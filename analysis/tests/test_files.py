@@ -15,11 +15,14 @@ def test_flatness_and_diameter_match_the_synthetic_shape(sweep):
         post = c.load_post()
         for f in post.frames:
             a, b = synthetic.shape(post.station_s, f.deployment, c.curvature_per_mm)
-            ok = np.isfinite(f.station_phi)
-            assert ok.sum() >= len(ok) - 2           # only the two end stations absent
+            # Every wire crosses every interior station, and there the shape is exact.  The
+            # planes at the two ends may cut only some wires (or none): whether a plane at the
+            # stent's end catches a wire end depends on rounding, so those two stations may be
+            # absent or partial, but no other.
+            ok = np.isfinite(f.station_phi) & (f.station_count == synthetic.WIRES)
+            assert set(np.nonzero(~ok)[0]) <= {0, len(ok) - 1}
             assert np.allclose(f.station_phi[ok], ((a - b) / (a + b))[ok], atol=1e-9)
             assert np.allclose(f.station_diameter[ok], (a + b)[ok], rtol=1e-9)
-            assert (f.station_count[ok] == synthetic.WIRES).all()
 
 
 def test_energy_bins_sum_to_the_totals(sweep):
