@@ -409,6 +409,12 @@ std::vector<std::string> H5Reader::members(const std::string& group) const {
 // ---------------------------------------------------------------- sha256 (FIPS 180-4)
 
 std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for hashing");
+  return sha256(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+}
+
+std::string sha256(const std::string& bytes) {
   static const uint32_t K[64] = {
       0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
       0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
@@ -418,9 +424,7 @@ std::string file_sha256(const std::string& path) {
       0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
       0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
       0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open for hashing");
-  std::vector<unsigned char> msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<unsigned char> msg(bytes.begin(), bytes.end());
   const uint64_t bits = uint64_t(msg.size()) * 8;
   msg.push_back(0x80);
   while (msg.size() % 64 != 56) msg.push_back(0);

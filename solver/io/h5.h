@@ -105,5 +105,7 @@ class H5Reader {
 
 /// SHA-256 of a file's bytes, hex (provenance of inputs).
 std::string file_sha256(const std::string& path);
+/// SHA-256 of a byte string, hex.
+std::string sha256(const std::string& bytes);
 
 }  // namespace braid

@@ -1,8 +1,6 @@
 #include "sim/checkpoint.h"
 
 #include <csignal>
-#include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -13,22 +11,6 @@
 namespace braid {
 
 namespace {
-
-// 64-bit FNV-1a (Fowler, Noll, Vo): a content fingerprint, not a cryptographic hash.
-struct Fnv1a {
-  uint64_t h = 14695981039346656037ull;
-  void add(const char* p, size_t n) {
-    for (size_t i = 0; i < n; ++i) {
-      h ^= static_cast<unsigned char>(p[i]);
-      h *= 1099511628211ull;
-    }
-  }
-  std::string hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-  }
-};
 
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void on_signal(int sig) { g_stop = sig; }
@@ -70,21 +52,11 @@ void RunControl::report_stop(const std::string& reason, Real time) const {
 }
 
 void RunInputs::add_text(const std::string& label, const std::string& text) {
-  Fnv1a f;
-  f.add(text.data(), text.size());
-  items_.push_back({label, f.hex(), ""});
+  items_.push_back({label, sha256(text), ""});
 }
 
 void RunInputs::add_file(const std::string& label, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the " + label + " input");
-  Fnv1a f;
-  std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    f.add(buf.data(), static_cast<size_t>(in.gcount()));
-  }
-  items_.push_back({label, f.hex(), path});
+  items_.push_back({label, file_sha256(path), path});
 }
 
 std::string RunInputs::fingerprint() const {

@@ -63,14 +63,14 @@ class RunControl {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// What a run reads, by content: the scene text and its input files, each as a 64-bit
-/// FNV-1a hash of the bytes.  Every checkpoint records it, and a restart refuses a
+/// What a run reads, by content: the scene text and its input files, each as the
+/// SHA-256 of its bytes (the hash the outputs' provenance already uses).  Every checkpoint records it, and a restart refuses a
 /// checkpoint written for other inputs (an edited scene, a regenerated stent, artery or
 /// SDF), naming the input that changed: continuing would silently mix two runs.
 class RunInputs {
  public:
   void add_text(const std::string& label, const std::string& text);
-  /// InputError naming the file if it cannot be read.
+  /// InputError naming the file if it cannot be read (file_sha256).
   void add_file(const std::string& label, const std::string& path);
   /// "label=hash;label=hash;..." in the order added.
   std::string fingerprint() const;
