@@ -41,7 +41,7 @@ build-asan: setup
 # Independent cases one thread each, side by side: on 2 shared cores two 1-thread jobs
 # beat one 2-thread job (docs/performance.md, bench_rods).  Empty it to give every
 # simulation all cores (e.g. a single case: make quick ONE_PER_CORE=).
-ONE_PER_CORE ?= --set-threads sim=1 sdf=1 bench_test=1
+ONE_PER_CORE ?= --set-threads sim=1 crimp=1 sdf=1 bench_test=1
 
 quick: build
 	@if [ -f workflow/Snakefile ]; then \
@@ -75,19 +75,19 @@ bench: build
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
 	$(SNAKE) -s workflow/Snakefile --configfile configs/bench/work_precision_quick.yaml -c $(CORES) \
-	    --set-threads sim=1 sdf=1 --keep-going summaries
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/wp_quick --out results/bench
 
 # The design study (braid angle, wire count and diameter, friction): deployment at
 # 0.094/mm and the bench tests per stent, figures in results/design_quick/report.html.
 design: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/design/braid_quick.yaml -c $(CORES) --set-threads sim=1 sdf=1 bench_test=1
+	$(SNAKE) -s workflow/Snakefile --configfile configs/design/braid_quick.yaml -c $(CORES) --set-threads sim=1 crimp=1 sdf=1 bench_test=1
 
 # The flattening diagnosis (docs/deployment.md): six quick deployments, then the
 # wire-wire interpenetration / crossing-order check of every frame.
 FLAT_CASES := k0_default k0p094_default k0p094_mu0 k0p094_relax0p1 k0p094_relax0p3 k0p094_cath1p2
 flattening: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/flattening_quick.yaml -c $(CORES) --set-threads sim=1 sdf=1
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/flattening_quick.yaml -c $(CORES) --set-threads sim=1 crimp=1 sdf=1
 	$(PY) analysis/scripts/contact_check.py $(foreach c,$(FLAT_CASES),results/flat_quick/cases/$(c)/sim.h5 results/flat_quick/stents/quick/stent.h5) \
 		--out results/flat_quick/contact_check.md
 
@@ -95,7 +95,7 @@ flattening: build
 # that change only the stability factor, and their spread against the default.
 step-sensitivity: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/step_sensitivity_quick.yaml -c $(CORES) \
-	    --set-threads sim=1 sdf=1 --keep-going summaries
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/step_sens_quick --out results/step_sens_quick
 
 bench-tests: build

@@ -19,6 +19,8 @@ contact:
   cylinder: {mu_stick: 0.0, restitution: 0.1, stiffness_fraction: 0.01}    # frictionless (ISO)
 solver:
   mass_scaling: 100            # as deploy_paper.yaml
+  sphere_radius_mm: 0.075      # l/2, as deploy_paper.yaml (was the wire radius until 2026-12-17: 1.46x
+                               #   more steps; quick stent: COF -1.5 %, RRF -0.9 %, EI -0.2 %, docs/bench_tests.md)
   integrator:
     mode: adaptive
     tolerance: 1.0e-3

@@ -16,6 +16,8 @@
 //   braid-sim configs/verification/end_moment.yaml -o results/verification/end_moment.h5
 //   braid-sim configs/verification/helix_relax.yaml -o /tmp/helix.h5 --threads 2
 //   braid-sim SCENE.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5
+//   braid-sim SCENE.yaml -o crimp.h5 --crimp-only ...; braid-sim SCENE.yaml -o sim.h5 --from-crimp crimp.h5 ...
+//     (a curvature sweep crimps once: docs/deployment.md "Shared crimp")
 //   braid-sim configs/bench/radial_force_quick.yaml -o bench.h5 --stent stent.h5   (+ bench.csv)
 #include <chrono>
 #include <fstream>
@@ -36,12 +38,15 @@ const char* kExamples =
     "  braid-sim configs/verification/end_moment.yaml -o end_moment.h5\n"
     "  braid-sim configs/verification/helix_relax.yaml -o helix.h5 --threads 2\n"
     "  braid-sim deploy.yaml -o sim.h5 --stent stent.h5 --artery artery.h5 --sdf sdf.h5\n"
+    "  braid-sim deploy.yaml -o crimp.h5 --crimp-only ...  then  braid-sim deploy.yaml -o sim.h5 --from-crimp crimp.h5 ...\n"
     "  braid-sim configs/bench/radial_force_quick.yaml -o bench.h5 --stent stent.h5  (also writes bench.csv)\n";
 
 struct Options {
   std::string stent, artery, sdf;
   bool restart = false;
   long stop_after = 0;
+  bool crimp_only = false;
+  std::string from_crimp;
 };
 
 std::string file_text(const std::string& path) {
@@ -54,8 +59,10 @@ std::string file_text(const std::string& path) {
 // scene: rods
 int run_rods(const braid::Config& cfg, const braid::Cli& cli, const Options& opt) {
   using namespace braid;
-  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after)
-    throw InputError("--stent/--artery/--sdf/--restart/--stop-after-steps do not apply to 'scene: rods'");
+  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after ||
+      opt.crimp_only || !opt.from_crimp.empty())
+    throw InputError(
+        "--stent/--artery/--sdf/--restart/--stop-after-steps/--crimp-only/--from-crimp do not apply to 'scene: rods'");
   // 1. build the scene (strict config), 2. print the effective parameters
   RodScene scene = read_rod_scene(cfg);
   if (!cli.quiet) std::cout << describe(scene) << std::flush;
@@ -92,6 +99,12 @@ int main(int argc, char** argv) {
   cli.app.add_option("--sdf", opt.sdf, "SDF grid HDF5 (overrides the scene's)");
   cli.app.add_flag("--restart", opt.restart, "continue from the checkpoint next to the output (<out>.ckpt)");
   cli.app.add_option("--stop-after-steps", opt.stop_after, "fault injection: checkpoint and stop (exit 1) after N steps");
+  auto* crimp_only = cli.app.add_flag(
+      "--crimp-only", opt.crimp_only,
+      "deployment: run the crimp only and write the crimped stent to the output (a crimp file)");
+  cli.app.add_option("--from-crimp", opt.from_crimp,
+                     "deployment: start from a crimp file of the same scene, stent and catheter")
+      ->excludes(crimp_only);
   return cli.run(argc, argv, [&]() -> int {
     if (cli.inputs.size() != 1) throw braid::InputError("expected exactly one scene YAML");
     const braid::Config cfg = braid::Config::load(cli.inputs[0]);
@@ -102,6 +115,11 @@ int main(int argc, char** argv) {
     o.restart = opt.restart;
     o.quiet = cli.quiet;
     o.stop_after_steps = opt.stop_after;
+    o.crimp_only = opt.crimp_only;
+    o.from_crimp = opt.from_crimp;
+    if (kind != "deployment" && (opt.crimp_only || !opt.from_crimp.empty()))
+      throw braid::InputError("--crimp-only/--from-crimp apply to 'scene: deployment' only, not to 'scene: " +
+                              kind + "'");
     if (kind == "radial-force" || kind == "flexural-rigidity") {
       // 1. strict config, 2. effective parameters printed by the run, 3. load/unload with
       // checkpoints

@@ -5,6 +5,9 @@
 namespace braid {
 
 CatheterPath::CatheterPath(const Centerline& artery, Real s_anchor)
+    : CatheterPath(artery, s_anchor, artery.tangent(s_anchor)) {}
+
+CatheterPath::CatheterPath(const Centerline& artery, Real s_anchor, const Vec3& anchor_tangent)
     : s_(artery.s()), s_anchor_(s_anchor) {
   const auto& p = artery.points();
   const int n = static_cast<int>(p.size()) - 1;
@@ -15,7 +18,7 @@ CatheterPath::CatheterPath(const Centerline& artery, Real s_anchor)
   anchor_segment_ = static_cast<int>(std::upper_bound(s_.begin(), s_.end(), s_anchor) - s_.begin()) - 1;
   anchor_segment_ = std::clamp(anchor_segment_, 0, n - 1);
   anchor_ = artery.point(s_anchor);
-  tangent_ = artery.tangent(s_anchor);
+  tangent_ = anchor_tangent;
   anchor_turn_ = Quat::FromTwoVectors(tangent_, dir_[anchor_segment_]);
 }
 

@@ -20,6 +20,9 @@ class CatheterPath {
  public:
   /// `artery`: the target centerline; `s_anchor`: the coordinate kept fixed (0 = arc midpoint).
   CatheterPath(const Centerline& artery, Real s_anchor = 0);
+  /// The same with the tangent at the anchor given (unit; e.g. the artery file's stored
+  /// tangent) instead of interpolated from the polyline's segment directions.
+  CatheterPath(const Centerline& artery, Real s_anchor, const Vec3& anchor_tangent);
 
   /// The catheter centerline at bend fraction b in [0, 1] (same s coordinates as the artery).
   Centerline at(Real bend) const;

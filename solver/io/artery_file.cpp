@@ -33,6 +33,16 @@ Real ArteryData::radius_at(Real sq) const {
   return (1 - t) * radius[i] + t * radius[i + 1];
 }
 
+Vec3 ArteryData::tangent_at(Real sq) const {
+  if (sq <= s.front()) return tangent.front().normalized();
+  if (sq >= s.back()) return tangent.back().normalized();
+  const auto it = std::upper_bound(s.begin(), s.end(), sq);
+  const size_t i = static_cast<size_t>(it - s.begin()) - 1;
+  if (sq == s[i]) return tangent[i].normalized();
+  const Real t = (sq - s[i]) / (s[i + 1] - s[i]);
+  return ((1 - t) * tangent[i] + t * tangent[i + 1]).normalized();
+}
+
 ArteryData read_artery(const std::string& path) {
   H5Reader r(path);
   r.expect_kind("artery");

@@ -24,6 +24,11 @@ struct ArteryData {
   Centerline centerline() const { return Centerline(position, s); }
   /// Lumen radius at coordinate s (linear in s, clamped at the ends).
   Real radius_at(Real s) const;
+  /// Unit tangent at coordinate s from the stored tangents (linear in s, normalised; at a
+  /// sample, that sample's tangent).  The catheter's straight initial path and the
+  /// stent's placement use it: for the generated family it is the exact analytic tangent,
+  /// the same for every curvature, so every case crimps the same stent in the same place.
+  Vec3 tangent_at(Real s) const;
 };
 
 /// Read and check an artery file; InputError naming the file and dataset otherwise.

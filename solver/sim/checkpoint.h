@@ -28,6 +28,12 @@ struct RunOptions {
   bool quiet = false;
   /// Fault injection (tests): behave as if interrupted once this many steps are done.
   long stop_after_steps = 0;
+  /// Deployment only: run the crimp phase and write the crimped state to `output` (a
+  /// file of kind "crimp") instead of a simulation file.
+  bool crimp_only = false;
+  /// Deployment only: start from this crimp file (written by crimp_only for the same
+  /// scene, stent and catheter) instead of crimping again.
+  std::string from_crimp;
 };
 
 /// From now on SIGINT and SIGTERM set a flag that RunControl::stop_reason() reports.

@@ -187,9 +187,22 @@ class Deployment {
   void build();
   void record_history();
   void write_frame(Real deployment, const std::string& label);
-  void save_checkpoint();
-  void load_checkpoint();
+  void save_checkpoint() { save_state(control_->checkpoint(), "checkpoint"); }
+  /// The run's state as a checkpoint (kind "checkpoint") or, at the end of the crimp, as
+  /// a crimp file (kind "crimp", with the crimp's inputs).
+  void save_state(const std::string& path, const std::string& kind);
+  /// Continue from a checkpoint of this run, or start from a crimp file (its crimp inputs
+  /// must equal this run's: InputError naming what differs otherwise).
+  void load_state(const std::string& path, const std::string& kind);
+  /// What the crimp depends on, by content: the scene text, the stent, and the catheter
+  /// the crimp runs in (its straight path from the artery's anchor, radii and tip).  The
+  /// artery and SDF enter only from the bend on.
+  RunInputs crimp_inputs() const;
   Real deployment_percent(Real tip) const;
+  /// The catheter's path, anchored at the artery's s = 0 with the file's tangent there.
+  CatheterPath catheter_path() const {
+    return CatheterPath(artery_.centerline(), 0.0, artery_.tangent_at(0.0));
+  }
   void set_phase(int phase);
   void monitor();
   void status();
@@ -207,6 +220,8 @@ class Deployment {
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<RunControl> control_;  // checkpoint path, interruption, wall time (checkpointed)
   RunInputs inputs_;                      // what the run reads, by content (in every checkpoint)
+  std::string crimp_file_;                // the crimp file this run started from ("" if none)
+  double crimp_wall_ = 0;                 // its wall time [s] (shared by every run started from it)
   ArteryData artery_;
   CatheterSchedule sched_;
   // scene progress (checkpointed)
@@ -227,7 +242,7 @@ void Deployment::build() {
   const StentData stent = read_stent(s_.stent_file);
   artery_ = read_artery(s_.artery_file);
   const Centerline artery_line = artery_.centerline();
-  const CatheterPath path(artery_line, 0.0);
+  const CatheterPath path = catheter_path();
   const Quat rot = Quat::FromTwoVectors(Vec3::UnitZ(), path.anchor_tangent());
   const Vec3 shift = path.anchor_point();
   const BraidGeometry& g = stent.geometry;
@@ -332,7 +347,7 @@ void Deployment::record_history() {
   r.energy = integ_->energies();
   r.steps = integ_->steps();
   rows_.push_back(r);
-  writer_->history(r);
+  if (writer_) writer_->history(r);
   monitor();
 }
 
@@ -381,7 +396,7 @@ void Deployment::write_frame(Real deployment, const std::string& label) {
   f.step = integ_->steps();
   f.deployment = deployment;
   f.label = label;
-  writer_->frame(f.state, f.energies, f.step, f.deployment, f.label);
+  if (writer_) writer_->frame(f.state, f.energies, f.step, f.deployment, f.label);
   frames_.push_back(std::move(f));
   last_frame_step_ = integ_->steps();
 }
@@ -406,10 +421,30 @@ bool Deployment::interrupted() {
 
 // Checkpoint: integrator state (with every term's history), scene progress, the history
 // rows and the frames written so far; restart replays rows and frames into a new file.
-void Deployment::save_checkpoint() {
-  H5Writer w(control_->checkpoint(), "checkpoint");
+RunInputs Deployment::crimp_inputs() const {
+  RunInputs in;
+  in.add_text("scene", s_.scene_text);
+  in.add_file("stent", s_.stent_file);
+  // the catheter of the crimp, as the numbers the run uses (bitwise)
+  std::vector<Real> c;
+  const Centerline straight = catheter_path().at(0);
+  for (const Vec3& p : straight.points()) c.insert(c.end(), {p.x(), p.y(), p.z()});
+  c.insert(c.end(), straight.s().begin(), straight.s().end());
+  c.insert(c.end(), {sched_.crimp_end, sched_.r_initial, sched_.r_crimped, sched_.r_open, sched_.flare,
+                     sched_.tip_start});
+  in.add_text("catheter", std::string(reinterpret_cast<const char*>(c.data()), c.size() * sizeof(Real)));
+  return in;
+}
+
+void Deployment::save_state(const std::string& path, const std::string& kind) {
+  H5Writer w(path, kind);
   write_checkpoint_scene(w, "deployment");
   write_checkpoint_inputs(w, inputs_);
+  if (kind == "crimp") w.attr("/", "crimp_inputs", crimp_inputs().fingerprint());
+  if (!crimp_file_.empty()) {
+    w.attr("/", "crimp_file", crimp_file_);
+    w.attr("/", "crimp_wall_time", crimp_wall_);
+  }
   std::vector<Real> st;
   integ_->save_state(st);
   w.write("/integrator", st);
@@ -444,27 +479,55 @@ void Deployment::save_checkpoint() {
     w.attr(g, "label", f.label);
   }
   w.finish();
-  control_->checkpointed();
+  if (kind == "checkpoint") control_->checkpointed();
 }
 
-void Deployment::load_checkpoint() {
-  H5Reader r(control_->checkpoint());
-  r.expect_kind("checkpoint");
-  expect_checkpoint_scene(r, "deployment", true);
-  expect_checkpoint_inputs(r, inputs_);
-  integ_->load_state(r.doubles("/integrator"));
+void Deployment::load_state(const std::string& path, const std::string& kind) {
+  H5Reader r(path);
+  r.expect_kind(kind);
   const std::vector<double> sc = r.doubles("/scene", std::vector<long>{10});
+  if (kind == "crimp") {
+    expect_checkpoint_scene(r, "deployment");
+    const std::vector<std::string> changed = crimp_inputs().changed_since(r.attr_string("/", "crimp_inputs"));
+    if (!changed.empty()) {
+      std::string what;
+      for (const std::string& c : changed)
+        what += (what.empty() ? "" : ", ") +
+                (c == "catheter" ? "catheter (straight path, radii or tip from " + s_.artery_file + ")"
+                 : c == "stent"  ? "stent (" + s_.stent_file + ")"
+                                 : c);
+      throw InputError(path + ": crimp file written for another crimp; differs: " + what +
+                       ".  A crimp is shared only by runs of the same scene text and stent whose arteries "
+                       "give the same straight catheter (docs/deployment.md, \"Shared crimp\")");
+    }
+    if (static_cast<int>(sc[0]) != 1)
+      throw InputError(path + ": not a state at the end of the crimp (phase " + std::to_string(int(sc[0])) + ")");
+  } else {
+    expect_checkpoint_scene(r, "deployment", true);
+    expect_checkpoint_inputs(r, inputs_);
+  }
+  integ_->load_state(r.doubles("/integrator"));
   set_phase(static_cast<int>(sc[0]));
   s_distal_ = sc[1];
   s_proximal_ = sc[2];
   next_frame_ = static_cast<size_t>(sc[3]);
   last_history_step_ = static_cast<long>(sc[4]);
   last_frame_step_ = static_cast<long>(sc[5]);
-  control_->wall_before = sc[6];
+  if (kind == "crimp") {
+    // this run's wall time is its own; the crimp's is reported beside it
+    crimp_file_ = path;
+    crimp_wall_ = sc[6];
+  } else {
+    control_->wall_before = sc[6];
+    if (r.has_attr("/", "crimp_file")) {
+      crimp_file_ = r.attr_string("/", "crimp_file");
+      crimp_wall_ = r.attr_double("/", "crimp_wall_time");
+    }
+  }
   max_ratio_phase_ = sc[7];
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
-  catheter_->reset(CatheterPath(artery_.centerline(), 0.0), sched_);
+  catheter_->reset(catheter_path(), sched_);
   const std::vector<double> rows = r.doubles("/history", std::vector<long>{-1, 14});
   for (size_t k = 0; k + 14 <= rows.size(); k += 14) {
     HistoryRow h;
@@ -484,7 +547,7 @@ void Deployment::load_checkpoint() {
     e.external_work = rows[k + 12];
     h.steps = static_cast<int64_t>(rows[k + 13]);
     rows_.push_back(h);
-    writer_->history(h);
+    if (writer_) writer_->history(h);
     if (h.phase < 4 && e.strain() > 0)
       max_ratio_[h.phase] = std::max(max_ratio_[h.phase], e.kinetic / e.strain());
   }
@@ -506,7 +569,7 @@ void Deployment::load_checkpoint() {
     f.deployment = r.attr_double(g, "deployment");
     f.step = r.attr_int(g, "step");
     f.label = r.attr_string(g, "label");
-    writer_->frame(f.state, f.energies, f.step, f.deployment, f.label);
+    if (writer_) writer_->frame(f.state, f.energies, f.step, f.deployment, f.label);
     frames_.push_back(std::move(f));
   }
 }
@@ -516,7 +579,8 @@ int Deployment::run() {
   build();
   progress_ = std::make_unique<Progress>(2.0, o_.quiet);
   control_ = std::make_unique<RunControl>(o_, s_.checkpoint_every_wall_s);
-  writer_ = std::make_unique<SimWriter>(o_.output, model_);
+  // a crimp-only run writes its crimp file at the end of the crimp, no simulation file
+  if (!o_.crimp_only) writer_ = std::make_unique<SimWriter>(o_.output, model_);
   if (!o_.quiet) {
     std::cerr << describe(s_) << "  model: " << model_.wires.size() << " wires, " << model_.num_nodes()
               << " nodes, " << model_.num_elements() << " elements; element stability bound "
@@ -524,9 +588,14 @@ int Deployment::run() {
   }
   if (o_.restart) {
     control_->require_checkpoint();
-    load_checkpoint();
+    load_state(control_->checkpoint(), "checkpoint");
     if (!o_.quiet)
       std::cerr << "braid-sim: restarted from " << control_->checkpoint() << " at t = " << state_.time << " s\n";
+  } else if (!o_.from_crimp.empty()) {
+    load_state(o_.from_crimp, "crimp");
+    if (!o_.quiet)
+      std::cerr << "braid-sim: crimped stent from " << o_.from_crimp << " (t = " << state_.time << " s, "
+                << integ_->steps() << " steps)\n";
   } else {
     record_history();
     write_frame(-1, "initial");
@@ -558,7 +627,21 @@ int Deployment::run() {
     record_history();
     write_frame(-1, "crimped");
     set_phase(1);
+    if (o_.crimp_only) {
+      save_state(o_.output, "crimp");
+      std::remove(control_->checkpoint().c_str());
+      if (progress_) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "crimped: %ld steps, t = %.4g s; crimp file %s", integ_->steps(),
+                      state_.time, o_.output.c_str());
+        progress_->done(buf);
+      }
+      return kExitOk;
+    }
   }
+  if (o_.crimp_only)
+    throw InputError(control_->checkpoint() + ": --crimp-only, but the checkpoint is past the crimp (phase " +
+                     std::string(kPhaseNames[phase_]) + ")");
   if (phase_ == 1) {
     if (!march_to(sched_.bend_end)) return kExitRuntime;
     record_history();
@@ -576,7 +659,7 @@ int Deployment::run() {
     if (sched_.tip_end < c.s_begin())
       throw InputError(s_.artery_file + ": the centerline's proximal part is too short for the catheter: it needs "
                        "to reach s = " + std::to_string(sched_.tip_end * 1e3) + " mm");
-    catheter_->reset(CatheterPath(artery_.centerline(), 0.0), sched_);
+    catheter_->reset(catheter_path(), sched_);
     catheter_->update(state_.time);
     set_phase(2);
   }
@@ -628,12 +711,14 @@ int Deployment::run() {
                    {"max_kinetic_strain_ratio_crimp", max_ratio_[0]},
                    {"max_kinetic_strain_ratio_bend", max_ratio_[1]},
                    {"max_kinetic_strain_ratio_deploy", max_ratio_[2]},
-                   {"max_kinetic_strain_ratio_relax", max_ratio_[3]}},
+                   {"max_kinetic_strain_ratio_relax", max_ratio_[3]},
+                   {"crimp_wall_time", crimp_wall_}},
                   {{"scene", s_.scene_text},
                    {"scene_kind", "deployment"},
                    {"stent_file", s_.stent_file},
                    {"artery_file", s_.artery_file},
-                   {"sdf_file", s_.sdf_file}});
+                   {"sdf_file", s_.sdf_file},
+                   {"crimp_file", crimp_file_}});
   std::remove(control_->checkpoint().c_str());
   if (progress_) {
     char buf[160];

@@ -2,7 +2,8 @@
 // scaled) in a straight artery: the crimped stent lies inside the catheter, the released
 // stent expands towards the wall, stored energy falls during release, a run stopped
 // mid-way and restarted from its checkpoint ends bitwise identical to an uninterrupted
-// run (and refuses a checkpoint once the scene was edited), and bad scenes exit 2 naming
+// run (and refuses a checkpoint once the scene was edited), a crimp shared by two
+// curvatures gives each the run it would have had alone, and bad scenes exit 2 naming
 // the key with no output left behind.
 #include <gtest/gtest.h>
 
@@ -116,6 +117,75 @@ TEST_F(DeployCli, CrimpsDeploysAndRestartsBitwise) {
     EXPECT_EQ(r.doubles("/frames/" + f + "/energy_bend"), s.doubles("/frames/" + f + "/energy_bend")) << f;
   }
   EXPECT_EQ(r.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
+}
+
+// The crimp does not depend on the artery's curvature (the straight catheter is anchored
+// at s = 0 with the artery file's tangent there, exact for the generated family): one
+// crimp file serves both curvatures, and each run from it is bitwise the whole run.
+TEST_F(DeployCli, SharedCrimpGivesEachCurvatureItsWholeRunBitwise) {
+  make_inputs();
+  write("bent.yaml",
+        "kind: artery\ncurvature_per_mm: 0.08\narc_length_mm: 22\ndiameter_mm: 4\n"
+        "proximal_length_mm: 15\ndistal_length_mm: 15\n");
+  write("wide.yaml",
+        "kind: artery\ncurvature_per_mm: 0.08\narc_length_mm: 22\ndiameter_mm: 6\n"
+        "proximal_length_mm: 15\ndistal_length_mm: 15\n");
+  for (const char* a : {"bent", "wide"}) {
+    const std::string n(a);
+    ASSERT_EQ(run(kBin + "/braid-geometry " + at(n + ".yaml") + " -o " + at(n + ".h5")).code, 0);
+    ASSERT_EQ(run(kBin + "/braid-sdf " + at(n + ".h5") + " -o " + at(n + "_sdf.h5") + " --cell-mm 0.5").code, 0);
+  }
+  const std::string sc = scene();
+  const std::string bent = " --artery " + at("bent.h5") + " --sdf " + at("bent_sdf.h5");
+  // the crimp alone, in the straight artery's catheter: a crimp file, nothing else
+  const auto cr = run(kBin + "/braid-sim " + sc + " -o " + at("crimp.h5") + " --threads 1 --crimp-only");
+  ASSERT_EQ(cr.code, 0) << cr.err;
+  braid::H5Reader c(at("crimp.h5"));
+  c.expect_kind("crimp");
+  EXPECT_FALSE(braid_test::fs::exists(at("crimp.h5.ckpt")));
+  for (const std::string& extra : {std::string(""), bent}) {
+    const std::string tag = extra.empty() ? "straight" : "bent";
+    const auto whole = run(kBin + "/braid-sim " + sc + " -o " + at(tag + "_whole.h5") + " --threads 1" + extra);
+    ASSERT_EQ(whole.code, 0) << whole.err;
+    const auto shared = run(kBin + "/braid-sim " + sc + " -o " + at(tag + "_shared.h5") + " --threads 1" + extra +
+                            " --from-crimp " + at("crimp.h5"));
+    ASSERT_EQ(shared.code, 0) << shared.err;
+    braid::H5Reader w(at(tag + "_whole.h5")), s(at(tag + "_shared.h5"));
+    ASSERT_EQ(s.members("/frames"), w.members("/frames")) << tag;
+    for (const auto& f : w.members("/frames")) {
+      EXPECT_EQ(w.doubles("/frames/" + f + "/position"), s.doubles("/frames/" + f + "/position")) << tag << f;
+      EXPECT_EQ(w.doubles("/frames/" + f + "/triad"), s.doubles("/frames/" + f + "/triad")) << tag << f;
+    }
+    EXPECT_EQ(w.doubles("/history/kinetic"), s.doubles("/history/kinetic")) << tag;
+    EXPECT_EQ(s.attr_string("/", "crimp_file"), at("crimp.h5"));
+    EXPECT_EQ(w.attr_string("/", "crimp_file"), "");
+  }
+  // the two curvatures did deploy differently (the test would pass trivially otherwise)
+  braid::H5Reader a(at("straight_whole.h5")), b(at("bent_whole.h5"));
+  EXPECT_NE(a.doubles("/frames/" + frame_with_label(a, "final") + "/position"),
+            b.doubles("/frames/" + frame_with_label(b, "final") + "/position"));
+  EXPECT_EQ(a.doubles("/frames/" + frame_with_label(a, "crimped") + "/position"),
+            b.doubles("/frames/" + frame_with_label(b, "crimped") + "/position"));
+
+  // refused, exit 2, no output: another scene text, and an artery whose lumen changes the
+  // catheter's opening radius
+  scene("contact: {catheter: {mu_stick: 0.05}}\n");
+  const auto edited = run(kBin + "/braid-sim " + sc + " -o " + at("x.h5") + " --from-crimp " + at("crimp.h5"));
+  EXPECT_EQ(edited.code, 2) << edited.err;
+  EXPECT_NE(edited.err.find("crimp.h5: crimp file written for another crimp; differs: scene"), std::string::npos)
+      << edited.err;
+  ASSERT_EQ(scene(), sc);
+  const auto wide = run(kBin + "/braid-sim " + sc + " -o " + at("x.h5") + " --from-crimp " + at("crimp.h5") +
+                        " --artery " + at("wide.h5") + " --sdf " + at("wide_sdf.h5"));
+  EXPECT_EQ(wide.code, 2) << wide.err;
+  EXPECT_NE(wide.err.find("differs: catheter"), std::string::npos) << wide.err;
+  EXPECT_NE(wide.err.find("wide.h5"), std::string::npos) << wide.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("x.h5")));
+  EXPECT_FALSE(braid_test::fs::exists(at("x.h5.part")));
+  // a simulation file is not a crimp file
+  const auto kind = run(kBin + "/braid-sim " + sc + " -o " + at("x.h5") + " --from-crimp " + at("bent_whole.h5"));
+  EXPECT_EQ(kind.code, 2) << kind.err;
+  EXPECT_NE(kind.err.find("crimp"), std::string::npos) << kind.err;
 }
 
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {

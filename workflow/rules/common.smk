@@ -5,6 +5,7 @@
 # its postprocessing.  Case ids: k<curvature> for the curvature sweep (k0, k0.05,
 # k0.094), the given name for the extra cases of config["cases"].
 
+import hashlib
 import json
 import re
 import sys
@@ -135,6 +136,32 @@ CASES = build_cases()
 STENTS = build_stents()
 
 
+def build_crimp_groups():
+    """Cases that crimp the same stent in the same catheter: generated arteries of one
+    artery YAML (the curvature changes only the bend; the straight catheter is anchored
+    at the exact tangent of s = 0), one stent, the same scene_overrides.  Groups of two
+    or more share one crimp file; braid-sim checks that the crimp is really the same
+    (scene text, stent, catheter) and refuses otherwise."""
+    if not config.get("share_crimp", True):
+        return {}
+    groups = {}
+    for name, c in CASES.items():
+        if c["kind"] == "user":
+            continue
+        key = json.dumps([c["stent"], c["artery"], c["scene_overrides"]], sort_keys=True)
+        groups.setdefault(key, []).append(name)
+    out = {}
+    for key, members in groups.items():
+        if len(members) >= 2:
+            gid = f"{stent_name(CASES[members[0]]['stent'])}-{hashlib.sha256(key.encode()).hexdigest()[:8]}"
+            out[gid] = members
+    return out
+
+
+CRIMP_GROUPS = build_crimp_groups()
+CRIMP_OF = {case: gid for gid, members in CRIMP_GROUPS.items() for case in members}
+
+
 def one_of(names):
     return "|".join(re.escape(n) for n in names)
 
@@ -142,6 +169,7 @@ def one_of(names):
 wildcard_constraints:
     case=one_of(CASES),
     stent=one_of(STENTS),
+    crimp=one_of(CRIMP_GROUPS) if CRIMP_GROUPS else "(?!)",
 
 
 # ---- paths ---------------------------------------------------------------------------
@@ -151,6 +179,21 @@ def case_dir(case):
 
 def stent_h5(stent):
     return f"{OUT}/stents/{stent}/stent.h5"
+
+
+def crimp_file(group):
+    return f"{OUT}/crimps/{group}/crimp.h5"
+
+
+def case_crimp(wildcards):
+    """The shared crimp file of a case ([] if it crimps on its own)."""
+    group = CRIMP_OF.get(wildcards.case)
+    return [crimp_file(group)] if group else []
+
+
+def crimp_case(wildcards):
+    """The case whose scene, artery and SDF the shared crimp runs with (the first)."""
+    return CRIMP_GROUPS[wildcards.crimp][0]
 
 
 def case_stent_h5(wildcards):

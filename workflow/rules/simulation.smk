@@ -1,6 +1,7 @@
 # Stage 3, braid-sim (docs/pipeline.md, docs/deployment.md): each case's scene YAML is
 # the template with the case's files and the config's scene_overrides; braid-sim runs
-# crimp -> bend -> deploy on one node with --threads.
+# crimp -> bend -> deploy on one node with --threads.  Cases that crimp the same stent in
+# the same catheter (a curvature sweep) share one crimp (rule crimp).
 
 
 rule scene:
@@ -20,6 +21,30 @@ rule scene:
         "../scripts/case_scene.py"
 
 
+# The crimp shared by a group of cases (common.smk, CRIMP_GROUPS): run once with the
+# first case's scene and files; every case of the group starts from it.
+rule crimp:
+    input:
+        scene=lambda w: f"{OUT}/cases/{crimp_case(w)}/scene.yaml",
+        stent=lambda w: stent_h5(stent_name(CASES[crimp_case(w)]["stent"])),
+        artery=lambda w: f"{OUT}/cases/{crimp_case(w)}/artery.h5",
+        sdf=lambda w: f"{OUT}/cases/{crimp_case(w)}/sdf.h5",
+        exe=exe("braid-sim"),
+    output:
+        h5=f"{OUT}/crimps/{{crimp}}/crimp.h5",
+    threads: max_threads()
+    # every case of the group waits for it
+    priority: 10
+    log:
+        f"{LOGS}/crimp/{{crimp}}.log",
+    benchmark:
+        f"{OUT}/benchmarks/crimp/{{crimp}}.tsv"
+    shell:
+        "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
+        "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --crimp-only --stent {input.stent}"
+        " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"
+
+
 rule sim:
     input:
         scene=f"{OUT}/cases/{{case}}/scene.yaml",
@@ -27,6 +52,7 @@ rule sim:
         artery=f"{OUT}/cases/{{case}}/artery.h5",
         sdf=f"{OUT}/cases/{{case}}/sdf.h5",
         exe=exe("braid-sim"),
+        crimp=case_crimp,
     output:
         h5=f"{OUT}/cases/{{case}}/sim.h5",
     threads: max_threads()
@@ -35,9 +61,11 @@ rule sim:
     benchmark:
         f"{OUT}/benchmarks/sim/{{case}}.tsv"
     # A killed run continues from its checkpoint (<sim.h5>.ckpt, not a declared output, so
-    # Snakemake keeps it).  Passive OpenMP waiting: spinning threads slow a run many times
-    # over when the cores are shared with other jobs.
+    # Snakemake keeps it); otherwise a case of a crimp group starts from the shared crimp.
+    # Passive OpenMP waiting: spinning threads slow a run many times over when the cores
+    # are shared with other jobs.
     shell:
-        "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
+        "if [ -f {output.h5}.ckpt ]; then restart=--restart; "
+        "elif [ -n '{input.crimp}' ]; then restart='--from-crimp {input.crimp}'; else restart=; fi; "
         "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
         " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"

@@ -33,10 +33,13 @@ default-resources:
   - runtime=30            # minutes
 set-threads:
   - sim=16                # OpenMP threads of one braid-sim run, on one node
+  - crimp=16              # the shared crimp of a sweep (every case of it waits for it)
   - sdf=8
 set-resources:
   - sim:mem_mb=16000
   - sim:runtime=2880      # the paper resolution: up to 2 days per case
+  - crimp:mem_mb=16000
+  - crimp:runtime=720
   - sdf:mem_mb=8000
   - paraview:mem_mb=8000
   - figures:mem_mb=8000
