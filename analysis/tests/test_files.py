@@ -18,9 +18,11 @@ def test_flatness_and_diameter_match_the_synthetic_shape(sweep):
             # Every wire crosses every interior station, and there the shape is exact.  The
             # planes at the two ends may cut only some wires (or none): whether a plane at the
             # stent's end catches a wire end depends on rounding, so those two stations may be
-            # absent or partial, but no other.
-            ok = np.isfinite(f.station_phi) & (f.station_count == synthetic.WIRES)
+            # absent, but no other; and a station cut by only some wires is never reported
+            # (braid-post --min-wire-fraction 1).
+            ok = np.isfinite(f.station_phi)
             assert set(np.nonzero(~ok)[0]) <= {0, len(ok) - 1}
+            assert np.all(f.station_count[ok] == synthetic.WIRES)
             assert np.allclose(f.station_phi[ok], ((a - b) / (a + b))[ok], atol=1e-9)
             assert np.allclose(f.station_diameter[ok], (a + b)[ok], rtol=1e-9)
 

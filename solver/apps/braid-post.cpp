@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   cli.app.add_option("--station-spacing-mm", spacing_mm, "distance between stations [mm]")->capture_default_str();
   cli.app.add_option("--bin-mm", bin_mm, "width of the energy bins along s [mm]")->capture_default_str();
   cli.app.add_option("--min-points", ps.min_points, "fewer wire crossings: station absent")->capture_default_str();
+  cli.app.add_option("--min-wire-fraction", ps.min_wire_fraction,
+                     "fewer of the stent's wires span the station (its ends): station absent")->capture_default_str();
   cli.app.add_option("--search-radius-factor", ps.search_radius_factor,
                      "crossings farther than this x lumen radius from the station point are ignored")->capture_default_str();
   cli.app.add_option("--end-length-mm", end_mm, "length of each end section (fish-mouth) [mm]")->capture_default_str();

@@ -403,7 +403,7 @@ void Deployment::write_frame(Real deployment, const std::string& label) {
 
 void Deployment::status() {
   if (!progress_) return;
-  const Real total = sched_.deploy_end + s_.relax_max;
+  const Real total = o_.crimp_only ? sched_.crimp_end : sched_.deploy_end + s_.relax_max;
   char buf[160];
   const Real dep = phase_ == 2 ? deployment_percent(catheter_->tip(state_.time)) : (phase_ > 2 ? 100 : 0);
   std::snprintf(buf, sizeof buf, "%s | deployment %5.1f %% | t %.4g s | dt %.3g s | steps %ld",

@@ -44,8 +44,19 @@ FishMouth fish_mouth(const std::vector<Real>& s, const std::vector<SectionShape>
   FishMouth f;
   const Real sc = 0.5 * (s_min + s_max);
   const Real half_mid = 0.5 * ps.mid_fraction * (s_max - s_min);
-  f.proximal_diameter = mean_diameter(s, st, s_min, s_min + ps.end_length);
-  f.distal_diameter = mean_diameter(s, st, s_max - ps.end_length, s_max);
+  // End sections: the first and last end_length of the measured stent, i.e. from its
+  // outermost valid stations (the wire ends are staggered, so the extreme node can lie a
+  // millimetre or more beyond the last station that every wire spans).  Half-open
+  // (1e-9 m against rounding), so a window holds end_length / spacing stations.
+  Real first = kNaN, last = kNaN;
+  for (size_t k = 0; k < s.size(); ++k)
+    if (st[k].valid()) {
+      if (first != first) first = s[k];
+      last = s[k];
+    }
+  const Real tol = 1e-9;
+  f.proximal_diameter = mean_diameter(s, st, first, first + ps.end_length - tol);
+  f.distal_diameter = mean_diameter(s, st, last - ps.end_length + tol, last);
   f.mid_diameter = mean_diameter(s, st, sc - half_mid, sc + half_mid);
   f.proximal_ratio = f.proximal_diameter / f.mid_diameter;  // NaN propagates
   f.distal_ratio = f.distal_diameter / f.mid_diameter;
@@ -99,6 +110,8 @@ void PostSettings::check() const {
   if (!(station_spacing > 0)) throw InputError("--station-spacing-mm must be > 0");
   if (!(bin_width > 0)) throw InputError("--bin-mm must be > 0");
   if (min_points < 3) throw InputError("--min-points must be >= 3");
+  if (!(min_wire_fraction >= 0 && min_wire_fraction <= 1))
+    throw InputError("--min-wire-fraction must be in [0, 1]");
   if (!(search_radius_factor > 0)) throw InputError("--search-radius-factor must be > 0");
   if (!(end_length > 0)) throw InputError("--end-length-mm must be > 0");
   if (!(mid_fraction > 0 && mid_fraction <= 1)) throw InputError("--mid-fraction must be in (0, 1]");
@@ -186,9 +199,15 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     }
     std::vector<std::pair<Real, Real>> el_span(ne);
     for (size_t e = 0; e < ne; ++e) el_span[e] = span.at(topo.element_wire[e]);
+    // wires a station must see (min_wire_fraction of all, rounded up; 1e-9 against
+    // rounding of fraction x count)
+    const long need = static_cast<long>(std::ceil(ps.min_wire_fraction * span.size() - 1e-9));
 #pragma omp parallel for schedule(dynamic)
     for (long k = 0; k < nk; ++k) {
       const Real sk = r.station_s[k];
+      long spanning = 0;
+      for (const auto& ws : span)
+        if (ws.second.first < sk - kSpanTol && ws.second.second > sk + kSpanTol) ++spanning;
       std::vector<std::array<int64_t, 2>> els;
       els.reserve(ne);
       for (size_t e = 0; e < ne; ++e)
@@ -197,6 +216,10 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
       const auto pts = plane_crossings(fr.position, els, r.station_point[k],
                                        r.station_tangent[k], r.station_search_radius[k]);
       fp.stations[k] = section_shape(pts, r.station_tangent[k], ps.min_points);
+      if (spanning < need) {  // absent, as for too few crossings (count and centroid kept)
+        SectionShape& st = fp.stations[k];
+        st.a = st.b = st.phi = st.diameter = kNaN;
+      }
     }
     const Real s0 = r.bin_edges.front();
     fp.bin_stretch = binned_sum(fp.element_s, fr.energy_stretch, s0, w, nbins);
@@ -319,6 +342,7 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   w.attr("/", "station_spacing", ps.station_spacing);
   w.attr("/", "bin_width", ps.bin_width);
   w.attr("/", "min_points", static_cast<int64_t>(ps.min_points));
+  w.attr("/", "min_wire_fraction", ps.min_wire_fraction);
   w.attr("/", "search_radius_factor", ps.search_radius_factor);
   w.attr("/", "end_length", ps.end_length);
   w.attr("/", "mid_fraction", ps.mid_fraction);
@@ -452,6 +476,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << "  \"max_kinetic_strain_ratio\": " << O(r.max_kinetic_strain_ratio) << ",\n"
     << "  \"settings\": {\"station_spacing_mm\": " << J(1e3 * ps.station_spacing)
     << ", \"bin_mm\": " << J(1e3 * ps.bin_width) << ", \"min_points\": " << ps.min_points
+    << ", \"min_wire_fraction\": " << J(ps.min_wire_fraction)
     << ", \"search_radius_factor\": " << J(ps.search_radius_factor)
     << ", \"end_length_mm\": " << J(1e3 * ps.end_length) << ", \"mid_fraction\": "
     << J(ps.mid_fraction) << "},\n"

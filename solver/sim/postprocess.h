@@ -10,12 +10,17 @@
 //    crossings farther than search_radius_factor × lumen radius(s_k) from that point
 //    are ignored, and so are wires whose node-s range does not extend past s_k on both
 //    sides (by 1 nm): a plane through the wire ends gives no partial, biased section.
-//    Fewer than min_points crossings: NaN (absent).
+//    A station that fewer than min_wire_fraction of the stent's wires span (a plane
+//    past some wire ends, at the staggered ends of a deployed braid) is absent (NaN):
+//    an ellipse through part of the wires is not the section's shape.  Fewer than
+//    min_points crossings: absent too.
 //  * Energy bins: [j·w, (j+1)·w) in s (w = bin_width) covering every element's s, so
 //    the bins of a frame sum exactly to its totals.  Sums in J; density = sum / w.
 //  * Stent extent of a frame: [s_min, s_max] = range of its node s.
-//    End sections: valid stations in [s_min, s_min + end_length] (proximal) and
-//    [s_max − end_length, s_max] (distal).  Mid-section: valid stations with
+//    End sections: valid stations in [s_first, s_first + end_length) (proximal) and
+//    (s_last − end_length, s_last] (distal), s_first/s_last the outermost valid
+//    stations (the measured stent; until 2026-12-17 the window started at the extreme
+//    node, s_min/s_max, and took partial sections there).  Mid-section: valid stations with
 //    |s − s_c| ≤ mid_fraction·(s_max − s_min)/2, s_c = (s_min + s_max)/2.
 //    Fish-mouth ratio = mean end-section diameter / mean mid-section diameter
 //    (< 1: the end is under-expanded).  NaN if a section has no valid station.
@@ -37,6 +42,7 @@ struct PostSettings {
   Real station_spacing = 0.5e-3;     ///< Δ between stations [m]
   Real bin_width = 0.5e-3;           ///< energy bin width w [m]
   int min_points = 6;                ///< fewer crossings -> station absent
+  Real min_wire_fraction = 1.0;      ///< fewer of the wires span the station -> absent [-]
   Real search_radius_factor = 1.5;   ///< crossing search radius / lumen radius [-]
   Real end_length = 1.0e-3;          ///< length of each end section [m]
   Real mid_fraction = 1.0 / 3.0;     ///< mid-section length / stent length [-]

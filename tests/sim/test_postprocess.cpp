@@ -153,6 +153,48 @@ TEST(Postprocess, StraightBraidGivesExactShapesBinsAndFishMouth) {
   EXPECT_FALSE(r.max_kinetic_strain_ratio.has_value());
 }
 
+// Staggered wire ends (as at the ends of a deployed braid): half of the wires end at
+// |z| = 9.2 mm, the others at 10 mm.  The station at |s| = 9.5 mm cuts only 12 of the 24
+// wires; an ellipse through those is not the section, so by default it is absent
+// (before: present, from 12 points), while |s| = 9 mm, which every wire spans, is kept.
+TEST(Postprocess, StationsPastSomeWireEndsAreAbsent) {
+  const double R = 2e-3;
+  write_sim("test_post_stagger.h5", kN,
+            {{"final", 100, 1.0, [=](int w, int hand, double th0, int i) {
+                const double z = zi(i) * (w % 2 ? 0.92 : 1.0);
+                const double th = th0 + hand * z / R;
+                return Vec3(R * std::cos(th), R * std::sin(th), z);
+              }}});
+  const SimReader sim("test_post_stagger.h5");
+  const PostResult all = postprocess(sim, straight_artery(), PostSettings{});
+  PostSettings half;
+  half.min_wire_fraction = 0.5;
+  const PostResult some = postprocess(sim, straight_artery(), half);
+  std::remove("test_post_stagger.h5");
+  ASSERT_EQ(all.station_s.size(), 41u);
+  for (int k : {1, 39}) {  // s = -9.5 and 9.5 mm
+    EXPECT_NEAR(std::abs(all.station_s[k]), 9.5e-3, 1e-15);
+    EXPECT_FALSE(all.frames[0].stations[k].valid()) << k;
+    EXPECT_TRUE(std::isnan(all.frames[0].stations[k].phi)) << k;
+    EXPECT_EQ(all.frames[0].stations[k].count, 12) << k;
+    ASSERT_TRUE(some.frames[0].stations[k].valid()) << k;
+    EXPECT_EQ(some.frames[0].stations[k].count, 12) << k;
+  }
+  for (int k : {2, 20, 38}) {  // s = -9, 0, 9 mm: every wire
+    ASSERT_TRUE(all.frames[0].stations[k].valid()) << k;
+    EXPECT_EQ(all.frames[0].stations[k].count, 24) << k;
+  }
+  // the end sections are the first and last millimetre of the stations every wire spans
+  // (8.5 and 9 mm distally), not of the extreme node (10 mm: no station there)
+  const auto& st = all.frames[0].stations;
+  EXPECT_NEAR(all.frames[0].fish_mouth.distal_diameter, 0.5 * (st[37].diameter + st[38].diameter), 1e-15);
+  EXPECT_NEAR(all.frames[0].fish_mouth.proximal_diameter, 0.5 * (st[2].diameter + st[3].diameter), 1e-15);
+  EXPECT_TRUE(std::isfinite(all.frames[0].fish_mouth.distal_diameter));
+  PostSettings bad;
+  bad.min_wire_fraction = 1.5;
+  EXPECT_THROW(bad.check(), InputError);
+}
+
 TEST(Postprocess, CurvedVesselStationsIgnoreFarWires) {
   // A torus segment: centerline arc of radius 6 mm over 240° in the x–z plane, tube
   // radius 2 mm.  A station plane contains the torus axis and so also cuts the tube on
