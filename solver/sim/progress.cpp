@@ -21,10 +21,16 @@ bool Progress::due() {
   return true;
 }
 
+double progress_eta(double elapsed, double fraction, double start_fraction) {
+  const double done = fraction - start_fraction;
+  return done > 1e-6 ? elapsed * (1 - fraction) / done : -1;
+}
+
 void Progress::update(double fraction, const std::string& status) {
+  if (start_fraction_ < 0) start_fraction_ = fraction;
   if (quiet_ || !due()) return;
   const double t = elapsed();
-  const double eta = fraction > 1e-6 ? t * (1 - fraction) / fraction : -1;
+  const double eta = progress_eta(t, fraction, start_fraction_);
   char buf[96];
   if (eta >= 0)
     std::snprintf(buf, sizeof buf, "[%5.1f%%] wall %.0f s, ETA %.0f s | ", 100 * fraction, t, eta);
