@@ -154,7 +154,7 @@ def build_crimp_groups():
     for key, members in groups.items():
         if len(members) >= 2:
             gid = f"{stent_name(CASES[members[0]]['stent'])}-{hashlib.sha256(key.encode()).hexdigest()[:8]}"
-            out[gid] = members
+            out[gid] = sorted(members)  # the crimp runs with the first: independent of config order
     return out
 
 
