@@ -22,25 +22,34 @@ std::vector<Vec3> unflatten(const std::vector<double>& d) {
   return out;
 }
 
+// Sample i and weight t in [0, 1) with sq between s[i] and s[i + 1] (t = 0 at or before
+// the first sample, i = last and t = 0 at or after the last).
+void bracket(const std::vector<Real>& s, Real sq, size_t& i, Real& t) {
+  t = 0;
+  if (sq <= s.front()) {
+    i = 0;
+  } else if (sq >= s.back()) {
+    i = s.size() - 1;
+  } else {
+    i = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), sq) - s.begin()) - 1;
+    t = (sq - s[i]) / (s[i + 1] - s[i]);
+  }
+}
+
 }  // namespace
 
 Real ArteryData::radius_at(Real sq) const {
-  if (sq <= s.front()) return radius.front();
-  if (sq >= s.back()) return radius.back();
-  const auto it = std::upper_bound(s.begin(), s.end(), sq);
-  const size_t i = static_cast<size_t>(it - s.begin()) - 1;
-  const Real t = (sq - s[i]) / (s[i + 1] - s[i]);
-  return (1 - t) * radius[i] + t * radius[i + 1];
+  size_t i;
+  Real t;
+  bracket(s, sq, i, t);
+  return t == 0 ? radius[i] : (1 - t) * radius[i] + t * radius[i + 1];
 }
 
 Vec3 ArteryData::tangent_at(Real sq) const {
-  if (sq <= s.front()) return tangent.front().normalized();
-  if (sq >= s.back()) return tangent.back().normalized();
-  const auto it = std::upper_bound(s.begin(), s.end(), sq);
-  const size_t i = static_cast<size_t>(it - s.begin()) - 1;
-  if (sq == s[i]) return tangent[i].normalized();
-  const Real t = (sq - s[i]) / (s[i + 1] - s[i]);
-  return ((1 - t) * tangent[i] + t * tangent[i + 1]).normalized();
+  size_t i;
+  Real t;
+  bracket(s, sq, i, t);
+  return (t == 0 ? tangent[i] : Vec3((1 - t) * tangent[i] + t * tangent[i + 1])).normalized();
 }
 
 ArteryData read_artery(const std::string& path) {

@@ -3,7 +3,6 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "core/errors.h"
 #include "io/h5.h"
@@ -51,8 +50,8 @@ void RunControl::report_stop(const std::string& reason, Real time) const {
             << checkpoint_ << " (continue with --restart)\n";
 }
 
-void RunInputs::add_text(const std::string& label, const std::string& text) {
-  items_.push_back({label, sha256(text), ""});
+void RunInputs::add_text(const std::string& label, const std::string& text, const std::string& where) {
+  items_.push_back({label, sha256(text), where});
 }
 
 void RunInputs::add_file(const std::string& label, const std::string& path) {
@@ -73,10 +72,14 @@ std::vector<std::string> RunInputs::changed_since(const std::string& fingerprint
   return changed;
 }
 
-std::string RunInputs::path_of(const std::string& label) const {
-  for (const Item& it : items_)
-    if (it.label == label) return it.path;
-  return "";
+std::string RunInputs::describe(const std::vector<std::string>& labels) const {
+  std::string out;
+  for (const std::string& label : labels) {
+    out += (out.empty() ? "" : ", ") + label;
+    for (const Item& it : items_)
+      if (it.label == label && !it.where.empty()) out += " (" + it.where + ")";
+  }
+  return out;
 }
 
 void write_checkpoint_inputs(H5Writer& w, const RunInputs& inputs) {
@@ -87,14 +90,8 @@ void expect_checkpoint_inputs(const H5Reader& r, const RunInputs& inputs) {
   if (!r.has_attr("/", "inputs")) return;
   const std::vector<std::string> changed = inputs.changed_since(r.attr_string("/", "inputs"));
   if (changed.empty()) return;
-  std::ostringstream os;
-  os << r.path() << ": checkpoint written for other inputs; changed since: ";
-  for (size_t i = 0; i < changed.size(); ++i) {
-    const std::string path = inputs.path_of(changed[i]);
-    os << (i ? ", " : "") << changed[i] << (path.empty() ? "" : " (" + path + ")");
-  }
-  os << ".  Delete the checkpoint to run from the start, or restore the inputs that wrote it";
-  throw InputError(os.str());
+  throw InputError(r.path() + ": checkpoint written for other inputs; changed since: " + inputs.describe(changed) +
+                   ".  Delete the checkpoint to run from the start, or restore the inputs that wrote it");
 }
 
 void write_checkpoint_scene(H5Writer& w, const std::string& scene_kind) { w.attr("/", "scene_kind", scene_kind); }

@@ -75,19 +75,20 @@ class RunControl {
 /// SDF), naming the input that changed: continuing would silently mix two runs.
 class RunInputs {
  public:
-  void add_text(const std::string& label, const std::string& text);
+  /// `where`: what the text is made from, for the messages (e.g. "from artery.h5").
+  void add_text(const std::string& label, const std::string& text, const std::string& where = "");
   /// InputError naming the file if it cannot be read (file_sha256).
   void add_file(const std::string& label, const std::string& path);
   /// "label=hash;label=hash;..." in the order added.
   std::string fingerprint() const;
   /// The labelled inputs whose hash differs from (or is missing in) `fingerprint`.
   std::vector<std::string> changed_since(const std::string& fingerprint) const;
-  /// The path of a file input ("" for a text input or an unknown label).
-  std::string path_of(const std::string& label) const;
+  /// "label (where), label, ..." for these labels: a file input's `where` is its path.
+  std::string describe(const std::vector<std::string>& labels) const;
 
  private:
   struct Item {
-    std::string label, hash, path;
+    std::string label, hash, where;
   };
   std::vector<Item> items_;
 };

@@ -432,7 +432,8 @@ RunInputs Deployment::crimp_inputs() const {
   c.insert(c.end(), straight.s().begin(), straight.s().end());
   c.insert(c.end(), {sched_.crimp_end, sched_.r_initial, sched_.r_crimped, sched_.r_open, sched_.flare,
                      sched_.tip_start});
-  in.add_text("catheter", std::string(reinterpret_cast<const char*>(c.data()), c.size() * sizeof(Real)));
+  in.add_text("catheter", std::string(reinterpret_cast<const char*>(c.data()), c.size() * sizeof(Real)),
+              "straight path, radii or tip from " + s_.artery_file);
   return in;
 }
 
@@ -488,15 +489,10 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
   const std::vector<double> sc = r.doubles("/scene", std::vector<long>{10});
   if (kind == "crimp") {
     expect_checkpoint_scene(r, "deployment");
-    const std::vector<std::string> changed = crimp_inputs().changed_since(r.attr_string("/", "crimp_inputs"));
+    const RunInputs crimp = crimp_inputs();
+    const std::vector<std::string> changed = crimp.changed_since(r.attr_string("/", "crimp_inputs"));
     if (!changed.empty()) {
-      std::string what;
-      for (const std::string& c : changed)
-        what += (what.empty() ? "" : ", ") +
-                (c == "catheter" ? "catheter (straight path, radii or tip from " + s_.artery_file + ")"
-                 : c == "stent"  ? "stent (" + s_.stent_file + ")"
-                                 : c);
-      throw InputError(path + ": crimp file written for another crimp; differs: " + what +
+      throw InputError(path + ": crimp file written for another crimp; differs: " + crimp.describe(changed) +
                        ".  A crimp is shared only by runs of the same scene text and stent whose arteries "
                        "give the same straight catheter (docs/deployment.md, \"Shared crimp\")");
     }
