@@ -18,35 +18,47 @@
 namespace braid {
 namespace {
 
+// q(y) = sum_{j=0..11} (-y)^j / (2j + 3), by Estrin's scheme: the same 12 terms as
+// Horner's rule, but the dependent chain is 5 operations deep instead of 24 (the chain
+// was about a third of the kernel's time).
+inline Real series_q(Real y) {
+  const Real y2 = y * y, y4 = y2 * y2;
+  const Real p0 = Real(1.0 / 3) - Real(1.0 / 5) * y;
+  const Real p1 = Real(1.0 / 7) - Real(1.0 / 9) * y;
+  const Real p2 = Real(1.0 / 11) - Real(1.0 / 13) * y;
+  const Real p3 = Real(1.0 / 15) - Real(1.0 / 17) * y;
+  const Real p4 = Real(1.0 / 19) - Real(1.0 / 21) * y;
+  const Real p5 = Real(1.0 / 23) - Real(1.0 / 25) * y;
+  return (p0 + y2 * p1) + y4 * ((p2 + y2 * p3) + y4 * (p4 + y2 * p5));
+}
+
+// Skew part v and cos t of a local rotation Rl: Rl - Rl^T = 2 skew(v), v = sin t n.
+inline void skew_and_cos(const Mat3& Rl, Vec3& v, Real& cs) {
+  v = Real(0.5) * Vec3(Rl(2, 1) - Rl(1, 2), Rl(0, 2) - Rl(2, 0), Rl(1, 0) - Rl(0, 1));
+  cs = Real(0.5) * (Rl(0, 0) + Rl(1, 1) + Rl(2, 2) - 1);
+}
+
+// Largest y = tan^2(t/2) of the series path (t up to ~0.39 rad, the usual local
+// rotations): the truncation after y^11 is then below 1e-18 relative.
+constexpr Real kSeriesMaxY = 0.04;
+
 // Rotation vector of a local rotation Rl and the coefficients of T_s^{-1}:
 // c = (t/2) cot(t/2), d = (1 - c)/t^2.
-// Fast path (t up to ~0.39 rad, the usual local rotations): with x = tan(t/2) =
-// s/(1 + cos t), s = sin t, y = x^2, the series p(y) = atan(x)/x = sum (-y)^k/(2k+1) gives
-// c = p, theta = (2p/(1 + cos t)) v and d = q/(4 p^2) with q = (1 - p)/y: no sqrt, no atan2,
-// no cancellation as t -> 0.  Truncation after y^11 (y < 0.04): relative error < 1e-18.
+// Series path: with x = tan(t/2) = s/(1 + cos t), s = sin t, y = x^2, the series
+// p(y) = atan(x)/x = 1 - y q(y) gives c = p, theta = (2p/(1 + cos t)) v and d = q/(4 p^2):
+// no sqrt, no atan2, no cancellation as t -> 0.
 // Otherwise atan2 on the skew part, and near pi the quaternion-based log.
 inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
-  const Vec3 v = Real(0.5) * Vec3(Rl(2, 1) - Rl(1, 2), Rl(0, 2) - Rl(2, 0), Rl(1, 0) - Rl(0, 1));
-  const Real cs = Real(0.5) * (Rl(0, 0) + Rl(1, 1) + Rl(2, 2) - 1);
+  Vec3 v;
+  Real cs;
+  skew_and_cos(Rl, v, cs);
   const Real s2 = v.squaredNorm();
   const Real w = 1 + cs;
   if (cs > 0) {
     const Real iw = 1 / w;
     const Real y = s2 * iw * iw;
-    if (y < Real(0.04)) {
-      // q = sum_{j=0..11} (-y)^j / (2j + 3), Horner
-      Real q = Real(1.0 / 25);
-      q = -q * y + Real(1.0 / 23);
-      q = -q * y + Real(1.0 / 21);
-      q = -q * y + Real(1.0 / 19);
-      q = -q * y + Real(1.0 / 17);
-      q = -q * y + Real(1.0 / 15);
-      q = -q * y + Real(1.0 / 13);
-      q = -q * y + Real(1.0 / 11);
-      q = -q * y + Real(1.0 / 9);
-      q = -q * y + Real(1.0 / 7);
-      q = -q * y + Real(1.0 / 5);
-      q = -q * y + Real(1.0 / 3);
+    if (y < kSeriesMaxY) {
+      const Real q = series_q(y);
       const Real p = 1 - y * q;
       th = (2 * p * iw) * v;
       c = p;
@@ -67,6 +79,37 @@ inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
     c = Real(0.5) * t / std::tan(Real(0.5) * t);
   }
   d = (1 - c) / (t * t);
+}
+
+// log_tangent of both element ends.  When both take the series path (nearly always),
+// the four divisions of two separate calls become two.
+inline void log_tangent_pair(const Mat3& La, const Mat3& Lb, Vec3& tha, Real& ca, Real& da,
+                             Vec3& thb, Real& cb, Real& db) {
+  Vec3 va, vb;
+  Real csa, csb;
+  skew_and_cos(La, va, csa);
+  skew_and_cos(Lb, vb, csb);
+  if (csa > 0 && csb > 0) {
+    const Real wa = 1 + csa, wb = 1 + csb;
+    const Real iwab = 1 / (wa * wb);
+    const Real iwa = wb * iwab, iwb = wa * iwab;
+    const Real ya = va.squaredNorm() * iwa * iwa, yb = vb.squaredNorm() * iwb * iwb;
+    if (ya < kSeriesMaxY && yb < kSeriesMaxY) {
+      const Real qa = series_q(ya), qb = series_q(yb);
+      const Real pa = 1 - ya * qa, pb = 1 - yb * qb;
+      tha = (2 * pa * iwa) * va;
+      thb = (2 * pb * iwb) * vb;
+      ca = pa;
+      cb = pb;
+      const Real pa2 = pa * pa, pb2 = pb * pb;
+      const Real quarter_ipp = Real(0.25) / (pa2 * pb2);
+      da = qa * pb2 * quarter_ipp;
+      db = qb * pa2 * quarter_ipp;
+      return;
+    }
+  }
+  log_tangent(La, tha, ca, da);
+  log_tangent(Lb, thb, cb, db);
 }
 
 inline Vec3 tangent_inverse_transpose_times(const Vec3& th, Real c, Real d, const Vec3& m) {
@@ -177,19 +220,20 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Mat3& Ra, const Mat3& Rb, ElementForces& out) {
   // Same algebra as local_deformations / local_energy / local_forces, written with
-  // reciprocals (divisions dominate otherwise).
+  // reciprocals (divisions dominate otherwise): with S = |dx x q| = l qbar2, one division
+  // gives 1/l, 1/S and 1/l0.
   const Vec3 dx = xb - xa;
-  const Real l = dx.norm();
-  const Real inv_l = 1 / l;
-  const Vec3 r1 = dx * inv_l;
   const Vec3 qa2 = Ra.col(1), qb2v = Rb.col(1);
   const Vec3 q = Real(0.5) * (qa2 + qb2v);
-  const Vec3 s3 = r1.cross(q);
-  const Real qbar2 = s3.norm();
-  const Real inv_q2 = 1 / qbar2;
-  const Vec3 r3 = s3 * inv_q2;
+  const Vec3 s3 = dx.cross(q);
+  const Real l = dx.norm(), S = s3.norm(), l0 = e.rest_length;
+  const Real inv_lSl0 = 1 / (l * S * l0);
+  const Real inv_l = S * l0 * inv_lSl0, inv_S = l * l0 * inv_lSl0, inv_l0 = l * S * inv_lSl0;
+  const Vec3 r1 = dx * inv_l;
+  const Vec3 r3 = s3 * inv_S;
   const Vec3 r2 = r3.cross(r1);
   const Real qbar1 = q.dot(r1);
+  const Real inv_q2 = l * inv_S;  // 1 / qbar2
   Mat3 Rr;
   Rr.col(0) = r1;
   Rr.col(1) = r2;
@@ -197,10 +241,8 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 
   Vec3 tha, thb;
   Real ca, da, cb, db;
-  log_tangent(Rr.transpose() * Ra, tha, ca, da);
-  log_tangent(Rr.transpose() * Rb, thb, cb, db);
+  log_tangent_pair(Rr.transpose() * Ra, Rr.transpose() * Rb, tha, ca, da, thb, cb, db);
 
-  const Real inv_l0 = 1 / e.rest_length;
   const Real u = l - e.rest_length;
   const Vec3 Da = tha - e.theta0_a, Db = thb - e.theta0_b;
   // energies (eq. 1 integrated: linear axial/torsion, cubic Hermite bending)

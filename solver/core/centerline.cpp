@@ -1,6 +1,7 @@
 #include "core/centerline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/errors.h"
@@ -116,22 +117,46 @@ Centerline::Projection Centerline::project_range(const Vec3& x, int first, int l
 Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
   const int last = static_cast<int>(p_.size()) - 2;
   if (hint < 0 || hint > last) return project_near(x);
-  Projection best = project_segment(x, hint, true);
+  // The walk compares squared distances (the same t and point as project_segment; the
+  // square root only for the answer): two to three segments per call, nearly every
+  // node and force evaluation of the catheter contact.
+  auto trial = [&](int i, Real& t) {
+    const Vec3 d = p_[i + 1] - p_[i];
+    t = (x - p_[i]).dot(d) / d.squaredNorm();
+    const Real lo = i == 0 ? -std::numeric_limits<Real>::infinity() : 0;
+    const Real hi = i == last ? std::numeric_limits<Real>::infinity() : 1;
+    t = std::clamp(t, lo, hi);
+    return (x - (p_[i] + t * (p_[i + 1] - p_[i]))).squaredNorm();
+  };
+  int best = hint;
+  Real best_t;
+  Real best_d2 = trial(hint, best_t);
   // Walk down while the lower neighbour is at least as close (ties go to the lower
   // index, as in the full scan), then up while the upper one is strictly closer.
-  while (best.segment > 0) {
-    const Projection p = project_segment(x, best.segment - 1, true);
-    if (!(p.distance <= best.distance)) break;
-    best = p;
+  while (best > 0) {
+    Real t;
+    const Real d2 = trial(best - 1, t);
+    if (!(d2 <= best_d2)) break;
+    best = best - 1;
+    best_t = t;
+    best_d2 = d2;
   }
-  if (best.segment == hint) {
-    while (best.segment < last) {
-      const Projection p = project_segment(x, best.segment + 1, true);
-      if (!(p.distance < best.distance)) break;
-      best = p;
+  if (best == hint) {
+    while (best < last) {
+      Real t;
+      const Real d2 = trial(best + 1, t);
+      if (!(d2 < best_d2)) break;
+      best = best + 1;
+      best_t = t;
+      best_d2 = d2;
     }
   }
-  return best;
+  Projection pr;
+  pr.point = p_[best] + best_t * (p_[best + 1] - p_[best]);
+  pr.distance = std::sqrt(best_d2);
+  pr.segment = best;
+  pr.s = s_[best] + best_t * (s_[best + 1] - s_[best]);
+  return pr;
 }
 
 }  // namespace braid

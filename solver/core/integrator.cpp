@@ -39,6 +39,16 @@ Integrator::Integrator(const RodModel& model, RodState& state, const IntegratorS
       ++count[k];
     }
   for (int i = 0; i < n; ++i) length_scale_[i] = count[i] ? length_scale_[i] / count[i] : 1;
+  // Reciprocals for the per-step node loops (multiplications instead of divisions).  The
+  // masses are checked to be positive in initialize().
+  inv_mass_.resize(n);
+  inv_inertia_.resize(n);
+  inv_length2_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    inv_mass_[i] = 1 / model.node_mass[i];
+    inv_inertia_[i] = 1 / model.node_inertia[i];
+    inv_length2_[i] = 1 / (length_scale_[i] * length_scale_[i]);
+  }
   a_.assign(n, Vec3::Zero());
   alpha_.assign(n, Vec3::Zero());
 }
@@ -179,58 +189,35 @@ Real Integrator::step(Real dt_limit) {
       }
     }
     evaluate(trial_, h, trial_force_, trial_energies_);
-    // corrector and error estimate
+    // corrector, error estimate (squared per node: one square root for the largest), and (for an accepted step; rejections are rare) each
+    // node's damping work, or support work for fixed nodes, and the finiteness check: one
+    // pass over the nodes
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
     node_eta_.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+    node_energy_.resize(n);
+    int bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
     for (int i = 0; i < n; ++i) {
       Real e = 0;
       if (!fixed_x_[i]) {
-        const Vec3 fm = trial_force_.f[i] / model_.node_mass[i];
+        const Vec3 fm = trial_force_.f[i] * inv_mass_[i];
         const Vec3 v1 = (state_.v[i] + Real(0.5) * h * (a_[i] + fm)) * damp;
         trial_.v[i] = v1;
         a1[i] = fm - psi * v1;
-        e = (a1[i] - a_[i]).norm() / length_scale_[i];
+        e = (a1[i] - a_[i]).squaredNorm() * inv_length2_[i];
       } else {
         a1[i].setZero();
       }
       if (!fixed_r_[i]) {
-        const Vec3 mj = trial_force_.m[i] / model_.node_inertia[i];
+        const Vec3 mj = trial_force_.m[i] * inv_inertia_[i];
         const Vec3 w1 = (state_.w[i] + Real(0.5) * h * (alpha_[i] + mj)) * damp;
         trial_.w[i] = w1;
         al1[i] = mj - psi * w1;
-        e = std::max(e, (al1[i] - alpha_[i]).norm());
+        e = std::max(e, (al1[i] - alpha_[i]).squaredNorm());
       } else {
         al1[i].setZero();
       }
       node_eta_[i] = e;
-    }
-    Real eta = 0;
-    int worst = -1;  // first node with the largest error estimate (step-collapse diagnosis)
-    for (int i = 0; i < n; ++i)
-      if (node_eta_[i] > eta) {
-        eta = node_eta_[i];
-        worst = i;
-      }
-    eta *= h * h / (6 * settings_.tolerance);
-    if (adaptive && eta > 1 && h > settings_.dt_min) {
-      ++rejected_;
-      dt_ = h * std::max(Real(0.2), settings_.safety * std::pow(eta, Real(-1) / 3));
-      if (dt_ < settings_.dt_min) {
-        std::ostringstream os;
-        os << "time step collapsed below dt_min = " << settings_.dt_min << " s at t = " << state_.time
-           << " s (error estimate " << eta << " x tolerance, largest at node " << worst << ")";
-        throw InstabilityError(os.str());
-      }
-      continue;
-    }
-    // accept: each node's damping work (or support work, for fixed nodes) in parallel,
-    // summed in node order with the same operations as a serial loop, so the totals are
-    // bitwise the same at any thread count
-    int bad = n;
-    node_energy_.resize(n);
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
-    for (int i = 0; i < n; ++i) {
       if (!finite(trial_.x[i]) || !finite(trial_.v[i]) || !finite(trial_.w[i]) ||
           !std::isfinite(trial_.q[i].w()))
         bad = std::min(bad, i);
@@ -248,13 +235,16 @@ Real Integrator::step(Real dt_limit) {
         nw.rotation = Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
       }
     }
-    if (bad < n) {
-      if (!finite(trial_.x[bad]) || !finite(trial_.v[bad]))
-        throw InstabilityError(at(bad, "non-finite position/velocity", trial_.time));
-      throw InstabilityError(at(bad, "non-finite orientation/angular velocity", trial_.time));
-    }
+    // the largest error estimate and the node works, summed in node order with the same
+    // operations as a serial loop (so bitwise the same at any thread count)
+    Real eta = 0;
+    int worst = -1;  // first node with the largest error estimate (step-collapse diagnosis)
     Real dissipated = 0, support = 0;
     for (int i = 0; i < n; ++i) {
+      if (node_eta_[i] > eta) {
+        eta = node_eta_[i];
+        worst = i;
+      }
       const NodeWork& nw = node_energy_[i];
       if (!fixed_x_[i])
         dissipated += nw.translation;
@@ -264,6 +254,24 @@ Real Integrator::step(Real dt_limit) {
         dissipated += nw.rotation;
       else
         support -= nw.rotation;
+    }
+    eta = std::sqrt(eta) * (h * h / (6 * settings_.tolerance));
+    if (adaptive && eta > 1 && h > settings_.dt_min) {
+      ++rejected_;
+      dt_ = h * std::max(Real(0.2), settings_.safety * std::pow(eta, Real(-1) / 3));
+      if (dt_ < settings_.dt_min) {
+        std::ostringstream os;
+        os << "time step collapsed below dt_min = " << settings_.dt_min << " s at t = " << state_.time
+           << " s (error estimate " << eta << " x tolerance, largest at node " << worst << ")";
+        throw InstabilityError(os.str());
+      }
+      continue;
+    }
+    // accept
+    if (bad < n) {
+      if (!finite(trial_.x[bad]) || !finite(trial_.v[bad]))
+        throw InstabilityError(at(bad, "non-finite position/velocity", trial_.time));
+      throw InstabilityError(at(bad, "non-finite orientation/angular velocity", trial_.time));
     }
     damping_dissipated_ += dissipated;
     support_work_ += support;

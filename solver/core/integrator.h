@@ -135,6 +135,7 @@ class Integrator {
   const Kinematics* kinematics_ = nullptr;
   std::vector<char> fixed_x_, fixed_r_;
   std::vector<Real> length_scale_;
+  std::vector<Real> inv_mass_, inv_inertia_, inv_length2_;  ///< 1/m, 1/J, 1/l^2 per node
   std::vector<Vec3> a_, alpha_, a_next_, alpha_next_;
   NodalForces force_, trial_force_;
   ElementEnergies element_energies_, trial_energies_;

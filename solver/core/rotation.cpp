@@ -16,12 +16,14 @@ Vec3 vee(const Mat3& A) {
 
 Quat quat_exp(const Vec3& theta) {
   const Real t2 = theta.squaredNorm();
-  const Real t = std::sqrt(t2);
   Real s, c;  // sin(t/2)/t and cos(t/2)
-  if (t < 1e-4) {
-    s = Real(0.5) - t2 / 48;  // sin(t/2)/t = 1/2 - t^2/48 + O(t^4)
-    c = 1 - t2 / 8;
+  if (t2 < 1e-4) {
+    // Taylor series (t < 0.01; the next terms are below 1e-19 relative): no sqrt, sin or
+    // cos for the per-step rotation increments, which are far smaller.
+    s = Real(0.5) - t2 * (Real(1.0 / 48) - t2 * (Real(1.0 / 3840) - t2 * Real(1.0 / 645120)));
+    c = 1 - t2 * (Real(1.0 / 8) - t2 * (Real(1.0 / 384) - t2 * (Real(1.0 / 46080) - t2 * Real(1.0 / 10321920))));
   } else {
+    const Real t = std::sqrt(t2);
     s = std::sin(Real(0.5) * t) / t;
     c = std::cos(Real(0.5) * t);
   }
@@ -74,6 +76,16 @@ Mat3 tangent_inverse(const Vec3& theta) {
   return c * Mat3::Identity() + d * theta * theta.transpose() - Real(0.5) * skew(theta);
 }
 
-Quat rotate_spatial(const Quat& q, const Vec3& w) { return (quat_exp(w) * q).normalized(); }
+Quat rotate_spatial(const Quat& q, const Vec3& w) {
+  Quat r = quat_exp(w) * q;
+  // Re-normalise: for |r|^2 = 1 + e with |e| < 1e-8 (always, for unit inputs) one Newton
+  // step for 1/sqrt, (3 - |r|^2)/2, is exact to O(e^2) and costs no sqrt or division.
+  const Real n2 = r.squaredNorm();
+  if (std::abs(n2 - 1) < 1e-8)
+    r.coeffs() *= Real(0.5) * (3 - n2);
+  else
+    r.normalize();
+  return r;
+}
 
 }  // namespace braid

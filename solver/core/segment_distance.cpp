@@ -68,8 +68,7 @@ SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, rr = p0 - q0;
   const Real a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(rr);
   const Real scale2 = std::max({a, e, rr.squaredNorm()});
-  SegmentClosest r;
-  overlap(p0, d1, a, q0, q1, r);
+  SegmentClosest r;  // the overlap interval only on the parallel path (segment_overlap_point)
   const bool p_point = a <= kTiny * scale2, q_point = e <= kTiny * scale2;
   if (p_point && q_point) {
     r.s = r.t = 0;

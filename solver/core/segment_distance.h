@@ -20,7 +20,8 @@ struct SegmentClosest {
   /// 0 also when a segment is degenerate).
   Real sin_angle = 0;
   /// Overlap of Q projected onto P's line, in P's parameter, clipped to [0, 1]
-  /// (overlap_hi < overlap_lo when they do not overlap).  Always filled.
+  /// (overlap_hi < overlap_lo when they do not overlap).  Filled by segment_overlap_point,
+  /// so by segment_closest only when it takes the parallel rule; otherwise [0, -1].
   Real overlap_lo = 0, overlap_hi = -1;
 };
 

@@ -114,6 +114,40 @@ TEST(BeamElement, TransformationMatrixMatchesKernel) {
   }
 }
 
+// Every combination of the kernel's paths for the two ends (series for small local
+// rotations, atan2 beyond tan^2(t/2) = 0.04, the quaternion log near pi): local end
+// rotations of 0 to 3 rad, each end independently, against the B-matrix form.
+TEST(BeamElement, KernelMatchesTransformationMatrixOnEveryPathPair) {
+  const Real angles[] = {0.0, 1e-3, 0.1, 0.38, 0.41, 1.2, 3.0};
+  const Vec3 axis_a = Vec3(0.3, 1, -0.4).normalized(), axis_b = Vec3(-0.7, 0.2, 1).normalized();
+  const Section s = test_section(1.0);
+  Element e;
+  e.nodes = {0, 1};
+  e.rest_length = 1.1;
+  e.theta0_a = Vec3(0.01, -0.02, 0.03);
+  e.theta0_b = Vec3(-0.02, 0.01, 0.02);
+  const Vec3 xa(0.1, -0.2, 0.3), xb(1.2, 0.1, 0.2);
+  const Quat chord = Quat::FromTwoVectors(Vec3::UnitX(), (xb - xa).normalized());
+  int n = 0;
+  for (Real ta : angles)
+    for (Real tb : angles) {
+      const Mat3 Ra = (quat_exp(ta * axis_a) * chord).normalized().toRotationMatrix();
+      const Mat3 Rb = (quat_exp(tb * axis_b) * chord).normalized().toRotationMatrix();
+      const auto loc = local_deformations(e, xa, xb, Ra, Rb);
+      const Eigen::Matrix<Real, 12, 1> fg =
+          transformation_matrix(e, xa, xb, Ra, Rb) * local_forces(s, e.rest_length, loc);
+      ElementForces f;
+      beam_forces(s, e, xa, xb, Ra, Rb, f);
+      Eigen::Matrix<Real, 12, 1> force;
+      force << f.f_a, f.m_a, f.f_b, f.m_b;
+      EXPECT_LT((fg + force).norm(), 1e-12 * fg.norm()) << "angles " << ta << ", " << tb;
+      const Real E = beam_energy(s, e, xa, xb, Quat(Ra), Quat(Rb));
+      EXPECT_NEAR(f.stretch + f.bend + f.twist, E, 1e-13 * E) << "angles " << ta << ", " << tb;
+      ++n;
+    }
+  EXPECT_EQ(n, 49);
+}
+
 // Rigid translation and a 170 degree rotation about a skew axis of a curved element leave
 // zero local deformation, force and energy.
 TEST(BeamElement, RigidMotionIsStressFree) {

@@ -54,3 +54,23 @@ TEST(Rotation, SkewVee) {
   EXPECT_LT((skew(a) * b - a.cross(b)).norm(), 1e-15);
   EXPECT_LT((vee(skew(a)) - a).norm(), 1e-15);
 }
+
+// quat_exp's series branch (t < 0.01) against sin/cos in long double, on both sides of
+// the switch; and rotate_spatial keeps unit length to rounding over a million updates.
+TEST(Rotation, ExpSeriesBranchIsExactToRounding) {
+  for (Real t : {1e-9, 1e-5, 1e-3, 5e-3, 0.0099999, 0.0100001, 0.02}) {
+    const Vec3 th = t * Vec3(2, -1, 2) / 3;
+    const Quat q = quat_exp(th);
+    const long double lt = t;
+    const long double c = std::cos(lt / 2), s = std::sin(lt / 2) / lt;
+    EXPECT_NEAR(q.w(), static_cast<Real>(c), 2e-16) << "t = " << t;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(q.vec()(i), static_cast<Real>(s * th(i)), 2e-16 * std::abs(th(i)) + 1e-300) << "t = " << t;
+  }
+  Quat q = Quat::Identity();
+  const Vec3 w(3e-5, -1e-5, 2e-5);
+  for (int i = 0; i < 1000000; ++i) q = rotate_spatial(q, w);
+  EXPECT_NEAR(q.squaredNorm(), 1.0, 1e-14);
+  // one million equal increments = one rotation by 1e6 w
+  EXPECT_LT((q.toRotationMatrix() - rotation_exp(1e6 * w)).norm(), 1e-9);
+}
