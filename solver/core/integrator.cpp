@@ -189,11 +189,10 @@ Real Integrator::step(Real dt_limit) {
       }
     }
     evaluate(trial_, h, trial_force_, trial_energies_);
-    // corrector, error estimate (squared per node: one square root for the largest), and (for an accepted step; rejections are rare) each
-    // node's damping work, or support work for fixed nodes, and the finiteness check: one
-    // pass over the nodes
+    // One pass over the nodes: corrector, error estimate (squared: one square root, for the
+    // largest), the finiteness check and, for an accepted step (rejections are rare), each
+    // node's damping work, or the support work of its prescribed DOFs.
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
-    node_eta_.resize(n);
     node_energy_.resize(n);
     int bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
@@ -217,43 +216,54 @@ Real Integrator::step(Real dt_limit) {
       } else {
         al1[i].setZero();
       }
-      node_eta_[i] = e;
       if (!finite(trial_.x[i]) || !finite(trial_.v[i]) || !finite(trial_.w[i]) ||
           !std::isfinite(trial_.q[i].w()))
         bad = std::min(bad, i);
       const Vec3 dx = trial_.x[i] - state_.x[i];
       NodeWork& nw = node_energy_[i];
+      nw.eta = e;
+      nw.dissipated = nw.support = 0;
       if (!fixed_x_[i])
-        nw.translation = psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
+        nw.dissipated += psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
       else
-        nw.translation = Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
+        nw.support -= Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
       if (!fixed_r_[i]) {
         const Vec3 dth = h * state_.w[i] + h2 * alpha_[i];
-        nw.rotation = psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
+        nw.dissipated += psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
       } else {
         const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
-        nw.rotation = Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
+        nw.support -= Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
       }
     }
-    // the largest error estimate and the node works, summed in node order with the same
-    // operations as a serial loop (so bitwise the same at any thread count)
+    // The largest error estimate (first node on ties) and the node works, reduced over
+    // fixed blocks of nodes and then the blocks in order: the same operations at any
+    // thread count, so the totals are bitwise reproducible.
+    const int nblocks = (n + kReduceBlock - 1) / kReduceBlock;
+    block_.resize(nblocks);
+#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+    for (int b = 0; b < nblocks; ++b) {
+      BlockSum r;
+      for (int i = b * kReduceBlock; i < std::min(n, (b + 1) * kReduceBlock); ++i) {
+        const NodeWork& nw = node_energy_[i];
+        if (nw.eta > r.eta) {
+          r.eta = nw.eta;
+          r.worst = i;
+        }
+        r.dissipated += nw.dissipated;
+        r.support += nw.support;
+      }
+      block_[b] = r;
+    }
     Real eta = 0;
     int worst = -1;  // first node with the largest error estimate (step-collapse diagnosis)
     Real dissipated = 0, support = 0;
-    for (int i = 0; i < n; ++i) {
-      if (node_eta_[i] > eta) {
-        eta = node_eta_[i];
-        worst = i;
+    for (const BlockSum& r : block_) {
+      if (r.eta > eta) {
+        eta = r.eta;
+        worst = r.worst;
       }
-      const NodeWork& nw = node_energy_[i];
-      if (!fixed_x_[i])
-        dissipated += nw.translation;
-      else
-        support -= nw.translation;
-      if (!fixed_r_[i])
-        dissipated += nw.rotation;
-      else
-        support -= nw.rotation;
+      dissipated += r.dissipated;
+      support += r.support;
     }
     eta = std::sqrt(eta) * (h * h / (6 * settings_.tolerance));
     if (adaptive && eta > 1 && h > settings_.dt_min) {

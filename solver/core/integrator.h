@@ -143,9 +143,17 @@ class Integrator {
   RodState trial_;
   // Per-node scratch of the parallel node loops (reduced in node order afterwards).
   struct NodeWork {
-    Real translation = 0, rotation = 0;
+    Real eta = 0;         ///< squared error measure of the node
+    Real dissipated = 0;  ///< damping work of the free DOFs
+    Real support = 0;     ///< work of the supports on the prescribed DOFs
   };
-  std::vector<Real> node_eta_;
+  struct BlockSum {
+    Real eta = 0;
+    int worst = -1;
+    Real dissipated = 0, support = 0;
+  };
+  static constexpr int kReduceBlock = 256;
+  std::vector<BlockSum> block_;
   std::vector<NodeWork> node_energy_;
   /// Node loops run on several threads from this many nodes (below it the fork costs more).
   static constexpr int kParallelNodes = 2048;

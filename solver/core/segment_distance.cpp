@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace braid {
 
@@ -64,12 +65,13 @@ SegmentClosest segment_overlap_point(const Vec3& p0, const Vec3& p1, const Vec3&
 }
 
 SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
-                               Real parallel_sin) {
+                               Real parallel_sin, Real reach) {
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, rr = p0 - q0;
   const Real a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(rr);
   const Real scale2 = std::max({a, e, rr.squaredNorm()});
   SegmentClosest r;  // the overlap interval only on the parallel path (segment_overlap_point)
   const bool p_point = a <= kTiny * scale2, q_point = e <= kTiny * scale2;
+  Real denom = 0;  // |d1 x d2|^2 when both are segments
   if (p_point && q_point) {
     r.s = r.t = 0;
   } else if (p_point) {
@@ -82,9 +84,9 @@ SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
       r.s = clamp01(-c / a);
     } else {
       const Real b = d1.dot(d2);
-      const Real denom = a * e - b * b;  // = |d1 x d2|^2 >= 0
-      r.sin_angle = std::sqrt(std::max(Real(0), denom / (a * e)));
-      if (r.sin_angle <= parallel_sin) return segment_overlap_point(p0, p1, q0, q1);
+      denom = a * e - b * b;
+      // |sin angle| <= parallel_sin, without the square root and division
+      if (denom <= parallel_sin * parallel_sin * (a * e)) return segment_overlap_point(p0, p1, q0, q1);
       // Closest point of the infinite lines, clamped to P, then Q fitted and P re-fitted.
       r.s = clamp01((b * f - c * e) / denom);
       const Real tn = b * r.s + f;
@@ -99,7 +101,15 @@ SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
       }
     }
   }
-  finish(p0, d1, q0, d2, r);
+  r.point_p = p0 + r.s * d1;
+  r.point_q = q0 + r.t * d2;
+  const Real dist2 = (r.point_p - r.point_q).squaredNorm();
+  if (dist2 >= reach * reach) {  // out of reach: no square roots
+    r.distance = std::numeric_limits<Real>::infinity();
+    return r;
+  }
+  r.distance = std::sqrt(dist2);
+  if (!p_point && !q_point) r.sin_angle = std::sqrt(std::max(Real(0), denom / (a * e)));
   return r;
 }
 

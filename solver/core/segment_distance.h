@@ -7,6 +7,8 @@
 //    smoothly as parallel wires slide), together with the overlap interval.
 #pragma once
 
+#include <limits>
+
 #include "core/types.h"
 
 namespace braid {
@@ -26,9 +28,12 @@ struct SegmentClosest {
 };
 
 /// Closest points; `parallel_sin` is the |sin angle| below which the segments are
-/// treated as parallel (overlap midpoint rule).
+/// treated as parallel (overlap midpoint rule).  When the closest distance is >= `reach`
+/// (and the segments are not parallel) only s, t and the points are filled and distance
+/// is +inf: the narrow phase's test without square roots.
 SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
-                               Real parallel_sin = 1e-6);
+                               Real parallel_sin = 1e-6,
+                               Real reach = std::numeric_limits<Real>::infinity());
 
 /// Closest parameters when the overlap midpoint rule is forced (used for the parallel
 /// line-contact weighting of wire_contact even at small non-zero angles): s = midpoint

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/segment_distance.h"
@@ -122,4 +123,32 @@ TEST(SegmentDistance, NearlyParallelIsContinuous) {
     }
     prev = r.distance;
   }
+}
+
+// The narrow phase's reach: within it, every field equals the call without a reach; beyond
+// it, distance is +inf (random segments at the stent scale, reaches around the distance).
+TEST(SegmentDistance, ReachGivesTheSameAnswerOrInfinity) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<Real> u(-1.5e-4, 1.5e-4);
+  auto rv = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  int within = 0, beyond = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 p0 = rv(), p1 = rv(), q0 = rv(), q1 = rv();
+    const SegmentClosest full = segment_closest(p0, p1, q0, q1);
+    const Real reach = full.distance * (k % 2 ? 1.01 : 0.99);
+    const SegmentClosest r = segment_closest(p0, p1, q0, q1, 1e-6, reach);
+    if (k % 2) {
+      ++within;
+      EXPECT_EQ(r.distance, full.distance);
+      EXPECT_EQ(r.s, full.s);
+      EXPECT_EQ(r.t, full.t);
+      EXPECT_EQ(r.sin_angle, full.sin_angle);
+      EXPECT_EQ(r.point_p, full.point_p);
+    } else {
+      ++beyond;
+      EXPECT_EQ(r.distance, std::numeric_limits<Real>::infinity());
+    }
+  }
+  EXPECT_EQ(within, 1000);
+  EXPECT_EQ(beyond, 1000);
 }
