@@ -12,6 +12,7 @@
 #include "core/beam_element.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "core/rotation.h"
 
@@ -79,37 +80,6 @@ inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
     c = Real(0.5) * t / std::tan(Real(0.5) * t);
   }
   d = (1 - c) / (t * t);
-}
-
-// log_tangent of both element ends.  When both take the series path (nearly always),
-// the four divisions of two separate calls become two.
-inline void log_tangent_pair(const Mat3& La, const Mat3& Lb, Vec3& tha, Real& ca, Real& da,
-                             Vec3& thb, Real& cb, Real& db) {
-  Vec3 va, vb;
-  Real csa, csb;
-  skew_and_cos(La, va, csa);
-  skew_and_cos(Lb, vb, csb);
-  if (csa > 0 && csb > 0) {
-    const Real wa = 1 + csa, wb = 1 + csb;
-    const Real iwab = 1 / (wa * wb);
-    const Real iwa = wb * iwab, iwb = wa * iwab;
-    const Real ya = va.squaredNorm() * iwa * iwa, yb = vb.squaredNorm() * iwb * iwb;
-    if (ya < kSeriesMaxY && yb < kSeriesMaxY) {
-      const Real qa = series_q(ya), qb = series_q(yb);
-      const Real pa = 1 - ya * qa, pb = 1 - yb * qb;
-      tha = (2 * pa * iwa) * va;
-      thb = (2 * pb * iwb) * vb;
-      ca = pa;
-      cb = pb;
-      const Real pa2 = pa * pa, pb2 = pb * pb;
-      const Real quarter_ipp = Real(0.25) / (pa2 * pb2);
-      da = qa * pb2 * quarter_ipp;
-      db = qb * pa2 * quarter_ipp;
-      return;
-    }
-  }
-  log_tangent(La, tha, ca, da);
-  log_tangent(Lb, thb, cb, db);
 }
 
 inline Vec3 tangent_inverse_transpose_times(const Vec3& th, Real c, Real d, const Vec3& m) {
@@ -217,56 +187,294 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
   beam_forces(s, e, xa, xb, Mat3(qa.toRotationMatrix()), Mat3(qb.toRotationMatrix()), out);
 }
 
+// ---------------------------------------------------------------------------------------
+// The kernel, written once for a lane type T: Real (one element) or Pack2 (two elements in
+// the two lanes of an SSE2 register, GCC/Clang vector extension).  Each lane performs the
+// same IEEE operations in the same order as the scalar instance, so the pair kernel's
+// results are bitwise those of two scalar calls (no FMA contraction on x86-64's baseline).
+// Same algebra as local_deformations / local_energy / local_forces, written with
+// reciprocals (divisions dominate otherwise): with S = |dx x q| = l qbar2 one division
+// gives 1/l, 1/S and 1/l0, and one division each gives both ends' 1/(1 + cos t) and
+// 1/p^2 on the series path.
+namespace {
+
+#if defined(__GNUC__)
+typedef double Pack2 __attribute__((vector_size(16)));
+constexpr bool kHavePack2 = true;
+#else
+using Pack2 = Real;  // no vector extension: the pair kernel is not used
+constexpr bool kHavePack2 = false;
+#endif
+
+template <class T>
+inline T splat(Real c) {
+  if constexpr (std::is_same_v<T, Real>) {
+    return c;
+  } else {
+    return T{c, c};
+  }
+}
+template <class T>
+inline T vsqrt(T x) {
+  if constexpr (std::is_same_v<T, Real>) {
+    return std::sqrt(x);
+  } else {
+#if defined(__SSE2__)
+    return __builtin_ia32_sqrtpd(x);
+#else
+    return T{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+  }
+}
+template <class T, class M>
+inline bool all_lanes(M m) {
+  if constexpr (std::is_same_v<T, Real>) {
+    return m;
+  } else {
+    return m[0] && m[1];
+  }
+}
+template <class T>
+inline T dot3(const T* a, const T* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+inline void cross3(const T* a, const T* b, T* c) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// Inputs and outputs of one lane set.  Matrices column-major (Eigen's layout): R[3 j + i].
+template <class T>
+struct KernelIn {
+  T xa[3], xb[3], Ra[9], Rb[9], th0a[3], th0b[3], l0, EA, GJ, EI;
+};
+template <class T>
+struct KernelOut {
+  T f[3], ma[3], mb[3], stretch, bend, twist;  // f = force on a; on b it is -f
+};
+// Everything up to the local rotations.
+template <class T>
+struct Frame {
+  T r1[3], r2[3], r3[3], q[3], l, inv_l, inv_l0, inv_q2, qbar1, La[9], Lb[9];
+};
+
+template <class T>
+inline void element_frame_k(const KernelIn<T>& in, Frame<T>& F) {
+  const T half = splat<T>(0.5);
+  T dx[3], s3[3];
+  for (int k = 0; k < 3; ++k) {
+    dx[k] = in.xb[k] - in.xa[k];
+    F.q[k] = half * (in.Ra[3 + k] + in.Rb[3 + k]);
+  }
+  cross3(dx, F.q, s3);
+  const T l = vsqrt(dot3(dx, dx)), S = vsqrt(dot3(s3, s3)), l0 = in.l0;
+  const T inv = splat<T>(1) / (l * S * l0);
+  const T inv_S = l * l0 * inv;
+  F.l = l;
+  F.inv_l = S * l0 * inv;
+  F.inv_l0 = l * S * inv;
+  for (int k = 0; k < 3; ++k) {
+    F.r1[k] = dx[k] * F.inv_l;
+    F.r3[k] = s3[k] * inv_S;
+  }
+  cross3(F.r3, F.r1, F.r2);
+  F.qbar1 = dot3(F.q, F.r1);
+  F.inv_q2 = l * inv_S;
+  const T* r[3] = {F.r1, F.r2, F.r3};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      F.La[3 * j + i] = dot3(r[i], in.Ra + 3 * j);
+      F.Lb[3 * j + i] = dot3(r[i], in.Rb + 3 * j);
+    }
+}
+
+template <class T>
+inline T series_q_k(T y) {
+  const T y2 = y * y, y4 = y2 * y2;
+  const T p0 = splat<T>(1.0 / 3) - splat<T>(1.0 / 5) * y;
+  const T p1 = splat<T>(1.0 / 7) - splat<T>(1.0 / 9) * y;
+  const T p2 = splat<T>(1.0 / 11) - splat<T>(1.0 / 13) * y;
+  const T p3 = splat<T>(1.0 / 15) - splat<T>(1.0 / 17) * y;
+  const T p4 = splat<T>(1.0 / 19) - splat<T>(1.0 / 21) * y;
+  const T p5 = splat<T>(1.0 / 23) - splat<T>(1.0 / 25) * y;
+  return (p0 + y2 * p1) + y4 * ((p2 + y2 * p3) + y4 * (p4 + y2 * p5));
+}
+
+// Both ends' log and T_s^{-T} coefficients on the series path (see log_tangent); false
+// when some lane's end rotation is outside it (nothing is then set).
+template <class T>
+inline bool local_logs_series(const Frame<T>& F, T* tha, T& ca, T& da, T* thb, T& cb, T& db) {
+  const T half = splat<T>(0.5), one = splat<T>(1);
+  const T* La = F.La;
+  const T* Lb = F.Lb;
+  const T va[3] = {half * (La[5] - La[7]), half * (La[6] - La[2]), half * (La[1] - La[3])};
+  const T vb[3] = {half * (Lb[5] - Lb[7]), half * (Lb[6] - Lb[2]), half * (Lb[1] - Lb[3])};
+  const T csa = half * (La[0] + La[4] + La[8] - one), csb = half * (Lb[0] + Lb[4] + Lb[8] - one);
+  const T zero = splat<T>(0);
+  if (!all_lanes<T>((csa > zero) & (csb > zero))) return false;
+  const T wa = one + csa, wb = one + csb;
+  const T iwab = one / (wa * wb);
+  const T iwa = wb * iwab, iwb = wa * iwab;
+  const T ya = dot3(va, va) * iwa * iwa, yb = dot3(vb, vb) * iwb * iwb;
+  const T ymax = splat<T>(kSeriesMaxY);
+  if (!all_lanes<T>((ya < ymax) & (yb < ymax))) return false;
+  const T qa = series_q_k(ya), qb = series_q_k(yb);
+  const T pa = one - ya * qa, pb = one - yb * qb;
+  const T two = splat<T>(2);
+  const T ka = two * pa * iwa, kb = two * pb * iwb;
+  for (int k = 0; k < 3; ++k) {
+    tha[k] = ka * va[k];
+    thb[k] = kb * vb[k];
+  }
+  ca = pa;
+  cb = pb;
+  const T pa2 = pa * pa, pb2 = pb * pb;
+  const T quarter_ipp = splat<T>(0.25) / (pa2 * pb2);
+  da = qa * pb2 * quarter_ipp;
+  db = qb * pa2 * quarter_ipp;
+  return true;
+}
+
+// mu = T_s^{-T}(th) m = c m + d (th.m) th + ½ th x m
+template <class T>
+inline void tangent_k(const T* th, T c, T d, const T* m, T* mu) {
+  T x[3];
+  cross3(th, m, x);
+  const T dm = d * dot3(th, m);
+  const T half = splat<T>(0.5);
+  for (int k = 0; k < 3; ++k) mu[k] = c * m[k] + dm * th[k] + half * x[k];
+}
+
+// Energies, local forces and the nodal forces and moments from the local rotations.
+template <class T>
+inline void element_tail(const KernelIn<T>& in, const Frame<T>& F, const T* tha, T ca, T da,
+                         const T* thb, T cb, T db, KernelOut<T>& o) {
+  const T half = splat<T>(0.5), two = splat<T>(2);
+  const T u = F.l - in.l0;
+  const T Da[3] = {tha[0] - in.th0a[0], tha[1] - in.th0a[1], tha[2] - in.th0a[2]};
+  const T Db[3] = {thb[0] - in.th0b[0], thb[1] - in.th0b[1], thb[2] - in.th0b[2]};
+  const T tw = Db[0] - Da[0];
+  o.stretch = half * in.EA * u * u * F.inv_l0;
+  o.twist = half * in.GJ * tw * tw * F.inv_l0;
+  const T kb = two * in.EI * F.inv_l0;
+  o.bend = kb * (Da[1] * Da[1] + Da[1] * Db[1] + Db[1] * Db[1] + Da[2] * Da[2] + Da[2] * Db[2] +
+                 Db[2] * Db[2]);
+  const T N = in.EA * u * F.inv_l0;
+  const T Tq = in.GJ * tw * F.inv_l0;
+  const T ma[3] = {-Tq, kb * (two * Da[1] + Db[1]), kb * (two * Da[2] + Db[2])};
+  const T mb[3] = {Tq, kb * (Da[1] + two * Db[1]), kb * (Da[2] + two * Db[2])};
+  T mua[3], mub[3];
+  tangent_k(tha, ca, da, ma, mua);
+  tangent_k(thb, cb, db, mb, mub);
+  const T M[3] = {mua[0] + mub[0], mua[1] + mub[1], mua[2] + mub[2]};  // local components
+  const T c3 = (M[0] * F.qbar1 * F.inv_q2 + M[1]) * F.inv_l, c2 = M[2] * F.inv_l;
+  const T k = half * M[0] * F.inv_q2;
+  T xa[3], xb[3];
+  cross3(in.Ra + 3, F.r3, xa);
+  cross3(in.Rb + 3, F.r3, xb);
+  for (int i = 0; i < 3; ++i) {
+    o.f[i] = N * F.r1[i] + c3 * F.r3[i] - c2 * F.r2[i];
+    o.ma[i] = k * xa[i] - (F.r1[i] * mua[0] + F.r2[i] * mua[1] + F.r3[i] * mua[2]);
+    o.mb[i] = k * xb[i] - (F.r1[i] * mub[0] + F.r2[i] * mub[1] + F.r3[i] * mub[2]);
+  }
+}
+
+inline void load_scalar(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
+                        const Mat3& Ra, const Mat3& Rb, KernelIn<Real>& in) {
+  for (int k = 0; k < 3; ++k) {
+    in.xa[k] = xa[k];
+    in.xb[k] = xb[k];
+    in.th0a[k] = e.theta0_a[k];
+    in.th0b[k] = e.theta0_b[k];
+  }
+  for (int k = 0; k < 9; ++k) {
+    in.Ra[k] = Ra.data()[k];
+    in.Rb[k] = Rb.data()[k];
+  }
+  in.l0 = e.rest_length;
+  in.EA = s.EA;
+  in.GJ = s.GJ;
+  in.EI = s.EI;
+}
+
+inline void store_scalar(const KernelOut<Real>& o, ElementForces& out) {
+  out.f_a = Vec3(o.f[0], o.f[1], o.f[2]);
+  out.f_b = -out.f_a;
+  out.m_a = Vec3(o.ma[0], o.ma[1], o.ma[2]);
+  out.m_b = Vec3(o.mb[0], o.mb[1], o.mb[2]);
+  out.stretch = o.stretch;
+  out.bend = o.bend;
+  out.twist = o.twist;
+}
+
+}  // namespace
+
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Mat3& Ra, const Mat3& Rb, ElementForces& out) {
-  // Same algebra as local_deformations / local_energy / local_forces, written with
-  // reciprocals (divisions dominate otherwise): with S = |dx x q| = l qbar2, one division
-  // gives 1/l, 1/S and 1/l0.
-  const Vec3 dx = xb - xa;
-  const Vec3 qa2 = Ra.col(1), qb2v = Rb.col(1);
-  const Vec3 q = Real(0.5) * (qa2 + qb2v);
-  const Vec3 s3 = dx.cross(q);
-  const Real l = dx.norm(), S = s3.norm(), l0 = e.rest_length;
-  const Real inv_lSl0 = 1 / (l * S * l0);
-  const Real inv_l = S * l0 * inv_lSl0, inv_S = l * l0 * inv_lSl0, inv_l0 = l * S * inv_lSl0;
-  const Vec3 r1 = dx * inv_l;
-  const Vec3 r3 = s3 * inv_S;
-  const Vec3 r2 = r3.cross(r1);
-  const Real qbar1 = q.dot(r1);
-  const Real inv_q2 = l * inv_S;  // 1 / qbar2
-  Mat3 Rr;
-  Rr.col(0) = r1;
-  Rr.col(1) = r2;
-  Rr.col(2) = r3;
+  KernelIn<Real> in;
+  load_scalar(s, e, xa, xb, Ra, Rb, in);
+  Frame<Real> F;
+  element_frame_k(in, F);
+  Real tha[3], thb[3], ca, da, cb, db;
+  if (!local_logs_series(F, tha, ca, da, thb, cb, db)) {
+    // large local rotations: atan2, or the quaternion log near pi
+    Vec3 ta, tb;
+    log_tangent(Eigen::Map<const Mat3>(F.La), ta, ca, da);
+    log_tangent(Eigen::Map<const Mat3>(F.Lb), tb, cb, db);
+    for (int k = 0; k < 3; ++k) {
+      tha[k] = ta[k];
+      thb[k] = tb[k];
+    }
+  }
+  KernelOut<Real> o;
+  element_tail(in, F, tha, ca, da, thb, cb, db, o);
+  store_scalar(o, out);
+}
 
-  Vec3 tha, thb;
-  Real ca, da, cb, db;
-  log_tangent_pair(Rr.transpose() * Ra, Rr.transpose() * Rb, tha, ca, da, thb, cb, db);
-
-  const Real u = l - e.rest_length;
-  const Vec3 Da = tha - e.theta0_a, Db = thb - e.theta0_b;
-  // energies (eq. 1 integrated: linear axial/torsion, cubic Hermite bending)
-  const Real tw = Db(0) - Da(0);
-  out.stretch = Real(0.5) * s.EA * u * u * inv_l0;
-  out.twist = Real(0.5) * s.GJ * tw * tw * inv_l0;
-  const Real kb = 2 * s.EI * inv_l0;
-  out.bend = kb * (Da(1) * Da(1) + Da(1) * Db(1) + Db(1) * Db(1) + Da(2) * Da(2) + Da(2) * Db(2) +
-                   Db(2) * Db(2));
-  // local forces (eq. 3)
-  const Real N = s.EA * u * inv_l0;
-  const Real T = s.GJ * tw * inv_l0;
-  const Vec3 ma(-T, kb * (2 * Da(1) + Db(1)), kb * (2 * Da(2) + Db(2)));
-  const Vec3 mb(T, kb * (Da(1) + 2 * Db(1)), kb * (Da(2) + 2 * Db(2)));
-
-  const Vec3 mua = tangent_inverse_transpose_times(tha, ca, da, ma);
-  const Vec3 mub = tangent_inverse_transpose_times(thb, cb, db, mb);
-  const Vec3 M = mua + mub;  // local components
-  const Vec3 h = N * r1 + ((M(0) * qbar1 * inv_q2 + M(1)) * inv_l) * r3 - (M(2) * inv_l) * r2;
-  const Real k = Real(0.5) * M(0) * inv_q2;
-  out.f_a = h;
-  out.f_b = -h;
-  out.m_a = k * qa2.cross(r3) - Rr * mua;
-  out.m_b = k * qb2v.cross(r3) - Rr * mub;
+void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementForces& out0,
+                      ElementForces& out1) {
+  const BeamPairInput* p[2] = {&p0, &p1};
+  if constexpr (kHavePack2) {
+    KernelIn<Pack2> in;
+    for (int k = 0; k < 3; ++k) {
+      in.xa[k] = Pack2{(*p0.xa)[k], (*p1.xa)[k]};
+      in.xb[k] = Pack2{(*p0.xb)[k], (*p1.xb)[k]};
+      in.th0a[k] = Pack2{p0.e->theta0_a[k], p1.e->theta0_a[k]};
+      in.th0b[k] = Pack2{p0.e->theta0_b[k], p1.e->theta0_b[k]};
+    }
+    for (int k = 0; k < 9; ++k) {
+      in.Ra[k] = Pack2{p0.Ra->data()[k], p1.Ra->data()[k]};
+      in.Rb[k] = Pack2{p0.Rb->data()[k], p1.Rb->data()[k]};
+    }
+    in.l0 = Pack2{p0.e->rest_length, p1.e->rest_length};
+    in.EA = Pack2{p0.s->EA, p1.s->EA};
+    in.GJ = Pack2{p0.s->GJ, p1.s->GJ};
+    in.EI = Pack2{p0.s->EI, p1.s->EI};
+    Frame<Pack2> F;
+    element_frame_k(in, F);
+    Pack2 tha[3], thb[3], ca, da, cb, db;
+    if (local_logs_series(F, tha, ca, da, thb, cb, db)) {
+      KernelOut<Pack2> o;
+      element_tail(in, F, tha, ca, da, thb, cb, db, o);
+      ElementForces* out[2] = {&out0, &out1};
+      for (int j = 0; j < 2; ++j) {
+        ElementForces& r = *out[j];
+        r.f_a = Vec3(o.f[0][j], o.f[1][j], o.f[2][j]);
+        r.f_b = -r.f_a;
+        r.m_a = Vec3(o.ma[0][j], o.ma[1][j], o.ma[2][j]);
+        r.m_b = Vec3(o.mb[0][j], o.mb[1][j], o.mb[2][j]);
+        r.stretch = o.stretch[j];
+        r.bend = o.bend[j];
+        r.twist = o.twist[j];
+      }
+      return;
+    }
+  }
+  // some end off the series path (or no vector extension): one element at a time
+  ElementForces* out[2] = {&out0, &out1};
+  for (int j = 0; j < 2; ++j) beam_forces(*p[j]->s, *p[j]->e, *p[j]->xa, *p[j]->xb, *p[j]->Ra, *p[j]->Rb, *out[j]);
 }
 
 Real beam_energy(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,

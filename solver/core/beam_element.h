@@ -76,6 +76,18 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Mat3& Ra, const Mat3& Rb, ElementForces& out);
 
+/// One element of beam_forces_pair.
+struct BeamPairInput {
+  const Section* s;
+  const Element* e;
+  const Vec3 *xa, *xb;
+  const Mat3 *Ra, *Rb;
+};
+/// Two elements at once in the two lanes of a vector register: bitwise the results of two
+/// beam_forces calls (one at a time when a local rotation is off the series path).
+void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementForces& out0,
+                      ElementForces& out1);
+
 /// Energy only (for finite-difference checks).
 Real beam_energy(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Quat& qa, const Quat& qb);

@@ -41,11 +41,21 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
     // conversion the kernel would do, so the forces are bitwise those of the quaternion call.
 #pragma omp for schedule(static)
     for (int n = 0; n < nn; ++n) R[n] = s.q[n].toRotationMatrix();
-#pragma omp for schedule(static)
-    for (int e = 0; e < ne; ++e) {
+    // Two elements per kernel call (the two lanes of a vector register; bitwise the same
+    // as one at a time), the odd one out alone.
+    auto input = [&](int e) {
       const Element& E = el[e];
       const int a = E.nodes[0], b = E.nodes[1];
-      beam_forces(model.sections[E.section], E, s.x[a], s.x[b], R[a], R[b], buf[e]);
+      return BeamPairInput{&model.sections[E.section], &E, &s.x[a], &s.x[b], &R[a], &R[b]};
+    };
+    const int npairs = ne / 2;
+#pragma omp for schedule(static)
+    for (int p = 0; p < npairs; ++p)
+      beam_forces_pair(input(2 * p), input(2 * p + 1), buf[2 * p], buf[2 * p + 1]);
+#pragma omp single
+    if (ne % 2) {
+      const BeamPairInput in = input(ne - 1);
+      beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, buf[ne - 1]);
     }
 #pragma omp for schedule(static)
     for (int n = 0; n < nn; ++n) {

@@ -148,6 +148,47 @@ TEST(BeamElement, KernelMatchesTransformationMatrixOnEveryPathPair) {
   EXPECT_EQ(n, 49);
 }
 
+// The two-lane kernel gives bitwise the results of two scalar calls: both elements on the
+// series path, one of them off it (the pair then runs one at a time), and both off it.
+TEST(BeamElement, PairKernelIsBitwiseTwoScalarCalls) {
+  std::mt19937 rng(23);
+  const Section s = test_section(1.5e-4);
+  int series_pairs = 0, mixed_pairs = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Element e[2];
+    Config ref[2], c[2];
+    Mat3 Ra[2], Rb[2];
+    for (int j = 0; j < 2; ++j) {
+      random_element(rng, 1.5e-4, e[j], ref[j], c[j]);
+      if (trial % 3 != 2) {  // mostly small local rotations: the series path
+        c[j].xa = ref[j].xa;
+        c[j].xb = ref[j].xb + 1e-3 * (ref[j].xb - ref[j].xa);
+        c[j].qa = (quat_exp(Vec3(0.02, -0.01, 0.03)) * ref[j].qa).normalized();
+        c[j].qb = (quat_exp(Vec3(-0.01, 0.02, 0.01)) * ref[j].qb).normalized();
+      }
+      Ra[j] = c[j].qa.toRotationMatrix();
+      Rb[j] = c[j].qb.toRotationMatrix();
+    }
+    ElementForces single[2], pair[2];
+    for (int j = 0; j < 2; ++j) beam_forces(s, e[j], c[j].xa, c[j].xb, Ra[j], Rb[j], single[j]);
+    const BeamPairInput in0{&s, &e[0], &c[0].xa, &c[0].xb, &Ra[0], &Rb[0]};
+    const BeamPairInput in1{&s, &e[1], &c[1].xa, &c[1].xb, &Ra[1], &Rb[1]};
+    beam_forces_pair(in0, in1, pair[0], pair[1]);
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_EQ(pair[j].f_a, single[j].f_a) << "trial " << trial;
+      EXPECT_EQ(pair[j].f_b, single[j].f_b);
+      EXPECT_EQ(pair[j].m_a, single[j].m_a);
+      EXPECT_EQ(pair[j].m_b, single[j].m_b);
+      EXPECT_EQ(pair[j].stretch, single[j].stretch);
+      EXPECT_EQ(pair[j].bend, single[j].bend);
+      EXPECT_EQ(pair[j].twist, single[j].twist);
+    }
+    (trial % 3 != 2 ? series_pairs : mixed_pairs)++;
+  }
+  EXPECT_GT(series_pairs, 100);
+  EXPECT_GT(mixed_pairs, 50);
+}
+
 // Rigid translation and a 170 degree rotation about a skew axis of a curved element leave
 // zero local deformation, force and energy.
 TEST(BeamElement, RigidMotionIsStressFree) {
