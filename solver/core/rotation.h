@@ -13,6 +13,8 @@
 // All functions are robust near 0 (Taylor series) and near pi (quaternion-based log).
 #pragma once
 
+#include <cmath>
+
 #include "core/types.h"
 
 namespace braid {
@@ -23,7 +25,7 @@ Mat3 skew(const Vec3& v);
 Vec3 vee(const Mat3& A);
 
 /// Unit quaternion of a rotation vector.
-Quat quat_exp(const Vec3& theta);
+inline Quat quat_exp(const Vec3& theta);
 /// Rotation vector of a unit quaternion, |theta| <= pi (q and -q give the same result).
 Vec3 quat_log(const Quat& q);
 /// Rotation matrix of a rotation vector (Rodrigues' formula).
@@ -36,6 +38,35 @@ Vec3 rotation_log(const Mat3& R);
 Mat3 tangent_inverse(const Vec3& theta);
 
 /// Rotate q by the spatial rotation vector w: exp(w) * q, renormalised.
-Quat rotate_spatial(const Quat& q, const Vec3& w);
+inline Quat rotate_spatial(const Quat& q, const Vec3& w);
+
+// Inline: called for every node in every step (the integrator's predictor).
+inline Quat quat_exp(const Vec3& theta) {
+  const Real t2 = theta.squaredNorm();
+  Real s, c;  // sin(t/2)/t and cos(t/2)
+  if (t2 < 1e-4) {
+    // Taylor series (t < 0.01; the next terms are below 1e-19 relative): no sqrt, sin or
+    // cos for the per-step rotation increments, which are far smaller.
+    s = Real(0.5) - t2 * (Real(1.0 / 48) - t2 * (Real(1.0 / 3840) - t2 * Real(1.0 / 645120)));
+    c = 1 - t2 * (Real(1.0 / 8) - t2 * (Real(1.0 / 384) - t2 * (Real(1.0 / 46080) - t2 * Real(1.0 / 10321920))));
+  } else {
+    const Real t = std::sqrt(t2);
+    s = std::sin(Real(0.5) * t) / t;
+    c = std::cos(Real(0.5) * t);
+  }
+  return Quat(c, s * theta.x(), s * theta.y(), s * theta.z());
+}
+
+inline Quat rotate_spatial(const Quat& q, const Vec3& w) {
+  Quat r = quat_exp(w) * q;
+  // Re-normalise: for |r|^2 = 1 + e with |e| < 1e-8 (always, for unit inputs) one Newton
+  // step for 1/sqrt, (3 - |r|^2)/2, is exact to O(e^2) and costs no sqrt or division.
+  const Real n2 = r.squaredNorm();
+  if (std::abs(n2 - 1) < 1e-8)
+    r.coeffs() *= Real(0.5) * (3 - n2);
+  else
+    r.normalize();
+  return r;
+}
 
 }  // namespace braid

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -25,13 +26,16 @@ BroadPhaseParams broad_params(const RodModel& m, const WireContactParams& p) {
 }
 // True when the two segments' bounding boxes are more than `gap` apart along some axis:
 // then no point of one is within `gap` of the other (a cheap exact test before the
-// segment closest points).
+// segment closest points).  Branch-free: about a third of the candidates fail it, in no
+// predictable order.
 inline bool boxes_apart(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1, Real gap) {
+  Real g = -std::numeric_limits<Real>::infinity();
   for (int i = 0; i < 3; ++i) {
-    if (std::min(a0[i], a1[i]) - std::max(b0[i], b1[i]) > gap) return true;
-    if (std::min(b0[i], b1[i]) - std::max(a0[i], a1[i]) > gap) return true;
+    const Real lo_a = std::min(a0[i], a1[i]), hi_a = std::max(a0[i], a1[i]);
+    const Real lo_b = std::min(b0[i], b1[i]), hi_b = std::max(b0[i], b1[i]);
+    g = std::max(g, std::max(lo_a - hi_b, lo_b - hi_a));
   }
-  return false;
+  return g > gap;
 }
 }  // namespace
 

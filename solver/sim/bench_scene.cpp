@@ -59,8 +59,11 @@ class TestCylinder : public Wall {
  public:
   explicit TestCylinder(const CylinderSchedule& s) : s_(s) {}
   bool sample(const Vec3& x, Real t, WallSample& out) const override {
-    const Real rho = std::hypot(x.x(), x.y());
-    const Vec3 er = rho > 0 ? Vec3(x.x() / rho, x.y() / rho, 0) : Vec3::UnitX();
+    // sqrt, not hypot (4 % of a radial-force step): node coordinates in metres cannot
+    // overflow the squares
+    const Real rho = std::sqrt(x.x() * x.x() + x.y() * x.y());
+    const Real inv = rho > 0 ? 1 / rho : 0;
+    const Vec3 er = rho > 0 ? Vec3(x.x() * inv, x.y() * inv, 0) : Vec3::UnitX();
     out.distance = s_.radius(t) - rho;
     out.normal = -er;
     out.velocity = s_.rate(t) * er;
