@@ -3,7 +3,8 @@
 // paper's wire, 0.15 mm elements), at 1 and 2 OpenMP threads; the step also for 2 to 48
 // wires (400 to 9,600 elements: cost against size, and where threads start to pay).  Reported as
 // ns_per_element (per element evaluation, or per element-step for the integrator).
-// The "naive" kernel forms the explicit 12x7 B matrix and multiplies (baseline).
+// The "naive" kernel forms the explicit 12x7 B matrix and multiplies (baseline); the
+// "pair" kernel is the one internal_forces uses, two elements per call.
 //
 //   build/bench/bench_rods --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
@@ -74,6 +75,27 @@ void BM_ElementKernel(benchmark::State& st) {
   per_element(st, s.model.num_elements());
 }
 BENCHMARK(BM_ElementKernel)->Unit(benchmark::kMicrosecond);
+
+// The same kernel two elements per call (the lanes of a vector register), rotation
+// matrices given, as internal_forces calls it.
+void BM_ElementKernelPair(benchmark::State& st) {
+  Stent s = stent();
+  const int ne = s.model.num_elements();
+  std::vector<Mat3> R(s.model.num_nodes());
+  for (int i = 0; i < s.model.num_nodes(); ++i) R[i] = s.state.q[i].toRotationMatrix();
+  std::vector<ElementForces> out(ne);
+  auto input = [&](int e) {
+    const Element& E = s.model.elements[e];
+    return BeamPairInput{&s.model.sections[0], &E, &s.state.x[E.nodes[0]], &s.state.x[E.nodes[1]],
+                         &R[E.nodes[0]], &R[E.nodes[1]]};
+  };
+  for (auto _ : st) {
+    for (int e = 0; e + 1 < ne; e += 2) beam_forces_pair(input(e), input(e + 1), out[e], out[e + 1]);
+    benchmark::DoNotOptimize(out.data());
+  }
+  per_element(st, ne - ne % 2);
+}
+BENCHMARK(BM_ElementKernelPair)->Unit(benchmark::kMicrosecond);
 
 void BM_ElementKernelNaiveB(benchmark::State& st) {
   Stent s = stent();

@@ -1,5 +1,5 @@
 # The quick reproduction sweep: reduced stent and scene, three curvatures.  `make` runs
-# it into results/quick/ (166 s on 2 idle cores, build excluded; it is also the CI sweep).
+# it into results/quick/ (132 s on 2 idle cores, build excluded, 2026-12-17; it is also the CI sweep).
 # Keys: workflow/schemas/config.schema.json.  Guide: docs/workflow.md.
 sweep: quick
 bin_dir: build/bin

@@ -199,11 +199,8 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 namespace {
 
 #if defined(__GNUC__)
+#define BRAID_PACK2 1
 typedef double Pack2 __attribute__((vector_size(16)));
-constexpr bool kHavePack2 = true;
-#else
-using Pack2 = Real;  // no vector extension: the pair kernel is not used
-constexpr bool kHavePack2 = false;
 #endif
 
 template <class T>
@@ -436,7 +433,8 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementForces& out0,
                       ElementForces& out1) {
   const BeamPairInput* p[2] = {&p0, &p1};
-  if constexpr (kHavePack2) {
+#ifdef BRAID_PACK2
+  {
     KernelIn<Pack2> in;
     for (int k = 0; k < 3; ++k) {
       in.xa[k] = Pack2{(*p0.xa)[k], (*p1.xa)[k]};
@@ -472,6 +470,7 @@ void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementF
       return;
     }
   }
+#endif
   // some end off the series path (or no vector extension): one element at a time
   ElementForces* out[2] = {&out0, &out1};
   for (int j = 0; j < 2; ++j) beam_forces(*p[j]->s, *p[j]->e, *p[j]->xa, *p[j]->xb, *p[j]->Ra, *p[j]->Rb, *out[j]);

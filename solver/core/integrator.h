@@ -25,9 +25,10 @@
 // excluded from the dynamics, from the kinetic energy and from the damping; the support
 // reactions do external work  -1/2 (F_n + F_n+1) . dx  (and moments . dtheta).
 //
-// Threading: only through internal_forces() (deterministic) and the force terms; the
-// node loops here are serial and cheap, so runs are bitwise reproducible for a given
-// thread count (and for any count when the terms are).
+// Threading: internal_forces() (deterministic), the force terms, and the node loops here
+// from kParallelNodes nodes on.  Every sum over nodes runs over fixed blocks of nodes and
+// then the blocks in order, so runs are bitwise reproducible for any thread count when
+// the terms are.
 #pragma once
 
 #include <limits>
