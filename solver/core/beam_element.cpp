@@ -19,24 +19,85 @@
 namespace braid {
 namespace {
 
+// The kernel is written once for a lane type T: Real (one element) or Pack2 (two elements
+// in the two lanes of an SSE2 register, GCC/Clang vector extension); see beam_forces_pair.
+#if defined(__GNUC__)
+#define BRAID_PACK2 1
+typedef double Pack2 __attribute__((vector_size(16)));
+#endif
+template <class T>
+constexpr bool kScalar = std::is_same_v<T, Real>;
+
+template <class T>
+inline T splat(Real c) {
+  if constexpr (kScalar<T>) {
+    return c;
+  } else {
+    return T{c, c};
+  }
+}
+template <class T>
+inline T vsqrt(T x) {
+  if constexpr (kScalar<T>) {
+    return std::sqrt(x);
+  } else {
+#if defined(__SSE2__)
+    return __builtin_ia32_sqrtpd(x);
+#else
+    return T{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+  }
+}
+template <class T, class M>
+inline bool all_lanes(M m) {
+  if constexpr (kScalar<T>) {
+    return m;
+  } else {
+    return m[0] && m[1];
+  }
+}
+template <class T>
+inline T dot3(const T* a, const T* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+inline void cross3(const T* a, const T* b, T* c) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// Lane j of v (j = 0 for Real), and a T made of f(j) for each lane j.
+template <class T>
+inline Real lane(const T& v, int j) {
+  if constexpr (kScalar<T>) {
+    (void)j;
+    return v;
+  } else {
+    return v[j];
+  }
+}
+template <class T, class F>
+inline T gather(F f) {
+  if constexpr (kScalar<T>) {
+    return f(0);
+  } else {
+    return T{f(0), f(1)};
+  }
+}
 // q(y) = sum_{j=0..11} (-y)^j / (2j + 3), by Estrin's scheme: the same 12 terms as
 // Horner's rule, but the dependent chain is 5 operations deep instead of 24 (the chain
 // was about a third of the kernel's time).
-inline Real series_q(Real y) {
-  const Real y2 = y * y, y4 = y2 * y2;
-  const Real p0 = Real(1.0 / 3) - Real(1.0 / 5) * y;
-  const Real p1 = Real(1.0 / 7) - Real(1.0 / 9) * y;
-  const Real p2 = Real(1.0 / 11) - Real(1.0 / 13) * y;
-  const Real p3 = Real(1.0 / 15) - Real(1.0 / 17) * y;
-  const Real p4 = Real(1.0 / 19) - Real(1.0 / 21) * y;
-  const Real p5 = Real(1.0 / 23) - Real(1.0 / 25) * y;
+template <class T>
+inline T series_q_k(T y) {
+  const T y2 = y * y, y4 = y2 * y2;
+  const T p0 = splat<T>(1.0 / 3) - splat<T>(1.0 / 5) * y;
+  const T p1 = splat<T>(1.0 / 7) - splat<T>(1.0 / 9) * y;
+  const T p2 = splat<T>(1.0 / 11) - splat<T>(1.0 / 13) * y;
+  const T p3 = splat<T>(1.0 / 15) - splat<T>(1.0 / 17) * y;
+  const T p4 = splat<T>(1.0 / 19) - splat<T>(1.0 / 21) * y;
+  const T p5 = splat<T>(1.0 / 23) - splat<T>(1.0 / 25) * y;
   return (p0 + y2 * p1) + y4 * ((p2 + y2 * p3) + y4 * (p4 + y2 * p5));
-}
-
-// Skew part v and cos t of a local rotation Rl: Rl - Rl^T = 2 skew(v), v = sin t n.
-inline void skew_and_cos(const Mat3& Rl, Vec3& v, Real& cs) {
-  v = Real(0.5) * Vec3(Rl(2, 1) - Rl(1, 2), Rl(0, 2) - Rl(2, 0), Rl(1, 0) - Rl(0, 1));
-  cs = Real(0.5) * (Rl(0, 0) + Rl(1, 1) + Rl(2, 2) - 1);
 }
 
 // Largest y = tan^2(t/2) of the series path (t up to ~0.39 rad, the usual local
@@ -50,16 +111,15 @@ constexpr Real kSeriesMaxY = 0.04;
 // no sqrt, no atan2, no cancellation as t -> 0.
 // Otherwise atan2 on the skew part, and near pi the quaternion-based log.
 inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
-  Vec3 v;
-  Real cs;
-  skew_and_cos(Rl, v, cs);
+  const Vec3 v = Real(0.5) * Vec3(Rl(2, 1) - Rl(1, 2), Rl(0, 2) - Rl(2, 0), Rl(1, 0) - Rl(0, 1));
+  const Real cs = Real(0.5) * (Rl(0, 0) + Rl(1, 1) + Rl(2, 2) - 1);  // cos t
   const Real s2 = v.squaredNorm();
   const Real w = 1 + cs;
   if (cs > 0) {
     const Real iw = 1 / w;
     const Real y = s2 * iw * iw;
     if (y < kSeriesMaxY) {
-      const Real q = series_q(y);
+      const Real q = series_q_k(y);
       const Real p = 1 - y * q;
       th = (2 * p * iw) * v;
       c = p;
@@ -80,10 +140,6 @@ inline void log_tangent(const Mat3& Rl, Vec3& th, Real& c, Real& d) {
     c = Real(0.5) * t / std::tan(Real(0.5) * t);
   }
   d = (1 - c) / (t * t);
-}
-
-inline Vec3 tangent_inverse_transpose_times(const Vec3& th, Real c, Real d, const Vec3& m) {
-  return c * m + d * th.dot(m) * th + Real(0.5) * th.cross(m);
 }
 
 using Vec7 = Eigen::Matrix<Real, 7, 1>;
@@ -188,8 +244,7 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 }
 
 // ---------------------------------------------------------------------------------------
-// The kernel, written once for a lane type T: Real (one element) or Pack2 (two elements in
-// the two lanes of an SSE2 register, GCC/Clang vector extension).  Each lane performs the
+// The kernel for a lane type T (see the top of this file).  Each lane performs the
 // same IEEE operations in the same order as the scalar instance, so the pair kernel's
 // results are bitwise those of two scalar calls (no FMA contraction on x86-64's baseline).
 // Same algebra as local_deformations / local_energy / local_forces, written with
@@ -197,50 +252,6 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 // gives 1/l, 1/S and 1/l0, and one division each gives both ends' 1/(1 + cos t) and
 // 1/p^2 on the series path.
 namespace {
-
-#if defined(__GNUC__)
-#define BRAID_PACK2 1
-typedef double Pack2 __attribute__((vector_size(16)));
-#endif
-
-template <class T>
-inline T splat(Real c) {
-  if constexpr (std::is_same_v<T, Real>) {
-    return c;
-  } else {
-    return T{c, c};
-  }
-}
-template <class T>
-inline T vsqrt(T x) {
-  if constexpr (std::is_same_v<T, Real>) {
-    return std::sqrt(x);
-  } else {
-#if defined(__SSE2__)
-    return __builtin_ia32_sqrtpd(x);
-#else
-    return T{std::sqrt(x[0]), std::sqrt(x[1])};
-#endif
-  }
-}
-template <class T, class M>
-inline bool all_lanes(M m) {
-  if constexpr (std::is_same_v<T, Real>) {
-    return m;
-  } else {
-    return m[0] && m[1];
-  }
-}
-template <class T>
-inline T dot3(const T* a, const T* b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-template <class T>
-inline void cross3(const T* a, const T* b, T* c) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 // Inputs and outputs of one lane set.  Matrices column-major (Eigen's layout): R[3 j + i].
 template <class T>
@@ -285,18 +296,6 @@ inline void element_frame_k(const KernelIn<T>& in, Frame<T>& F) {
       F.La[3 * j + i] = dot3(r[i], in.Ra + 3 * j);
       F.Lb[3 * j + i] = dot3(r[i], in.Rb + 3 * j);
     }
-}
-
-template <class T>
-inline T series_q_k(T y) {
-  const T y2 = y * y, y4 = y2 * y2;
-  const T p0 = splat<T>(1.0 / 3) - splat<T>(1.0 / 5) * y;
-  const T p1 = splat<T>(1.0 / 7) - splat<T>(1.0 / 9) * y;
-  const T p2 = splat<T>(1.0 / 11) - splat<T>(1.0 / 13) * y;
-  const T p3 = splat<T>(1.0 / 15) - splat<T>(1.0 / 17) * y;
-  const T p4 = splat<T>(1.0 / 19) - splat<T>(1.0 / 21) * y;
-  const T p5 = splat<T>(1.0 / 23) - splat<T>(1.0 / 25) * y;
-  return (p0 + y2 * p1) + y4 * ((p2 + y2 * p3) + y4 * (p4 + y2 * p5));
 }
 
 // Both ends' log and T_s^{-T} coefficients on the series path (see log_tangent); false
@@ -378,40 +377,47 @@ inline void element_tail(const KernelIn<T>& in, const Frame<T>& F, const T* tha,
   }
 }
 
-inline void load_scalar(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
-                        const Mat3& Ra, const Mat3& Rb, KernelIn<Real>& in) {
+// Element j of `p` into lane j of `in`, and lane j of `o` into `out[j]`.
+template <class T>
+inline void load(const BeamPairInput* const* p, KernelIn<T>& in) {
   for (int k = 0; k < 3; ++k) {
-    in.xa[k] = xa[k];
-    in.xb[k] = xb[k];
-    in.th0a[k] = e.theta0_a[k];
-    in.th0b[k] = e.theta0_b[k];
+    in.xa[k] = gather<T>([&](int j) { return (*p[j]->xa)[k]; });
+    in.xb[k] = gather<T>([&](int j) { return (*p[j]->xb)[k]; });
+    in.th0a[k] = gather<T>([&](int j) { return p[j]->e->theta0_a[k]; });
+    in.th0b[k] = gather<T>([&](int j) { return p[j]->e->theta0_b[k]; });
   }
   for (int k = 0; k < 9; ++k) {
-    in.Ra[k] = Ra.data()[k];
-    in.Rb[k] = Rb.data()[k];
+    in.Ra[k] = gather<T>([&](int j) { return p[j]->Ra->data()[k]; });
+    in.Rb[k] = gather<T>([&](int j) { return p[j]->Rb->data()[k]; });
   }
-  in.l0 = e.rest_length;
-  in.EA = s.EA;
-  in.GJ = s.GJ;
-  in.EI = s.EI;
+  in.l0 = gather<T>([&](int j) { return p[j]->e->rest_length; });
+  in.EA = gather<T>([&](int j) { return p[j]->s->EA; });
+  in.GJ = gather<T>([&](int j) { return p[j]->s->GJ; });
+  in.EI = gather<T>([&](int j) { return p[j]->s->EI; });
 }
 
-inline void store_scalar(const KernelOut<Real>& o, ElementForces& out) {
-  out.f_a = Vec3(o.f[0], o.f[1], o.f[2]);
-  out.f_b = -out.f_a;
-  out.m_a = Vec3(o.ma[0], o.ma[1], o.ma[2]);
-  out.m_b = Vec3(o.mb[0], o.mb[1], o.mb[2]);
-  out.stretch = o.stretch;
-  out.bend = o.bend;
-  out.twist = o.twist;
+template <class T>
+inline void store(const KernelOut<T>& o, ElementForces* const* out) {
+  for (int j = 0; j < (kScalar<T> ? 1 : 2); ++j) {
+    ElementForces& r = *out[j];
+    r.f_a = Vec3(lane(o.f[0], j), lane(o.f[1], j), lane(o.f[2], j));
+    r.f_b = -r.f_a;
+    r.m_a = Vec3(lane(o.ma[0], j), lane(o.ma[1], j), lane(o.ma[2], j));
+    r.m_b = Vec3(lane(o.mb[0], j), lane(o.mb[1], j), lane(o.mb[2], j));
+    r.stretch = lane(o.stretch, j);
+    r.bend = lane(o.bend, j);
+    r.twist = lane(o.twist, j);
+  }
 }
 
 }  // namespace
 
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Mat3& Ra, const Mat3& Rb, ElementForces& out) {
+  const BeamPairInput element{&s, &e, &xa, &xb, &Ra, &Rb};
+  const BeamPairInput* p = &element;
   KernelIn<Real> in;
-  load_scalar(s, e, xa, xb, Ra, Rb, in);
+  load(&p, in);
   Frame<Real> F;
   element_frame_k(in, F);
   Real tha[3], thb[3], ca, da, cb, db;
@@ -427,52 +433,30 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
   }
   KernelOut<Real> o;
   element_tail(in, F, tha, ca, da, thb, cb, db, o);
-  store_scalar(o, out);
+  ElementForces* r = &out;
+  store(o, &r);
 }
 
 void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementForces& out0,
                       ElementForces& out1) {
   const BeamPairInput* p[2] = {&p0, &p1};
+  ElementForces* out[2] = {&out0, &out1};
 #ifdef BRAID_PACK2
   {
     KernelIn<Pack2> in;
-    for (int k = 0; k < 3; ++k) {
-      in.xa[k] = Pack2{(*p0.xa)[k], (*p1.xa)[k]};
-      in.xb[k] = Pack2{(*p0.xb)[k], (*p1.xb)[k]};
-      in.th0a[k] = Pack2{p0.e->theta0_a[k], p1.e->theta0_a[k]};
-      in.th0b[k] = Pack2{p0.e->theta0_b[k], p1.e->theta0_b[k]};
-    }
-    for (int k = 0; k < 9; ++k) {
-      in.Ra[k] = Pack2{p0.Ra->data()[k], p1.Ra->data()[k]};
-      in.Rb[k] = Pack2{p0.Rb->data()[k], p1.Rb->data()[k]};
-    }
-    in.l0 = Pack2{p0.e->rest_length, p1.e->rest_length};
-    in.EA = Pack2{p0.s->EA, p1.s->EA};
-    in.GJ = Pack2{p0.s->GJ, p1.s->GJ};
-    in.EI = Pack2{p0.s->EI, p1.s->EI};
+    load(p, in);
     Frame<Pack2> F;
     element_frame_k(in, F);
     Pack2 tha[3], thb[3], ca, da, cb, db;
     if (local_logs_series(F, tha, ca, da, thb, cb, db)) {
       KernelOut<Pack2> o;
       element_tail(in, F, tha, ca, da, thb, cb, db, o);
-      ElementForces* out[2] = {&out0, &out1};
-      for (int j = 0; j < 2; ++j) {
-        ElementForces& r = *out[j];
-        r.f_a = Vec3(o.f[0][j], o.f[1][j], o.f[2][j]);
-        r.f_b = -r.f_a;
-        r.m_a = Vec3(o.ma[0][j], o.ma[1][j], o.ma[2][j]);
-        r.m_b = Vec3(o.mb[0][j], o.mb[1][j], o.mb[2][j]);
-        r.stretch = o.stretch[j];
-        r.bend = o.bend[j];
-        r.twist = o.twist[j];
-      }
+      store(o, out);
       return;
     }
   }
 #endif
   // some end off the series path (or no vector extension): one element at a time
-  ElementForces* out[2] = {&out0, &out1};
   for (int j = 0; j < 2; ++j) beam_forces(*p[j]->s, *p[j]->e, *p[j]->xa, *p[j]->xb, *p[j]->Ra, *p[j]->Rb, *out[j]);
 }
 
