@@ -87,20 +87,29 @@ Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const
   return project_range(x, std::max(best - stride - 1, 0), std::min(best + stride, m - 2), true);
 }
 
-Centerline::Projection Centerline::project_segment(const Vec3& x, int i, bool extend) const {
+Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t) const {
   const int n = static_cast<int>(p_.size()) - 1;
   const Vec3 d = p_[i + 1] - p_[i];
-  const Real L2 = d.squaredNorm();
-  Real t = (x - p_[i]).dot(d) / L2;
+  t = (x - p_[i]).dot(d) / d.squaredNorm();
   const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
   const Real hi = (extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : 1;
   t = std::clamp(t, lo, hi);
+  return (x - (p_[i] + t * d)).squaredNorm();
+}
+
+Centerline::Projection Centerline::projection_on(int i, Real t, Real d2) const {
   Projection pr;
-  pr.point = p_[i] + t * d;
-  pr.distance = (x - pr.point).norm();
+  pr.point = p_[i] + t * (p_[i + 1] - p_[i]);
+  pr.distance = std::sqrt(d2);
   pr.segment = i;
   pr.s = s_[i] + t * (s_[i + 1] - s_[i]);
   return pr;
+}
+
+Centerline::Projection Centerline::project_segment(const Vec3& x, int i, bool extend) const {
+  Real t;
+  const Real d2 = segment_param(x, i, extend, t);
+  return projection_on(i, t, d2);
 }
 
 Centerline::Projection Centerline::project_range(const Vec3& x, int first, int last,
@@ -117,17 +126,10 @@ Centerline::Projection Centerline::project_range(const Vec3& x, int first, int l
 Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
   const int last = static_cast<int>(p_.size()) - 2;
   if (hint < 0 || hint > last) return project_near(x);
-  // The walk compares squared distances (the same t and point as project_segment; the
-  // square root only for the answer): two to three segments per call, nearly every
-  // node and force evaluation of the catheter contact.
-  auto trial = [&](int i, Real& t) {
-    const Vec3 d = p_[i + 1] - p_[i];
-    t = (x - p_[i]).dot(d) / d.squaredNorm();
-    const Real lo = i == 0 ? -std::numeric_limits<Real>::infinity() : 0;
-    const Real hi = i == last ? std::numeric_limits<Real>::infinity() : 1;
-    t = std::clamp(t, lo, hi);
-    return (x - (p_[i] + t * (p_[i + 1] - p_[i]))).squaredNorm();
-  };
+  // The walk compares squared distances (segment_param, as project_segment; the square
+  // root only for the answer): two to three segments per call, nearly every node and
+  // force evaluation of the catheter contact.
+  auto trial = [&](int i, Real& t) { return segment_param(x, i, true, t); };
   int best = hint;
   Real best_t;
   Real best_d2 = trial(hint, best_t);
@@ -151,12 +153,7 @@ Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
       best_d2 = d2;
     }
   }
-  Projection pr;
-  pr.point = p_[best] + best_t * (p_[best + 1] - p_[best]);
-  pr.distance = std::sqrt(best_d2);
-  pr.segment = best;
-  pr.s = s_[best] + best_t * (s_[best + 1] - s_[best]);
-  return pr;
+  return projection_on(best, best_t, best_d2);
 }
 
 }  // namespace braid

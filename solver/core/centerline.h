@@ -57,6 +57,9 @@ class Centerline {
  private:
   int segment_of(Real s) const;
   Projection project_segment(const Vec3& x, int i, bool extend) const;
+  /// Squared distance from x to segment i and the clamped parameter t of the closest point.
+  Real segment_param(const Vec3& x, int i, bool extend, Real& t) const;
+  Projection projection_on(int i, Real t, Real d2) const;
   Projection project_range(const Vec3& x, int first, int last, bool extend) const;
   void init_directions();
   std::vector<Vec3> p_;
