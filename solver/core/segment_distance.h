@@ -27,12 +27,15 @@ struct SegmentClosest {
   Real overlap_lo = 0, overlap_hi = -1;
 };
 
+/// Default |sin angle| below which segment_closest treats two segments as parallel.
+constexpr Real kParallelSin = 1e-6;
+
 /// Closest points; `parallel_sin` is the |sin angle| below which the segments are
 /// treated as parallel (overlap midpoint rule).  When the closest distance is >= `reach`
 /// (and the segments are not parallel) only s, t and the points are filled and distance
 /// is +inf: the narrow phase's test without square roots.
 SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
-                               Real parallel_sin = 1e-6,
+                               Real parallel_sin = kParallelSin,
                                Real reach = std::numeric_limits<Real>::infinity());
 
 /// Closest parameters when the overlap midpoint rule is forced (used for the parallel

@@ -82,7 +82,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     const int a0 = ea.nodes[0], a1 = ea.nodes[1], b0 = eb.nodes[0], b1 = eb.nodes[1];
     const Real ra = bp_.element_radius(a), rb = bp_.element_radius(b);
     if (boxes_apart(s.x[a0], s.x[a1], s.x[b0], s.x[b1], (ra + rb) * (1 + 1e-9))) continue;
-    SegmentClosest sc = segment_closest(s.x[a0], s.x[a1], s.x[b0], s.x[b1], 1e-6, ra + rb);
+    SegmentClosest sc = segment_closest(s.x[a0], s.x[a1], s.x[b0], s.x[b1], kParallelSin, ra + rb);
     if (sc.distance >= ra + rb) continue;  // the closest distance bounds every rule below
     // Weight: crossing rule (ownership of end points) blended with the parallel rule.
     const Real lambda = ps > 0 ? std::clamp((2 * ps - sc.sin_angle) / ps, Real(0), Real(1)) : Real(0);

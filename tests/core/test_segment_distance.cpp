@@ -136,7 +136,7 @@ TEST(SegmentDistance, ReachGivesTheSameAnswerOrInfinity) {
     const Vec3 p0 = rv(), p1 = rv(), q0 = rv(), q1 = rv();
     const SegmentClosest full = segment_closest(p0, p1, q0, q1);
     const Real reach = full.distance * (k % 2 ? 1.01 : 0.99);
-    const SegmentClosest r = segment_closest(p0, p1, q0, q1, 1e-6, reach);
+    const SegmentClosest r = segment_closest(p0, p1, q0, q1, kParallelSin, reach);
     if (k % 2) {
       ++within;
       EXPECT_EQ(r.distance, full.distance);
