@@ -4,7 +4,9 @@
 //    exact signed distance to the centerline tube it was filled from (TubeDistance);
 //  * the catheter centerline: the per-node hinted descent (Centerline::project_from,
 //    what CatheterWall::sample_node pays) against the strided scan project_near and the
-//    full scan project.
+//    full scan project;
+//  * the catheter wall in the deployment, the tip halfway along the stent: sample_node
+//    with the release bounds (catheter.h) against the same without them.
 // Scene: the artery of kappa = 0.094/mm (720 centerline samples of 0.1 mm) and 5,160
 // query points on a 24 x 214 braid of radius 1.8 mm around it (the deployed stent),
 // moved by 1 um between calls as in a step.
@@ -22,6 +24,7 @@
 #include "core/sdf_fill.h"
 #include "core/sdf_grid.h"
 #include "core/walls.h"
+#include "sim/catheter.h"
 
 using namespace braid;
 
@@ -167,6 +170,40 @@ void BM_CatheterProjection(benchmark::State& st) {
   counters(st, sc.x.size());
 }
 BENCHMARK(BM_CatheterProjection)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The deployment's catheter at the final bend with its tip withdrawn over range(1) % of
+// the stent (50: half the nodes released, 100: the relaxation).  range(0) = 0: no release
+// bounds (every node projected), 1: with them.
+void BM_CatheterWallDeploy(benchmark::State& st) {
+  const Scene& sc = scene();
+  const Centerline artery(sc.c.point, sc.c.s);
+  CatheterSchedule cs;
+  cs.crimp_end = 1;
+  cs.bend_end = 2;
+  cs.deploy_end = 3;
+  cs.r_crimped = 0.35e-3;
+  cs.tip_start = 11.6e-3;
+  cs.tip_end = -11.6e-3;
+  CatheterWall w(CatheterPath(artery, 0), cs);
+  const int n = static_cast<int>(sc.x.size());
+  w.bind_nodes(n);
+  w.set_release_bounds(st.range(0) == 1);
+  const Real t = 2 + st.range(1) / 100.0;
+  w.update(t);
+  Real acc = 0, shift = 0;
+  for (auto _ : st) {
+    shift = shift > 0 ? 0 : 1e-6;
+    for (int i = 0; i < n; ++i) {
+      WallSample ws;
+      if (w.sample_node(i, sc.x[i] + Vec3(shift, 0, 0), t, 20e-6, ws)) acc += ws.distance;
+    }
+  }
+  benchmark::DoNotOptimize(acc);
+  st.counters["bounded_nodes"] = w.released_bounds();
+  st.SetLabel(st.range(0) == 1 ? "CatheterWall::sample_node, release bounds" : "baseline: CatheterWall::sample_node, no release bounds");
+  counters(st, sc.x.size());
+}
+BENCHMARK(BM_CatheterWallDeploy)->Args({0, 50})->Args({1, 50})->Args({0, 100})->Args({1, 100})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -156,4 +156,24 @@ Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
   return projection_on(best, best_t, best_d2);
 }
 
+Real Centerline::distance_up_to(const Vec3& x, Real s_max) const {
+  const int n = static_cast<int>(p_.size()) - 1;
+  int i = segment_of(s_max);
+  // The segment holding s_max, cut at it (the last segment may be extended up to s_max).
+  const Vec3 d = p_[i + 1] - p_[i];
+  const Real lo = i == 0 ? -std::numeric_limits<Real>::infinity() : 0;
+  const Real cut = (s_max - s_[i]) / (s_[i + 1] - s_[i]);
+  const Real hi = i == n - 1 ? cut : std::min(cut, Real(1));
+  const Real t = std::clamp((x - p_[i]).dot(d) / d.squaredNorm(), std::min(lo, hi), hi);
+  Real best = (x - (p_[i] + t * d)).squaredNorm();
+  while (i > 0) {
+    Real u;
+    const Real d2 = segment_param(x, i - 1, true, u);
+    if (!(d2 <= best)) break;
+    best = d2;
+    --i;
+  }
+  return std::sqrt(best);
+}
+
 }  // namespace braid

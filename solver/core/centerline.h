@@ -49,6 +49,11 @@ class Centerline {
   /// the segment index, so the descent ends at the answer of the full scan (the lowest
   /// such segment on exact ties).  A hint outside [0, M-2] falls back to project_near.
   Projection project_from(const Vec3& x, int hint) const;
+  /// Distance from x to the part of the polyline with coordinate <= s_max (proximal end
+  /// extended linearly, as project()): descent over segments from the one holding s_max,
+  /// under project_from's assumption (x closer than the radius of curvature), so O(1)
+  /// when the closest point of the whole polyline lies beyond s_max.
+  Real distance_up_to(const Vec3& x, Real s_max) const;
   /// tangent(s) when s is known to lie on `segment` (skips the search for it).
   Vec3 tangent_on(Real s, int segment) const;
   /// point(s) when s is known to lie on `segment`.

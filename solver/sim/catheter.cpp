@@ -79,13 +79,22 @@ void CatheterWall::update(Real t) {
   } else if (rebuild) {
     current_ = path_.at(b);
   }
+  final_shape_ = t >= sched_.bend_end && sched_.tip_end <= sched_.tip_start;
   t_ = t;
 }
 
 void CatheterWall::reset(const CatheterPath& path, const CatheterSchedule& schedule) {
   const int n = bound_nodes();
+  const bool use = use_release_;
   *this = CatheterWall(path, schedule);
   bind_nodes(n);
+  use_release_ = use;
+}
+
+int CatheterWall::released_bounds() const {
+  int k = 0;
+  for (const ReleaseBound& b : release_) k += b.rho2 > 0;
+  return k;
 }
 
 Real CatheterWall::radius_at(Real s) const {
@@ -100,8 +109,22 @@ bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
 
 bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, WallSample& out) const {
   if (node < 0 || node >= static_cast<int>(hint_.size())) return sample_at(x, current_.project_near(x), reach, out);
+  ReleaseBound& rb = release_[node];
+  const bool bounds = final_shape_ && use_release_;
+  if (bounds && rb.rho2 > 0 && tip_ <= rb.tip0 && (x - rb.x0).squaredNorm() < rb.rho2) return false;
   const Centerline::Projection p = current_.project_from(x, hint_[node]);
   hint_[node] = p.segment;
+  if (bounds && p.s > tip_) {
+    // Released: b = p.distance (the closest point is beyond the tip), a = the distance to
+    // the centerline up to the tip.  Moving by less than (a - b)/2 keeps a > b.  The 1e-12 m
+    // absorbs the rounding of a and b.
+    const Real rho = 0.5 * (current_.distance_up_to(x, tip_) - p.distance) - 1e-12;
+    rb.x0 = x;
+    rb.rho2 = rho > 0 ? rho * rho : -1;
+    rb.tip0 = tip_;
+    return false;
+  }
+  rb.rho2 = -1;
   return sample_at(x, p, reach, out);
 }
 

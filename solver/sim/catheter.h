@@ -13,6 +13,13 @@
 //    without the impulse of a step change; beyond s_tip the catheter does not act;
 //  * a node more than `outside_tolerance` outside the tube wall (distance < -tol) is taken
 //    to be outside the catheter (its outer side), and is not pulled in.
+// Released nodes (sample_node only): once the shape is final (after the bend) and the tip
+// only moves proximally, a node whose closest centerline point lies beyond the tip keeps a
+// bound.  With a = its distance to the centerline up to the tip and b = its distance to
+// the centerline (both 1-Lipschitz in x; a only grows as the tip withdraws), the closest
+// point stays beyond the tip while the node is within (a - b)/2 of where the bound was
+// made, so the catheter does not act there and the query returns false at once.  The
+// answer is the one the projection would give (docs/performance.md section 10).
 // Wall velocity: radial rate dr/dt during crimp, the axial pull-back speed during
 // deployment (the catheter material slides proximally), and the motion of the centerline
 // during bending (backward difference of the path over 1/1000 of the bend duration).
@@ -53,7 +60,10 @@ class CatheterWall : public Wall {
   /// (Centerline::project_from): O(1) per node instead of a scan of the path; normal and
   /// velocity only within `reach` of the wall.
   bool sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const override;
-  void bind_nodes(int num_nodes) const override { hint_.assign(num_nodes, -1); }
+  void bind_nodes(int num_nodes) const override {
+    hint_.assign(num_nodes, -1);
+    release_.assign(num_nodes, ReleaseBound{});
+  }
   /// Number of nodes bound for hinted queries (0: every sample_node call scans the path).
   int bound_nodes() const { return static_cast<int>(hint_.size()); }
   /// Replace path and schedule (the deployment's switch to the withdrawal range after the
@@ -68,11 +78,23 @@ class CatheterWall : public Wall {
   const Centerline& centerline() const { return current_; }
   const CatheterSchedule& schedule() const { return sched_; }
   Real outside_tolerance = 40e-6; ///< [m]
+  /// Number of bound nodes that hold a release bound now (see the file comment).
+  int released_bounds() const;
+  /// Switch the release bounds off (for the benchmark's baseline); on by default.
+  void set_release_bounds(bool on) { use_release_ = on; }
 
  private:
   Real radius_at(Real s) const;   ///< at the current time, flare included
   bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
   mutable std::vector<int> hint_; ///< per node: segment of its last projection (-1: none)
+  struct ReleaseBound {
+    Vec3 x0 = Vec3::Zero();  ///< node position when the bound was made [m]
+    Real rho2 = -1;          ///< squared radius around x0 it holds in [m^2]; <= 0: none
+    Real tip0 = 0;           ///< tip coordinate then: it holds while the tip is <= tip0 [m]
+  };
+  mutable std::vector<ReleaseBound> release_;  ///< per bound node
+  bool final_shape_ = false;  ///< path at bend 1 and the tip withdrawing only (t >= bend_end)
+  bool use_release_ = true;
   CatheterPath path_;
   CatheterSchedule sched_;
   Centerline current_, previous_;

@@ -76,3 +76,36 @@ TEST(Centerline, HintedProjectionEqualsFullScan) {
     EXPECT_LT((c.point_on(s, seg) - c.point(s)).norm(), 1e-15);
   }
 }
+
+// distance_up_to (the catheter's release bound): the distance to the polyline cut at
+// s_max, against the full scan of an explicitly cut polyline, for cuts inside segments
+// and on vertices and for points on both sides of the cut.
+TEST(Centerline, DistanceUpToEqualsTheCutPolyline) {
+  const Real R = 10.6e-3;  // kappa = 0.094/mm, the paper's largest
+  std::vector<Vec3> p;
+  const int n = 200;
+  for (int i = 0; i <= n; ++i) {
+    const Real phi = -2.0 + 4.0 * i / n;
+    p.emplace_back(R * (1 - std::cos(phi)), 0, R * std::sin(phi));
+  }
+  const Centerline c(p, 0.0);
+  int count = 0;
+  for (Real s_max : {0.3 * c.s_end(), 0.5 * c.s_end(), c.s()[117], 0.77 * c.s_end()}) {
+    std::vector<Vec3> cut;
+    for (int i = 0; i < n + 1 && c.s()[i] < s_max; ++i) cut.push_back(p[i]);
+    cut.push_back(c.point(s_max));
+    const Centerline part(cut, 0.0);
+    for (int k = 0; k < 300; ++k) {
+      const Real phi = -0.8 + 1.6 * k / 299.0;  // away from the proximal end (no extension)
+      const Real r = 2.5e-3 * std::sin(7.0 * k);
+      const Vec3 q(R * (1 - std::cos(phi)) + r * std::cos(phi), 1e-3 * std::cos(3.0 * k), R * std::sin(phi) - r * std::sin(phi));
+      const Real want = part.project(q, false).distance;
+      EXPECT_NEAR(c.distance_up_to(q, s_max), want, 1e-15) << "s_max " << s_max << " k " << k;
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 1200);
+  // beyond the distal end: the last segment is extended up to s_max
+  const Vec3 far = p[n] + 3e-3 * (p[n] - p[n - 1]).normalized();
+  EXPECT_NEAR(c.distance_up_to(far, c.s_end() + 1e-3), 2e-3, 1e-12);
+}

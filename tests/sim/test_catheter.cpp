@@ -147,6 +147,60 @@ TEST(Catheter, SampleNodeEqualsSample) {
   EXPECT_GT(within, 10);
 }
 
+// The release bounds (catheter.h): in the deployment and the relaxation, nodes moving
+// about at random get the answer of the full scan from every sample_node call, while most
+// released nodes answer from their bound.  Random steps up to 0.12 mm (far more than a
+// deployment step moves a node), nodes sliding back into the catheter faster than the tip
+// withdraws, and steps back in time (a rejected step retried shorter: the tip is then
+// distal of where a bound was made) test the bound's two conditions: bounds of radius
+// 3 (a - b)/2 give 1,426 wrong answers, bounds that ignore the tip condition give 2.
+// (Radius a - b passes: near the tip the exact margin is the distance to the tip's normal
+// plane, which is >= a - b; the factor 1/2 is what a Lipschitz argument can promise.)
+TEST(Catheter, ReleaseBoundsGiveTheProjectionsAnswer) {
+  CatheterWall w(CatheterPath(arc_line(94.0), 0), schedule());
+  const int n = 300;
+  w.bind_nodes(n);
+  std::vector<Vec3> x(n);
+  for (int i = 0; i < n; ++i) {
+    const Real s = -11e-3 + 22e-3 * i / (n - 1);
+    const Real r = (0.2 + 1.6 * ((i * 7) % 10) / 10.0) * 1e-3;
+    x[i] = w.centerline().point(s) + r * Vec3(std::cos(1.7 * i), std::sin(1.7 * i), 0);
+  }
+  unsigned seed = 12345;
+  auto uniform = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) * (1.0 / 16777216.0) - 0.5;
+  };
+  int mismatches = 0, released = 0, bounded_max = 0, acting = 0, bend_bounds = 0;
+  Real t = 1.5;  // from the bend (no bounds: the path moves) through deployment to relaxation
+  for (int step = 0; step < 600; ++step) {
+    t += (step % 17 == 16) ? -0.004 : 0.0035;
+    w.update(t);
+    for (int i = 0; i < n; ++i) {
+      const Real amp = (i % 3 == 0) ? 120e-6 : (i % 3 == 1) ? 15e-6 : 1e-6;  // the last: nearly at rest
+      x[i] += amp * Vec3(uniform(), uniform(), uniform());
+      if (i % 3 == 1) {  // sliding back into the catheter, faster than the tip withdraws
+        const Centerline::Projection pr = w.centerline().project(x[i]);
+        x[i] -= 150e-6 * w.centerline().tangent(pr.s);
+        if (pr.s < -15e-3) x[i] += w.centerline().point(12e-3) - pr.point;  // round again
+      }
+      WallSample a, b;
+      const bool ka = w.sample(x[i], t, a), kb = w.sample_node(i, x[i], t, 0.05e-3, b);
+      if (ka != kb || (ka && a.distance != b.distance)) ++mismatches;
+      released += !ka;
+      acting += ka;
+    }
+    if (t < 2) bend_bounds += w.released_bounds();
+    bounded_max = std::max(bounded_max, w.released_bounds());
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(bend_bounds, 0);  // no bound while the path moves
+  EXPECT_GT(acting, 5000);
+  EXPECT_GT(released, 50000);
+  EXPECT_GT(bounded_max, n / 2);  // the bounds are used
+  EXPECT_GT(t, 3.1);              // and the walk reached the relaxation
+}
+
 // The deployment replaces the catheter's path and schedule after the bend (and on a
 // restart); the node binding must survive, or every later query scans the whole path
 // (measured: 43 % of a paper deployment step).  reset() keeps it; the queries after it

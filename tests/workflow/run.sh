@@ -216,6 +216,11 @@ fi
 # ---- 5. the real geometry and SDF stages, as far as they go without braid-sim ------------------
 say "5. real braid-geometry and braid-sdf for the quick sweep and the new-case example"
 REAL_CONFIG=(bin_dir="$ROOT/build/bin" analysis_dir="$ROOT/analysis")
+# One thread per simulation and two simulations side by side, as `make quick` runs them
+# (Makefile ONE_PER_CORE): on two cores this is the faster schedule, and it keeps the CI
+# run well inside its time budget.  Threaded runs are covered by the C++ tests (1 vs 2
+# threads bitwise) and by the SLURM-profile test above.
+ONE_PER_CORE=(--set-threads sim=1 crimp=1 sdf=1 bench_test=1)
 stub() { ! "$ROOT/build/bin/$1" --help >/dev/null 2>&1 || "$ROOT/build/bin/$1" --help 2>&1 | grep -q 'not implemented'; }
 if stub braid-geometry || stub braid-sdf; then
   echo "SKIP: real geometry/SDF: build/bin/braid-geometry or braid-sdf not built, or still a stub"
@@ -280,7 +285,7 @@ if [ "$real" = 1 ]; then
   dir=$(sandbox real-quick)
   start=$(now)
   if (cd "$dir" && timeout 1800 "$PY" -m snakemake -s workflow/Snakefile -c "$CORES" \
-        --configfile configs/quick.yaml --config "${REAL_CONFIG[@]}" -q >"$TMP/real.txt" 2>&1); then
+        --configfile configs/quick.yaml --config "${REAL_CONFIG[@]}" "${ONE_PER_CORE[@]}" -q >"$TMP/real.txt" 2>&1); then
     ok "real quick sweep ($(since "$start"))"
     (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "real quick: summary.json values"
     [ -s "$dir/results/quick/report.html" ] || fail "real quick: no report.html"
@@ -318,7 +323,7 @@ if [ "$real" = 1 ] && [ "${BRAID_WORKFLOW_EXAMPLE_REAL:-1}" != 0 ]; then
   dir=$(sandbox real-example)
   start=$(now)
   if (cd "$dir" && timeout 1800 "$PY" -m snakemake -s workflow/Snakefile -c "$CORES" \
-        --configfile configs/examples/new_cases.yaml --config "${REAL_CONFIG[@]}" -q >"$TMP/exr.txt" 2>&1); then
+        --configfile configs/examples/new_cases.yaml --config "${REAL_CONFIG[@]}" "${ONE_PER_CORE[@]}" -q >"$TMP/exr.txt" 2>&1); then
     ok "real example sweep ($(since "$start"))"
     (cd "$dir" && "$PY" "$HERE/check_summary.py" results/example/manifest.json) || fail "real example: summary.json values"
   else
