@@ -17,8 +17,10 @@ CORES   ?= $(JOBS)
 BUILD   ?= build
 ASAN    ?= build-asan
 SNAKE   := $(PY) -m snakemake
-# OpenMP threads sleep instead of spinning while they wait: on a machine whose cores are
-# shared with other jobs, spinning slows a run many times over (docs/model_rods.md).
+# OpenMP threads sleep instead of spinning while they wait: the tests run side by side
+# (ctest -j) on shared cores, where spinning slows a run many times over
+# (docs/model_rods.md).  The workflow's braid-sim jobs set their own policy (config
+# omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
 .PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity bench-tests stress fuzz clean

@@ -79,19 +79,25 @@ Real Integrator::cap() const {
   return std::min(settings_.dt_max, settings_.stability_factor * dt_stable_);
 }
 
-void Integrator::evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies) {
+void Integrator::evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check) {
   if (kinematics_) kinematics_->apply(s.time, s);
   internal_forces(model_, s, out, &energies, &workspace_);
   for (ForceTerm* t : terms_) t->accumulate(model_, s, dt, out);
+  if (check) check_forces(out, s.time);
+}
+
+void Integrator::check_forces(const NodalForces& out, Real time) const {
   const int n = model_.num_nodes();
   int bad = n;  // first node with a non-finite force or moment (same node at any thread count)
 #pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
   for (int i = 0; i < n; ++i)
     if (!finite(out.f[i]) || !finite(out.m[i])) bad = std::min(bad, i);
-  if (bad < n) {
-    if (!finite(out.f[bad])) throw InstabilityError(at(bad, "non-finite force", s.time));
-    throw InstabilityError(at(bad, "non-finite moment", s.time));
-  }
+  if (bad < n) throw_force_error(out, bad, time);
+}
+
+void Integrator::throw_force_error(const NodalForces& out, int node, Real time) const {
+  if (!finite(out.f[node])) throw InstabilityError(at(node, "non-finite force", time));
+  throw InstabilityError(at(node, "non-finite moment", time));
 }
 
 void Integrator::initialize() {
@@ -188,72 +194,68 @@ Real Integrator::step(Real dt_limit) {
         trial_.w[i] = state_.w[i];
       }
     }
-    evaluate(trial_, h, trial_force_, trial_energies_);
-    // One pass over the nodes: corrector, error estimate (squared: one square root, for the
-    // largest), the finiteness check and, for an accepted step (rejections are rare), each
-    // node's damping work, or the support work of its prescribed DOFs.
+    evaluate(trial_, h, trial_force_, trial_energies_, false);
+    // One pass over the nodes, in fixed blocks of kReduceBlock: the corrector, the error
+    // estimate (squared: one square root, for the largest), the finiteness checks of the
+    // forces and of the new state, and each node's damping work or the support work of its
+    // prescribed DOFs (for an accepted step; rejections are rare).  The largest error
+    // (first node on ties) and the work totals are reduced within each block and then over
+    // the blocks in order: the same operations at any thread count, so the totals are
+    // bitwise reproducible.
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
-    node_energy_.resize(n);
-    int bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelNodes)
-    for (int i = 0; i < n; ++i) {
-      Real e = 0;
-      if (!fixed_x_[i]) {
-        const Vec3 fm = trial_force_.f[i] * inv_mass_[i];
-        const Vec3 v1 = (state_.v[i] + Real(0.5) * h * (a_[i] + fm)) * damp;
-        trial_.v[i] = v1;
-        a1[i] = fm - psi * v1;
-        e = (a1[i] - a_[i]).squaredNorm() * inv_length2_[i];
-      } else {
-        a1[i].setZero();
-      }
-      if (!fixed_r_[i]) {
-        const Vec3 mj = trial_force_.m[i] * inv_inertia_[i];
-        const Vec3 w1 = (state_.w[i] + Real(0.5) * h * (alpha_[i] + mj)) * damp;
-        trial_.w[i] = w1;
-        al1[i] = mj - psi * w1;
-        e = std::max(e, (al1[i] - alpha_[i]).squaredNorm());
-      } else {
-        al1[i].setZero();
-      }
-      if (!finite(trial_.x[i]) || !finite(trial_.v[i]) || !finite(trial_.w[i]) ||
-          !std::isfinite(trial_.q[i].w()))
-        bad = std::min(bad, i);
-      const Vec3 dx = trial_.x[i] - state_.x[i];
-      NodeWork& nw = node_energy_[i];
-      nw.eta = e;
-      nw.dissipated = nw.support = 0;
-      if (!fixed_x_[i])
-        nw.dissipated += psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
-      else
-        nw.support -= Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
-      if (!fixed_r_[i]) {
-        const Vec3 dth = h * state_.w[i] + h2 * alpha_[i];
-        nw.dissipated += psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
-      } else {
-        const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
-        nw.support -= Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
-      }
-    }
-    // The largest error estimate (first node on ties) and the node works, reduced over
-    // fixed blocks of nodes and then the blocks in order: the same operations at any
-    // thread count, so the totals are bitwise reproducible.
     const int nblocks = (n + kReduceBlock - 1) / kReduceBlock;
     block_.resize(nblocks);
-#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+    int bad = n, bad_force = n;
+#pragma omp parallel for schedule(static) reduction(min : bad, bad_force) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       BlockSum r;
       for (int i = b * kReduceBlock; i < std::min(n, (b + 1) * kReduceBlock); ++i) {
-        const NodeWork& nw = node_energy_[i];
-        if (nw.eta > r.eta) {
-          r.eta = nw.eta;
+        if (!finite(trial_force_.f[i]) || !finite(trial_force_.m[i])) bad_force = std::min(bad_force, i);
+        Real e = 0;
+        if (!fixed_x_[i]) {
+          const Vec3 fm = trial_force_.f[i] * inv_mass_[i];
+          const Vec3 v1 = (state_.v[i] + Real(0.5) * h * (a_[i] + fm)) * damp;
+          trial_.v[i] = v1;
+          a1[i] = fm - psi * v1;
+          e = (a1[i] - a_[i]).squaredNorm() * inv_length2_[i];
+        } else {
+          a1[i].setZero();
+        }
+        if (!fixed_r_[i]) {
+          const Vec3 mj = trial_force_.m[i] * inv_inertia_[i];
+          const Vec3 w1 = (state_.w[i] + Real(0.5) * h * (alpha_[i] + mj)) * damp;
+          trial_.w[i] = w1;
+          al1[i] = mj - psi * w1;
+          e = std::max(e, (al1[i] - alpha_[i]).squaredNorm());
+        } else {
+          al1[i].setZero();
+        }
+        if (!finite(trial_.x[i]) || !finite(trial_.v[i]) || !finite(trial_.w[i]) ||
+            !std::isfinite(trial_.q[i].w()))
+          bad = std::min(bad, i);
+        const Vec3 dx = trial_.x[i] - state_.x[i];
+        Real dissipated = 0, support = 0;
+        if (!fixed_x_[i])
+          dissipated += psi * model_.node_mass[i] * Real(0.5) * (state_.v[i] + trial_.v[i]).dot(dx);
+        else
+          support -= Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
+        if (!fixed_r_[i]) {
+          const Vec3 dth = h * state_.w[i] + h2 * alpha_[i];
+          dissipated += psi * model_.node_inertia[i] * Real(0.5) * (state_.w[i] + trial_.w[i]).dot(dth);
+        } else {
+          const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
+          support -= Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
+        }
+        if (e > r.eta) {
+          r.eta = e;
           r.worst = i;
         }
-        r.dissipated += nw.dissipated;
-        r.support += nw.support;
+        r.dissipated += dissipated;
+        r.support += support;
       }
       block_[b] = r;
     }
+    if (bad_force < n) throw_force_error(trial_force_, bad_force, trial_.time);
     Real eta = 0;
     int worst = -1;  // first node with the largest error estimate (step-collapse diagnosis)
     Real dissipated = 0, support = 0;

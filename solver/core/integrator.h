@@ -126,7 +126,11 @@ class Integrator {
   void load_state(const std::vector<Real>& in);
 
  private:
-  void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies);
+  /// Forces at state s; with `check`, a non-finite force or moment throws (the step
+  /// checks them in its corrector pass instead, one parallel region fewer).
+  void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check = true);
+  void check_forces(const NodalForces& out, Real time) const;
+  [[noreturn]] void throw_force_error(const NodalForces& out, int node, Real time) const;
   Real cap() const;
 
   const RodModel& model_;
@@ -143,11 +147,6 @@ class Integrator {
   InternalForceWorkspace workspace_;
   RodState trial_;
   // Per-node scratch of the parallel node loops (reduced in node order afterwards).
-  struct NodeWork {
-    Real eta = 0;         ///< squared error measure of the node
-    Real dissipated = 0;  ///< damping work of the free DOFs
-    Real support = 0;     ///< work of the supports on the prescribed DOFs
-  };
   struct BlockSum {
     Real eta = 0;
     int worst = -1;
@@ -155,7 +154,6 @@ class Integrator {
   };
   static constexpr int kReduceBlock = 256;
   std::vector<BlockSum> block_;
-  std::vector<NodeWork> node_energy_;
   /// Node loops run on several threads from this many nodes (below it the fork costs more).
   static constexpr int kParallelNodes = 2048;
   Real dt_ = 0, dt_stable_ = 0;

@@ -212,6 +212,47 @@ TEST(Integrator, DetectsInstability) {
   EXPECT_THROW(for (int k = 0; k < 100; ++k) i2.step(), InstabilityError);
 }
 
+// A term whose force or moment turns non-finite during a step: the step names the first
+// such node and whether force or moment (the check sits in the step's corrector pass,
+// evaluate() keeps its own for the initial evaluation), at 1 and at 2 threads.
+TEST(Integrator, NonFiniteForceOrMomentNamesTheNode) {
+  struct Poison : ForceTerm {
+    int calls = 0, node = 0, after = 0;
+    bool moment = false;
+    std::string name() const override { return "poison"; }
+    void accumulate(const RodModel&, const RodState&, Real, NodalForces& out) override {
+      if (++calls <= after) return;
+      (moment ? out.m : out.f)[node].y() = std::nan("");
+      (moment ? out.m : out.f)[node + 2].x() = INFINITY;
+    }
+  };
+  for (int threads : {1, 2}) {
+    for (bool moment : {false, true}) {
+      for (int after : {0, 3}) {  // 0: at the initial evaluation, 3: in the third step
+        Cantilever c = cantilever(5e-3, 3000, 0);  // above the parallel threshold
+        Poison p;
+        p.node = 2101;
+        p.moment = moment;
+        p.after = after;
+        Integrator integ(c.model, c.state);
+        integ.add_term(&p);
+        const int saved = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        std::string what;
+        try {
+          for (int k = 0; k < 10; ++k) integ.step();
+        } catch (const InstabilityError& e) {
+          what = e.what();
+        }
+        omp_set_num_threads(saved);
+        const std::string want = std::string(moment ? "non-finite moment" : "non-finite force") + " at node 2101";
+        EXPECT_NE(what.find(want), std::string::npos) << threads << " threads, after " << after << ": '" << what << "'";
+        EXPECT_EQ(p.calls, after + 1);
+      }
+    }
+  }
+}
+
 // SPEC "Scales": bending with the sphere inertia of the wire radius governs at
 // ~2.2e-8 s for 0.15 mm elements; the Gershgorin bound is at most ~20 % below it.  An
 // unstable fixed step (2x the exact limit) blows up; the capped step does not.

@@ -16,6 +16,8 @@ rule bench_test:
     output:
         h5=f"{OUT}/bench/{{stent}}/{{test}}.h5",
     threads: max_threads()
+    params:
+        omp=OMP_ENV,
     log:
         f"{LOGS}/bench/{{stent}}_{{test}}.log",
     benchmark:
@@ -23,7 +25,7 @@ rule bench_test:
     # A killed run continues from its checkpoint, as rule sim does.
     shell:
         "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
-        "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
+        "{params.omp} {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
         " --threads {threads} $restart > {log} 2>&1"
 
 

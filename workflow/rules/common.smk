@@ -230,6 +230,17 @@ def case_files(name):
     return [f"{case_dir(c)}/{name}" for c in CASES]
 
 
+# OpenMP waiting of the simulation jobs (config `omp_wait_policy`, docs/workflow.md):
+# "default" leaves libgomp's own policy (spin briefly, then sleep; it spins less when a job
+# has more threads than cores), "passive" sleeps at once, "active" never sleeps.  On two
+# cores the default ran a two-thread deployment 1.5-1.9x faster than passive
+# (docs/performance.md section 10.3); with one thread per job the policy does not matter.
+OMP_WAIT = config.get("omp_wait_policy", "default")
+if OMP_WAIT not in ("default", "passive", "active"):
+    raise ValueError(f"config omp_wait_policy: {OMP_WAIT!r}; expected default, passive or active")
+OMP_ENV = "env -u OMP_WAIT_POLICY" if OMP_WAIT == "default" else f"env OMP_WAIT_POLICY={OMP_WAIT}"
+
+
 def max_threads():
     """Threads of one simulation: every core given with -c (a case stays on one node);
     lower it per rule with --set-threads sim=N to run cases side by side."""

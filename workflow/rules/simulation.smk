@@ -33,6 +33,8 @@ rule crimp:
     output:
         h5=f"{OUT}/crimps/{{crimp}}/crimp.h5",
     threads: max_threads()
+    params:
+        omp=OMP_ENV,
     # every case of the group waits for it
     priority: 10
     log:
@@ -41,7 +43,7 @@ rule crimp:
         f"{OUT}/benchmarks/crimp/{{crimp}}.tsv"
     shell:
         "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
-        "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --crimp-only --stent {input.stent}"
+        "{params.omp} {input.exe} {input.scene} -o {output.h5} --crimp-only --stent {input.stent}"
         " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"
 
 
@@ -56,16 +58,17 @@ rule sim:
     output:
         h5=f"{OUT}/cases/{{case}}/sim.h5",
     threads: max_threads()
+    params:
+        omp=OMP_ENV,
     log:
         f"{LOGS}/sim/{{case}}.log",
     benchmark:
         f"{OUT}/benchmarks/sim/{{case}}.tsv"
     # A killed run continues from its checkpoint (<sim.h5>.ckpt, not a declared output, so
     # Snakemake keeps it); otherwise a case of a crimp group starts from the shared crimp.
-    # Passive OpenMP waiting: spinning threads slow a run many times over when the cores
-    # are shared with other jobs.
+    # OpenMP waiting: config omp_wait_policy (rules/common.smk; libgomp's default unless set).
     shell:
         "if [ -f {output.h5}.ckpt ]; then restart=--restart; "
         "elif [ -n '{input.crimp}' ]; then restart='--from-crimp {input.crimp}'; else restart=; fi; "
-        "OMP_WAIT_POLICY=passive {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
+        "{params.omp} {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
         " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"
