@@ -126,6 +126,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   r.artery_kind = artery.kind;
   r.steps = sim.root_number("steps");
   r.wall_time = sim.root_number("wall_time");
+  r.crimp_wall_time = sim.root_number("crimp_wall_time");
   r.max_kinetic_strain_ratio = sim.root_number("max_kinetic_strain_ratio");
   r.history = sim.history();
   r.sim_path = sim.path();
@@ -473,6 +474,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << J(1e3 * *lmax) << "},\n"
     << "  \"steps\": " << O(r.steps) << ",\n"
     << "  \"wall_time_s\": " << O(r.wall_time) << ",\n"
+    << "  \"crimp_wall_time_s\": " << O(r.crimp_wall_time) << ",\n"
     << "  \"max_kinetic_strain_ratio\": " << O(r.max_kinetic_strain_ratio) << ",\n"
     << "  \"settings\": {\"station_spacing_mm\": " << J(1e3 * ps.station_spacing)
     << ", \"bin_mm\": " << J(1e3 * ps.bin_width) << ", \"min_points\": " << ps.min_points

@@ -85,6 +85,9 @@ struct PostResult {
   Real curvature = 0;                     ///< artery arc curvature [1/m]
   std::string artery_kind;
   std::optional<double> steps, wall_time, max_kinetic_strain_ratio;  ///< sim root attrs
+  /// Root attribute crimp_wall_time: the wall time of the shared crimp a run started from
+  /// (--from-crimp; 0 when the run crimped itself, its wall_time then includes the crimp).
+  std::optional<double> crimp_wall_time;
   std::string sim_path, artery_path, sim_sha256, artery_sha256;
 };
 

@@ -77,6 +77,7 @@ void write_sim(const std::string& path, const std::string& skip = "") {
   w.attr("/", "steps", static_cast<int64_t>(20));
   w.attr("/", "wall_time", 1.5);
   w.attr("/", "max_kinetic_strain_ratio", 0.002);
+  w.attr("/", "crimp_wall_time", 0.75);
   w.finish();
 }
 
@@ -146,7 +147,8 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
                           "\"wall_time_s\": 1.5", "\"final_phi\"", "\"final_phi_max\"",
                           "\"final_diameter_mm\"", "\"fish_mouth\"", "\"proximal_ratio\": 1,",
                           "\"energy_initial_J\"", "\"energy_final_J\"", "\"bend\": 6",
-                          "\"contact\": null", "\"max_kinetic_strain_ratio\": 0.002"})
+                          "\"contact\": null", "\"max_kinetic_strain_ratio\": 0.002",
+                          "\"crimp_wall_time_s\": 0.75"})
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
   EXPECT_TRUE(fs::exists(d / "tables/frames.csv"));
   const std::string st = slurp(d / "tables/000001_final_stations.csv");

@@ -45,6 +45,8 @@ def check_summary(s, curvature_per_mm=None):
     in_range("mesh.element_length_mm", mesh.get("element_length_mm"), 0, 5, lo_open=True)
     need(isinstance(s.get("steps"), int) and s["steps"] > 0, f"steps = {s.get('steps')!r}")
     in_range("wall_time_s", s.get("wall_time_s"), 0, 1e7)
+    if s.get("crimp_wall_time_s") is not None:  # absent in a bench or rods file
+        in_range("crimp_wall_time_s", s.get("crimp_wall_time_s"), 0, 1e7)
     in_range("max_kinetic_strain_ratio", s.get("max_kinetic_strain_ratio"), 0, 1e6)
 
     phi = s.get("final_phi")

@@ -89,6 +89,7 @@ KEY_QUANTITIES = (
     ("mesh.elements", "elements"),
     ("steps", "steps"),
     ("wall_time_s", "wall time [s]"),
+    ("crimp_wall_time_s", "shared crimp wall time [s] (once per group)"),
     ("max_kinetic_strain_ratio", "max kinetic/strain energy"),
 )
 
