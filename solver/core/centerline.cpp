@@ -87,13 +87,13 @@ Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const
   return project_range(x, std::max(best - stride - 1, 0), std::min(best + stride, m - 2), true);
 }
 
-Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t) const {
+Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t, Real t_max) const {
   const int n = static_cast<int>(p_.size()) - 1;
   const Vec3 d = p_[i + 1] - p_[i];
   t = (x - p_[i]).dot(d) / d.squaredNorm();
   const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
-  const Real hi = (extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : 1;
-  t = std::clamp(t, lo, hi);
+  const Real hi = std::min((extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : Real(1), t_max);
+  t = std::clamp(t, std::min(lo, hi), hi);
   return (x - (p_[i] + t * d)).squaredNorm();
 }
 
@@ -157,17 +157,11 @@ Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
 }
 
 Real Centerline::distance_up_to(const Vec3& x, Real s_max) const {
-  const int n = static_cast<int>(p_.size()) - 1;
   int i = segment_of(s_max);
   // The segment holding s_max, cut at it (the last segment may be extended up to s_max).
-  const Vec3 d = p_[i + 1] - p_[i];
-  const Real lo = i == 0 ? -std::numeric_limits<Real>::infinity() : 0;
-  const Real cut = (s_max - s_[i]) / (s_[i + 1] - s_[i]);
-  const Real hi = i == n - 1 ? cut : std::min(cut, Real(1));
-  const Real t = std::clamp((x - p_[i]).dot(d) / d.squaredNorm(), std::min(lo, hi), hi);
-  Real best = (x - (p_[i] + t * d)).squaredNorm();
+  Real u;
+  Real best = segment_param(x, i, true, u, (s_max - s_[i]) / (s_[i + 1] - s_[i]));
   while (i > 0) {
-    Real u;
     const Real d2 = segment_param(x, i - 1, true, u);
     if (!(d2 <= best)) break;
     best = d2;

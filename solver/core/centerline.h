@@ -5,6 +5,7 @@
 //   points  #M by 3 (proximal -> distal), s  #M increasing.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "core/types.h"
@@ -62,8 +63,10 @@ class Centerline {
  private:
   int segment_of(Real s) const;
   Projection project_segment(const Vec3& x, int i, bool extend) const;
-  /// Squared distance from x to segment i and the clamped parameter t of the closest point.
-  Real segment_param(const Vec3& x, int i, bool extend, Real& t) const;
+  /// Squared distance from x to segment i and the clamped parameter t of the closest point;
+  /// t is also capped at t_max (a segment cut short, e.g. at the catheter tip).
+  Real segment_param(const Vec3& x, int i, bool extend, Real& t,
+                     Real t_max = std::numeric_limits<Real>::infinity()) const;
   Projection projection_on(int i, Real t, Real d2) const;
   Projection project_range(const Vec3& x, int first, int last, bool extend) const;
   void init_directions();

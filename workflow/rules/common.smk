@@ -235,9 +235,8 @@ def case_files(name):
 # has more threads than cores), "passive" sleeps at once, "active" never sleeps.  On two
 # cores the default ran a two-thread deployment 1.5-1.9x faster than passive
 # (docs/performance.md section 10.3); with one thread per job the policy does not matter.
+# (the schema, workflow/schemas/config.schema.json, rejects any other value)
 OMP_WAIT = config.get("omp_wait_policy", "default")
-if OMP_WAIT not in ("default", "passive", "active"):
-    raise ValueError(f"config omp_wait_policy: {OMP_WAIT!r}; expected default, passive or active")
 OMP_ENV = "env -u OMP_WAIT_POLICY" if OMP_WAIT == "default" else f"env OMP_WAIT_POLICY={OMP_WAIT}"
 
 
