@@ -97,6 +97,33 @@ void BM_ElementKernelPair(benchmark::State& st) {
 }
 BENCHMARK(BM_ElementKernelPair)->Unit(benchmark::kMicrosecond);
 
+// Four elements per call (AVX lanes; two pairs where the CPU has no AVX), as
+// internal_forces calls it on this machine.
+void BM_ElementKernelQuad(benchmark::State& st) {
+  Stent s = stent();
+  const int ne = s.model.num_elements();
+  std::vector<Mat3> R(s.model.num_nodes());
+  for (int i = 0; i < s.model.num_nodes(); ++i) R[i] = s.state.q[i].toRotationMatrix();
+  std::vector<ElementForces> out(ne);
+  std::vector<BeamPairInput> in(ne);
+  for (int e = 0; e < ne; ++e) {
+    const Element& E = s.model.elements[e];
+    in[e] = BeamPairInput{&s.model.sections[0], &E, &s.state.x[E.nodes[0]], &s.state.x[E.nodes[1]],
+                          &R[E.nodes[0]], &R[E.nodes[1]]};
+  }
+  for (auto _ : st) {
+    for (int e = 0; e + 3 < ne; e += 4) {
+      const BeamPairInput* pin[4] = {&in[e], &in[e + 1], &in[e + 2], &in[e + 3]};
+      ElementForces* pout[4] = {&out[e], &out[e + 1], &out[e + 2], &out[e + 3]};
+      beam_forces_quad(pin, pout);
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  per_element(st, ne - ne % 4);
+  st.SetLabel(beam_forces_quad_vectorized() ? "avx" : "no avx: two pairs");
+}
+BENCHMARK(BM_ElementKernelQuad)->Unit(benchmark::kMicrosecond);
+
 void BM_ElementKernelNaiveB(benchmark::State& st) {
   Stent s = stent();
   std::vector<Eigen::Matrix<Real, 12, 1>> out(s.model.num_elements());

@@ -88,6 +88,13 @@ struct BeamPairInput {
 void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementForces& out0,
                       ElementForces& out1);
 
+/// Four elements at once in the four lanes of an AVX register where the CPU has AVX
+/// (checked once at run time; otherwise two pairs): bitwise the results of four
+/// beam_forces calls.
+void beam_forces_quad(const BeamPairInput* const in[4], ElementForces* const out[4]);
+/// True when beam_forces_quad runs the four-lane AVX kernel on this CPU.
+bool beam_forces_quad_vectorized();
+
 /// Energy only (for finite-difference checks).
 Real beam_energy(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Quat& qa, const Quat& qb);

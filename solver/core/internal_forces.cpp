@@ -35,27 +35,38 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
   ElementForces* buf = w.element.data();
   w.rotation.resize(nn);
   Mat3* R = w.rotation.data();
+  const bool quad = beam_forces_quad_vectorized();
 #pragma omp parallel if (ne >= 512)
   {
     // Each node's matrix once (an interior node is the end of two elements); the same
     // conversion the kernel would do, so the forces are bitwise those of the quaternion call.
 #pragma omp for schedule(static)
     for (int n = 0; n < nn; ++n) R[n] = s.q[n].toRotationMatrix();
-    // Two elements per kernel call (the two lanes of a vector register; bitwise the same
-    // as one at a time), the odd one out alone.
+    // Four elements per kernel call with AVX, else two (the lanes of a vector register;
+    // bitwise the same as one at a time), the rest of the division alone.
     auto input = [&](int e) {
       const Element& E = el[e];
       const int a = E.nodes[0], b = E.nodes[1];
       return BeamPairInput{&model.sections[E.section], &E, &s.x[a], &s.x[b], &R[a], &R[b]};
     };
-    const int npairs = ne / 2;
+    const int lanes = quad ? 4 : 2;
+    const int ngroups = ne / lanes;
 #pragma omp for schedule(static)
-    for (int p = 0; p < npairs; ++p)
-      beam_forces_pair(input(2 * p), input(2 * p + 1), buf[2 * p], buf[2 * p + 1]);
+    for (int g = 0; g < ngroups; ++g) {
+      const int e0 = lanes * g;
+      if (quad) {
+        const BeamPairInput in[4] = {input(e0), input(e0 + 1), input(e0 + 2), input(e0 + 3)};
+        const BeamPairInput* pin[4] = {&in[0], &in[1], &in[2], &in[3]};
+        ElementForces* pout[4] = {&buf[e0], &buf[e0 + 1], &buf[e0 + 2], &buf[e0 + 3]};
+        beam_forces_quad(pin, pout);
+      } else {
+        beam_forces_pair(input(e0), input(e0 + 1), buf[e0], buf[e0 + 1]);
+      }
+    }
 #pragma omp single
-    if (ne % 2) {
-      const BeamPairInput in = input(ne - 1);
-      beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, buf[ne - 1]);
+    for (int e = lanes * ngroups; e < ne; ++e) {
+      const BeamPairInput in = input(e);
+      beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, buf[e]);
     }
 #pragma omp for schedule(static)
     for (int n = 0; n < nn; ++n) {

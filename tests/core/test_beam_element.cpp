@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "core/beam_element.h"
@@ -187,6 +188,56 @@ TEST(BeamElement, PairKernelIsBitwiseTwoScalarCalls) {
   }
   EXPECT_GT(series_pairs, 100);
   EXPECT_GT(mixed_pairs, 50);
+}
+
+// The four-lane kernel (AVX) gives bitwise the results of four scalar calls: all four on
+// the series path, and quads with one element off it (the quad then runs as two pairs).
+// Without AVX on this CPU beam_forces_quad runs two pairs, and the test checks that path.
+TEST(BeamElement, QuadKernelIsBitwiseFourScalarCalls) {
+  std::mt19937 rng(29);
+  const Section s = test_section(1.5e-4);
+  int series_quads = 0, mixed_quads = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Element e[4];
+    Config ref[4], c[4];
+    Mat3 Ra[4], Rb[4];
+    const int off = trial % 3 == 2 ? trial % 4 : -1;  // the lane with a large local rotation
+    for (int j = 0; j < 4; ++j) {
+      random_element(rng, 1.5e-4, e[j], ref[j], c[j]);
+      if (j != off) {
+        c[j].xa = ref[j].xa;
+        c[j].xb = ref[j].xb + 1e-3 * (ref[j].xb - ref[j].xa);
+        c[j].qa = (quat_exp(Vec3(0.02, -0.01, 0.03 * j)) * ref[j].qa).normalized();
+        c[j].qb = (quat_exp(Vec3(-0.01, 0.02 * j, 0.01)) * ref[j].qb).normalized();
+      }
+      Ra[j] = c[j].qa.toRotationMatrix();
+      Rb[j] = c[j].qb.toRotationMatrix();
+    }
+    ElementForces single[4], quad[4];
+    BeamPairInput in[4];
+    const BeamPairInput* pin[4];
+    ElementForces* pout[4];
+    for (int j = 0; j < 4; ++j) {
+      beam_forces(s, e[j], c[j].xa, c[j].xb, Ra[j], Rb[j], single[j]);
+      in[j] = BeamPairInput{&s, &e[j], &c[j].xa, &c[j].xb, &Ra[j], &Rb[j]};
+      pin[j] = &in[j];
+      pout[j] = &quad[j];
+    }
+    beam_forces_quad(pin, pout);
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_EQ(quad[j].f_a, single[j].f_a) << "trial " << trial << " lane " << j;
+      EXPECT_EQ(quad[j].f_b, single[j].f_b);
+      EXPECT_EQ(quad[j].m_a, single[j].m_a);
+      EXPECT_EQ(quad[j].m_b, single[j].m_b);
+      EXPECT_EQ(quad[j].stretch, single[j].stretch);
+      EXPECT_EQ(quad[j].bend, single[j].bend);
+      EXPECT_EQ(quad[j].twist, single[j].twist);
+    }
+    (off < 0 ? series_quads : mixed_quads)++;
+  }
+  EXPECT_GT(series_quads, 150);
+  EXPECT_GT(mixed_quads, 50);
+  if (!beam_forces_quad_vectorized()) std::cout << "[ note ] no AVX here: checked the two-pair path\n";
 }
 
 // Rigid translation and a 170 degree rotation about a skew axis of a curved element leave
