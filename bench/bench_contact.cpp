@@ -115,6 +115,8 @@ void BM_WireContactStep(benchmark::State& st) {
     wc.accumulate(b.model, b.state, 2e-8, f);
     wc.commit();
   }
+  wc.record_contacts(true);  // once more, for the contact count (not timed)
+  wc.accumulate(b.model, b.state, 2e-8, f);
   st.counters["pairs"] = wc.broad_phase().pairs().size();
   st.counters["contacts"] = wc.contacts().size();
   st.counters["ns_per_element"] =

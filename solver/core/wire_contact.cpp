@@ -71,6 +71,8 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   const bool fric = cp.has_friction();
   if (fric && (rebuilt || remap_ || hist_of_.size() != pairs.size())) remap(pairs);
   slots_.resize(P);
+  if (record_) points_.resize(P);
+  recorded_ = record_;
   active_.resize(P);
   const Real ps = p_.parallel_sin;
 #pragma omp parallel for schedule(dynamic, 64) if (P > 512)
@@ -128,25 +130,30 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
     active_[k] = 1;
     Slot& sl = slots_[k];
-    sl.c = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
+    sl.force = r.force;
+    sl.s = sc.s;
+    sl.t = sc.t;
+    sl.nodes[0] = a0;
+    sl.nodes[1] = a1;
+    sl.nodes[2] = b0;
+    sl.nodes[3] = b1;
     sl.xi = r.xi;
     sl.e_t = fric ? 0.5 * c.k_t * r.xi.squaredNorm() : 0;
     sl.elastic = r.elastic_energy;
     sl.damping = r.damping_work;
     sl.friction = r.friction_work;
+    if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
   // Ordered gather.
   Real el = 0, dd = 0, df = 0;
   for (int k = 0; k < P; ++k) {
     if (!active_[k]) continue;
     const Slot& sl = slots_[k];
-    const Element& ea = m.elements[sl.c.a];
-    const Element& eb = m.elements[sl.c.b];
-    const Vec3& F = sl.c.force;
-    out.f[ea.nodes[0]] += (1 - sl.c.s) * F;
-    out.f[ea.nodes[1]] += sl.c.s * F;
-    out.f[eb.nodes[0]] -= (1 - sl.c.t) * F;
-    out.f[eb.nodes[1]] -= sl.c.t * F;
+    const Vec3& F = sl.force;
+    out.f[sl.nodes[0]] += (1 - sl.s) * F;
+    out.f[sl.nodes[1]] += sl.s * F;
+    out.f[sl.nodes[2]] -= (1 - sl.t) * F;
+    out.f[sl.nodes[3]] -= sl.t * F;
     el += sl.elastic;
     dd += sl.damping;
     df += sl.friction;
@@ -196,9 +203,11 @@ void WireContact::add_energies(EnergyTally& t) const {
 }
 
 std::vector<WireContactPoint> WireContact::contacts() const {
+  if (!recorded_ && !active_.empty())
+    throw std::logic_error("wire contact: contacts() needs record_contacts(true) before accumulate()");
   std::vector<WireContactPoint> out;
   for (size_t k = 0; k < active_.size(); ++k)
-    if (active_[k]) out.push_back(slots_[k].c);
+    if (active_[k]) out.push_back(points_[k]);
   return out;
 }
 
@@ -223,6 +232,8 @@ void WireContact::load_state(const std::vector<Real>& in) {
     hist_[i] = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4]};
   }
   slots_.clear();
+  points_.clear();
+  recorded_ = false;
   active_.clear();
   remap_ = true;  // the candidate list is rebuilt at the next accumulate()
   staged_ = false;

@@ -81,7 +81,11 @@ class WireContact : public ForceTerm {
 
   const BroadPhase& broad_phase() const { return bp_; }
   const WireContactParams& params() const { return p_; }
-  /// Active contacts of the last accumulate() (staged), in pair order.
+  /// Keep the diagnostics of each active contact for contacts() (off by default: a run
+  /// does not pay for writing them at every step).
+  void record_contacts(bool on) { record_ = on; }
+  /// Active contacts of the last accumulate() (staged), in pair order; needs
+  /// record_contacts(true) before that accumulate() (std::logic_error otherwise).
   std::vector<WireContactPoint> contacts() const;
   /// Committed friction springs (sorted by pair).
   size_t history_size() const { return hist_.size(); }
@@ -92,10 +96,15 @@ class WireContact : public ForceTerm {
     Vec3 xi = Vec3::Zero();
     Real energy = 0;  // 1/2 k_t |xi|^2 [J]
   };
-  struct Slot {  // valid where active_[k]
-    WireContactPoint c;
+  // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
+  // (the gather's fields in the first 64 bytes), and the diagnostics apart (contacts()).
+  struct Slot {
+    Vec3 force = Vec3::Zero();  // on a [N]
+    Real s = 0, t = 0;
+    int nodes[4] = {0, 0, 0, 0};  // a0, a1, b0, b1
+    Real elastic = 0, damping = 0, friction = 0;
     Vec3 xi = Vec3::Zero();
-    Real e_t = 0, elastic = 0, damping = 0, friction = 0;
+    Real e_t = 0;
   };
   uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
   /// hist_of_ for a new candidate list (one merge of the two sorted key sequences).
@@ -108,6 +117,9 @@ class WireContact : public ForceTerm {
   BroadPhase bp_;
   // Per candidate pair of bp_.pairs() (which changes only inside accumulate()):
   std::vector<Slot> slots_;
+  std::vector<WireContactPoint> points_;  // where record_
+  bool record_ = false;
+  bool recorded_ = false;  // the last accumulate() recorded points_
   std::vector<unsigned char> active_;  // in contact at the last accumulate()
   std::vector<int> hist_of_;           // index of its committed spring in hist_, or -1
   bool remap_ = true;                  // hist_of_ must be rebuilt before use

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <random>
+#include <stdexcept>
 
 #include "core/wire_contact.h"
 #include "test_contact_util.h"
@@ -154,10 +155,29 @@ TEST(WireContact, ParallelRodsSlidingGiveSteadyForces) {
   EXPECT_GT(fx_max, 0.99 * stick);
 }
 
+// The diagnostics are recorded only on request, and asking for them otherwise is an
+// error, not an empty list; recording does not change the forces.
+TEST(WireContact, ContactsNeedRecordingAndDoNotChangeForces) {
+  Scene sc = crossed(4.5 * kL, 4.5 * kL, 2 * kR - 1e-7);
+  WireContact plain(sc.model, WireContactParams()), rec(sc.model, WireContactParams());
+  rec.record_contacts(true);
+  NodalForces f0, f1;
+  f0.reset(sc.model.num_nodes());
+  f1.reset(sc.model.num_nodes());
+  EXPECT_TRUE(plain.contacts().empty());  // nothing evaluated yet
+  plain.accumulate(sc.model, sc.state, 1e-8, f0);
+  rec.accumulate(sc.model, sc.state, 1e-8, f1);
+  EXPECT_THROW(plain.contacts(), std::logic_error);
+  ASSERT_EQ(rec.contacts().size(), 1u);
+  for (int i = 0; i < sc.model.num_nodes(); ++i) EXPECT_EQ(f0.f[i], f1.f[i]) << "node " << i;
+  EXPECT_GT(rec.contacts()[0].f_n, 0);
+}
+
 TEST(WireContact, HistoryStagedKeptAndDroppedOnSeparation) {
   Scene sc = crossed(4.5 * kL, 4.5 * kL, 2 * kR - 1e-7);
   for (int i = 0; i < 11; ++i) sc.state.v[i] = Vec3(1e-5, 0, 0);
   WireContact wc(sc.model, WireContactParams());
+  wc.record_contacts(true);
   NodalForces f;
   f.reset(sc.model.num_nodes());
   RodState wild = sc.state;
@@ -215,6 +235,7 @@ std::vector<Vec3> run_jumble(int threads, Real skin, int steps, std::vector<Real
   wp.skin = skin;
   wp.inner_skin = inner_skin;
   WireContact wc(sc.model, wp);
+  wc.record_contacts(true);
   NodalForces f;
   for (int s = 0; s < steps; ++s) {
     f.reset(sc.model.num_nodes());
@@ -308,6 +329,7 @@ TEST(WireContact, NeighboursOfTheSameWireNeverTouch) {
   WireContactParams wp;
   wp.exclude_neighbours = 1;
   WireContact wc(sc.model, wp);
+  wc.record_contacts(true);
   NodalForces f;
   f.reset(sc.model.num_nodes());
   wc.accumulate(sc.model, sc.state, 1e-8, f);
@@ -315,6 +337,7 @@ TEST(WireContact, NeighboursOfTheSameWireNeverTouch) {
   ASSERT_FALSE(wc.contacts().empty());  // the zig-zag folds onto itself two elements on
   wp.exclude_neighbours = 3;
   WireContact wc3(sc.model, wp);
+  wc3.record_contacts(true);
   f.reset(sc.model.num_nodes());
   wc3.accumulate(sc.model, sc.state, 1e-8, f);
   for (const auto& c : wc3.contacts()) EXPECT_GT(c.b - c.a, 3);

@@ -185,6 +185,7 @@ TEST(ContactVerification, EnergyBalanceOfFrictionalScene) {
   WallContact wc(r.model);
   wc.add_wall(std::make_shared<PlaneWall>(Vec3::Zero(), n), default_artery_contact());
   WireContact ww(r.model, WireContactParams());
+  ww.record_contacts(true);
   Gravity grav(r.state, Vec3(0, 0, -9.81));
   IntegratorSettings s;
   s.mode = IntegratorSettings::Mode::kAdaptive;
