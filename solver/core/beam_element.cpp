@@ -164,26 +164,21 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 // The fast kernel (beam_kernel.h) for one, two or four elements.
 namespace {
 
+ElementRef element_ref(const BeamPairInput& p) {
+  return ElementRef{p.xa->data(), p.xb->data(), p.Ra->data(), p.Rb->data(), p.e->theta0_a.data(),
+                    p.e->theta0_b.data(), p.e->rest_length, p.s->EA, p.s->GJ, p.s->EI};
+}
+
 // Element j of `p` into lane j of `in`, and lane j of `o` into `out[j]`.
 template <class T>
 inline void load(const BeamPairInput* const* p, KernelIn<T>& in) {
+  ElementRef r[kLanes<T>];
+  const ElementRef* pr[kLanes<T>];
   for (int j = 0; j < kLanes<T>; ++j) {
-    const BeamPairInput& e = *p[j];
-    for (int k = 0; k < 3; ++k) {
-      set_lane(in.xa[k], j, (*e.xa)[k]);
-      set_lane(in.xb[k], j, (*e.xb)[k]);
-      set_lane(in.th0a[k], j, e.e->theta0_a[k]);
-      set_lane(in.th0b[k], j, e.e->theta0_b[k]);
-    }
-    for (int k = 0; k < 9; ++k) {
-      set_lane(in.Ra[k], j, e.Ra->data()[k]);
-      set_lane(in.Rb[k], j, e.Rb->data()[k]);
-    }
-    set_lane(in.l0, j, e.e->rest_length);
-    set_lane(in.EA, j, e.s->EA);
-    set_lane(in.GJ, j, e.s->GJ);
-    set_lane(in.EI, j, e.s->EI);
+    r[j] = element_ref(*p[j]);
+    pr[j] = &r[j];
   }
+  beam_kernel::load(pr, in);
 }
 
 template <class T>
@@ -265,10 +260,10 @@ bool beam_forces_quad_vectorized() {
 void beam_forces_quad(const BeamPairInput* const in[4], ElementForces* const out[4]) {
 #if defined(BRAID_PACK2) && defined(BRAID_AVX4_KERNEL)
   if (beam_forces_quad_vectorized()) {
-    KernelIn<Pack4> k;
-    load(in, k);
+    const ElementRef r[4] = {element_ref(*in[0]), element_ref(*in[1]), element_ref(*in[2]), element_ref(*in[3])};
+    const ElementRef* pr[4] = {&r[0], &r[1], &r[2], &r[3]};
     KernelOut<Pack4> o;
-    if (series_kernel_avx4(k, o)) {
+    if (series_kernel_avx4(pr, o)) {
       store(o, out);
       return;
     }

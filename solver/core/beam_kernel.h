@@ -51,10 +51,18 @@ struct Frame {
   T r1[3], r2[3], r3[3], q[3], l, inv_l, inv_l0, inv_q2, qbar1, La[9], Lb[9];
 };
 
+/// One element's data (plain pointers into Eigen's storage: vectors x, y, z; matrices
+/// column-major).
+struct ElementRef {
+  const double *xa, *xb, *Ra, *Rb, *th0a, *th0b;
+  double l0, EA, GJ, EI;
+};
+
 #if defined(BRAID_PACK2)
-/// The Pack4 instance on the series path (beam_kernel_avx.cpp): false, with `o` unset,
-/// when some lane's end rotation is off it.  Call only where the CPU has AVX.
-bool series_kernel_avx4(const KernelIn<Pack4>& in, KernelOut<Pack4>& o);
+/// The Pack4 instance on the series path (beam_kernel_avx.cpp), element j in lane j:
+/// false, with `o` unset, when some lane's end rotation is off it.  Call only where the
+/// CPU has AVX.
+bool series_kernel_avx4(const ElementRef* const e[4], KernelOut<Pack4>& o);
 #endif
 
 namespace {
@@ -97,8 +105,9 @@ inline bool all_lanes(M m) {
     return true;
   }
 }
-// Lane j of v (j = 0 for double), read and set (no vector is returned by value: the
-// vector ABI differs between files with and without AVX).
+// Lane j of v (j = 0 for double), and a T made of f(j) for each lane j.  A T is built and
+// returned by value only in the file that computes with it (the vector ABI differs
+// between files with and without AVX).
 template <class T>
 inline double lane(const T& v, int j) {
   if constexpr (kLanes<T> == 1) {
@@ -108,14 +117,34 @@ inline double lane(const T& v, int j) {
     return v[j];
   }
 }
-template <class T>
-inline void set_lane(T& v, int j, double x) {
+template <class T, class F>
+inline T gather(F f) {
   if constexpr (kLanes<T> == 1) {
-    (void)j;
-    v = x;
+    return f(0);
+  } else if constexpr (kLanes<T> == 2) {
+    return T{f(0), f(1)};
   } else {
-    v[j] = x;
+    return T{f(0), f(1), f(2), f(3)};
   }
+}
+
+// Element j of `p` into lane j of `in`.
+template <class T>
+inline void load(const ElementRef* const* p, KernelIn<T>& in) {
+  for (int k = 0; k < 3; ++k) {
+    in.xa[k] = gather<T>([&](int j) { return p[j]->xa[k]; });
+    in.xb[k] = gather<T>([&](int j) { return p[j]->xb[k]; });
+    in.th0a[k] = gather<T>([&](int j) { return p[j]->th0a[k]; });
+    in.th0b[k] = gather<T>([&](int j) { return p[j]->th0b[k]; });
+  }
+  for (int k = 0; k < 9; ++k) {
+    in.Ra[k] = gather<T>([&](int j) { return p[j]->Ra[k]; });
+    in.Rb[k] = gather<T>([&](int j) { return p[j]->Rb[k]; });
+  }
+  in.l0 = gather<T>([&](int j) { return p[j]->l0; });
+  in.EA = gather<T>([&](int j) { return p[j]->EA; });
+  in.GJ = gather<T>([&](int j) { return p[j]->GJ; });
+  in.EI = gather<T>([&](int j) { return p[j]->EI; });
 }
 template <class T>
 inline T dot3(const T* a, const T* b) {

@@ -13,7 +13,9 @@
 
 namespace braid::beam_kernel {
 
-bool series_kernel_avx4(const KernelIn<Pack4>& in, KernelOut<Pack4>& o) {
+bool series_kernel_avx4(const ElementRef* const e[4], KernelOut<Pack4>& o) {
+  KernelIn<Pack4> in;
+  load(e, in);  // here, so that the lanes are put together in AVX registers
   Frame<Pack4> F;
   element_frame_k(in, F);
   Pack4 tha[3], thb[3], ca, da, cb, db;
