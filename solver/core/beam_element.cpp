@@ -171,14 +171,14 @@ ElementRef element_ref(const BeamPairInput& p) {
 
 // Element j of `p` into lane j of `in`, and lane j of `o` into `out[j]`.
 template <class T>
-inline void load(const BeamPairInput* const* p, KernelIn<T>& in) {
+inline void load_inputs(const BeamPairInput* const* p, KernelIn<T>& in) {
   ElementRef r[kLanes<T>];
   const ElementRef* pr[kLanes<T>];
   for (int j = 0; j < kLanes<T>; ++j) {
     r[j] = element_ref(*p[j]);
     pr[j] = &r[j];
   }
-  beam_kernel::load(pr, in);
+  load(pr, in);
 }
 
 template <class T>
@@ -202,7 +202,7 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
   const BeamPairInput element{&s, &e, &xa, &xb, &Ra, &Rb};
   const BeamPairInput* p = &element;
   KernelIn<Real> in;
-  load(&p, in);
+  load_inputs(&p, in);
   Frame<Real> F;
   element_frame_k(in, F);
   Real tha[3], thb[3], ca, da, cb, db;
@@ -229,7 +229,7 @@ void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementF
 #ifdef BRAID_PACK2
   {
     KernelIn<Pack2> in;
-    load(p, in);
+    load_inputs(p, in);
     Frame<Pack2> F;
     element_frame_k(in, F);
     Pack2 tha[3], thb[3], ca, da, cb, db;
