@@ -97,7 +97,8 @@ class WireContact : public ForceTerm {
     Real energy = 0;  // 1/2 k_t |xi|^2 [J]
   };
   // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
-  // (the gather's fields in the first 64 bytes), and the diagnostics apart (contacts()).
+  // (force, parameters, nodes and elastic energy fill the first 64 bytes); the
+  // diagnostics are kept apart (points_, for contacts()).
   struct Slot {
     Vec3 force = Vec3::Zero();  // on a [N]
     Real s = 0, t = 0;
