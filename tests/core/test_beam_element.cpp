@@ -149,45 +149,58 @@ TEST(BeamElement, KernelMatchesTransformationMatrixOnEveryPathPair) {
   EXPECT_EQ(n, 49);
 }
 
+// Element j of a lane test: a random element, moved by small local rotations (the
+// series path) unless `large` (random_element's large motion).
+static void lane_element(std::mt19937& rng, int j, bool large, Element& e, Config& c, Mat3& Ra, Mat3& Rb) {
+  Config ref;
+  random_element(rng, 1.5e-4, e, ref, c);
+  if (!large) {
+    c.xa = ref.xa;
+    c.xb = ref.xb + 1e-3 * (ref.xb - ref.xa);
+    c.qa = (quat_exp(Vec3(0.02, -0.01, 0.03 * (j + 1))) * ref.qa).normalized();
+    c.qb = (quat_exp(Vec3(-0.01, 0.02 * (j + 1), 0.01)) * ref.qb).normalized();
+  }
+  Ra = c.qa.toRotationMatrix();
+  Rb = c.qb.toRotationMatrix();
+}
+
+// Lanes of a multi-element kernel call against the scalar kernel, element by element.
+template <int N, class Call>
+void expect_lanes_bitwise(int trial, const bool (&large)[N], std::mt19937& rng, const Section& s, Call call) {
+  Element e[N];
+  Config c[N];
+  Mat3 Ra[N], Rb[N];
+  ElementForces single[N], lanes[N];
+  BeamPairInput in[N];
+  for (int j = 0; j < N; ++j) {
+    lane_element(rng, j, large[j], e[j], c[j], Ra[j], Rb[j]);
+    beam_forces(s, e[j], c[j].xa, c[j].xb, Ra[j], Rb[j], single[j]);
+    in[j] = BeamPairInput{&s, &e[j], &c[j].xa, &c[j].xb, &Ra[j], &Rb[j]};
+  }
+  call(in, lanes);
+  for (int j = 0; j < N; ++j) {
+    EXPECT_EQ(lanes[j].f_a, single[j].f_a) << "trial " << trial << " lane " << j;
+    EXPECT_EQ(lanes[j].f_b, single[j].f_b);
+    EXPECT_EQ(lanes[j].m_a, single[j].m_a);
+    EXPECT_EQ(lanes[j].m_b, single[j].m_b);
+    EXPECT_EQ(lanes[j].stretch, single[j].stretch);
+    EXPECT_EQ(lanes[j].bend, single[j].bend);
+    EXPECT_EQ(lanes[j].twist, single[j].twist);
+  }
+}
+
 // The two-lane kernel gives bitwise the results of two scalar calls: both elements on the
-// series path, one of them off it (the pair then runs one at a time), and both off it.
+// series path, one or both off it (the pair then runs one at a time).
 TEST(BeamElement, PairKernelIsBitwiseTwoScalarCalls) {
   std::mt19937 rng(23);
   const Section s = test_section(1.5e-4);
-  int series_pairs = 0, mixed_pairs = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    Element e[2];
-    Config ref[2], c[2];
-    Mat3 Ra[2], Rb[2];
-    for (int j = 0; j < 2; ++j) {
-      random_element(rng, 1.5e-4, e[j], ref[j], c[j]);
-      if (trial % 3 != 2) {  // mostly small local rotations: the series path
-        c[j].xa = ref[j].xa;
-        c[j].xb = ref[j].xb + 1e-3 * (ref[j].xb - ref[j].xa);
-        c[j].qa = (quat_exp(Vec3(0.02, -0.01, 0.03)) * ref[j].qa).normalized();
-        c[j].qb = (quat_exp(Vec3(-0.01, 0.02, 0.01)) * ref[j].qb).normalized();
-      }
-      Ra[j] = c[j].qa.toRotationMatrix();
-      Rb[j] = c[j].qb.toRotationMatrix();
-    }
-    ElementForces single[2], pair[2];
-    for (int j = 0; j < 2; ++j) beam_forces(s, e[j], c[j].xa, c[j].xb, Ra[j], Rb[j], single[j]);
-    const BeamPairInput in0{&s, &e[0], &c[0].xa, &c[0].xb, &Ra[0], &Rb[0]};
-    const BeamPairInput in1{&s, &e[1], &c[1].xa, &c[1].xb, &Ra[1], &Rb[1]};
-    beam_forces_pair(in0, in1, pair[0], pair[1]);
-    for (int j = 0; j < 2; ++j) {
-      EXPECT_EQ(pair[j].f_a, single[j].f_a) << "trial " << trial;
-      EXPECT_EQ(pair[j].f_b, single[j].f_b);
-      EXPECT_EQ(pair[j].m_a, single[j].m_a);
-      EXPECT_EQ(pair[j].m_b, single[j].m_b);
-      EXPECT_EQ(pair[j].stretch, single[j].stretch);
-      EXPECT_EQ(pair[j].bend, single[j].bend);
-      EXPECT_EQ(pair[j].twist, single[j].twist);
-    }
-    (trial % 3 != 2 ? series_pairs : mixed_pairs)++;
+    const bool off = trial % 3 == 2;  // mostly small local rotations: the series path
+    const bool large[2] = {off && trial % 2 == 0, off};
+    expect_lanes_bitwise<2>(trial, large, rng, s, [](const BeamPairInput* in, ElementForces* out) {
+      beam_forces_pair(in[0], in[1], out[0], out[1]);
+    });
   }
-  EXPECT_GT(series_pairs, 100);
-  EXPECT_GT(mixed_pairs, 50);
 }
 
 // The four-lane kernel (AVX) gives bitwise the results of four scalar calls: all four on
@@ -196,47 +209,15 @@ TEST(BeamElement, PairKernelIsBitwiseTwoScalarCalls) {
 TEST(BeamElement, QuadKernelIsBitwiseFourScalarCalls) {
   std::mt19937 rng(29);
   const Section s = test_section(1.5e-4);
-  int series_quads = 0, mixed_quads = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    Element e[4];
-    Config ref[4], c[4];
-    Mat3 Ra[4], Rb[4];
     const int off = trial % 3 == 2 ? trial % 4 : -1;  // the lane with a large local rotation
-    for (int j = 0; j < 4; ++j) {
-      random_element(rng, 1.5e-4, e[j], ref[j], c[j]);
-      if (j != off) {
-        c[j].xa = ref[j].xa;
-        c[j].xb = ref[j].xb + 1e-3 * (ref[j].xb - ref[j].xa);
-        c[j].qa = (quat_exp(Vec3(0.02, -0.01, 0.03 * j)) * ref[j].qa).normalized();
-        c[j].qb = (quat_exp(Vec3(-0.01, 0.02 * j, 0.01)) * ref[j].qb).normalized();
-      }
-      Ra[j] = c[j].qa.toRotationMatrix();
-      Rb[j] = c[j].qb.toRotationMatrix();
-    }
-    ElementForces single[4], quad[4];
-    BeamPairInput in[4];
-    const BeamPairInput* pin[4];
-    ElementForces* pout[4];
-    for (int j = 0; j < 4; ++j) {
-      beam_forces(s, e[j], c[j].xa, c[j].xb, Ra[j], Rb[j], single[j]);
-      in[j] = BeamPairInput{&s, &e[j], &c[j].xa, &c[j].xb, &Ra[j], &Rb[j]};
-      pin[j] = &in[j];
-      pout[j] = &quad[j];
-    }
-    beam_forces_quad(pin, pout);
-    for (int j = 0; j < 4; ++j) {
-      EXPECT_EQ(quad[j].f_a, single[j].f_a) << "trial " << trial << " lane " << j;
-      EXPECT_EQ(quad[j].f_b, single[j].f_b);
-      EXPECT_EQ(quad[j].m_a, single[j].m_a);
-      EXPECT_EQ(quad[j].m_b, single[j].m_b);
-      EXPECT_EQ(quad[j].stretch, single[j].stretch);
-      EXPECT_EQ(quad[j].bend, single[j].bend);
-      EXPECT_EQ(quad[j].twist, single[j].twist);
-    }
-    (off < 0 ? series_quads : mixed_quads)++;
+    const bool large[4] = {off == 0, off == 1, off == 2, off == 3};
+    expect_lanes_bitwise<4>(trial, large, rng, s, [](const BeamPairInput* in, ElementForces* out) {
+      const BeamPairInput* pin[4] = {&in[0], &in[1], &in[2], &in[3]};
+      ElementForces* pout[4] = {&out[0], &out[1], &out[2], &out[3]};
+      beam_forces_quad(pin, pout);
+    });
   }
-  EXPECT_GT(series_quads, 150);
-  EXPECT_GT(mixed_quads, 50);
   if (!beam_forces_quad_vectorized()) std::cout << "[ note ] no AVX here: checked the two-pair path\n";
 }
 
