@@ -66,8 +66,10 @@ class Faults : public braid_test::ScratchTest {
 
 TEST_F(Faults, SigtermCheckpointsAndRestartCompletes) {
   make_inputs();
-  // about 3 s in all: the signal arrives 0.3 s after the first frame, mid-run
-  const std::string sc = scene(0.02, 0.02), out = at("sim.h5");
+  // The signal arrives 0.3 s after the first frame, so the run must last well beyond
+  // that: 0.15 s crimp and deployment take 2.1 s here (1.4 s for 0.1 s; at 0.02 s the
+  // run ended before the signal once the code got faster).
+  const std::string sc = scene(0.15, 0.15), out = at("sim.h5");
   const std::string cmd = "exec " + kBin + "/braid-sim " + sc + " -o " + out + " --threads 1 -q 2> " + at("err.txt");
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
