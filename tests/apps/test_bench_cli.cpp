@@ -46,8 +46,9 @@ class BenchCli : public braid_test::ScratchTest {
                  "unloading_duration_s: 0.05, samples_per_phase: 21}\n"
                  "solver: {mass_scaling: 1000}\n" + extra);
   }
-  // Shorter procedures (about a second per run) for the checkpoint tests, which run each
-  // scene three times.
+  // Shorter procedures (under a second per run) for the checkpoint tests, which run each
+  // scene three times.  run_sigterm signals 0.1 s after the output was opened, so a run
+  // must last several times that (flexural 0.025 s ramps, radial force 0.02 s ramps).
   std::string short_radial(const std::string& name = "short_rf.yaml", const std::string& extra = "") {
     return write(name,
                  "scene: radial-force\nstent: stent.h5\n"
@@ -59,8 +60,8 @@ class BenchCli : public braid_test::ScratchTest {
   std::string short_flexural() {
     return write("short_flex.yaml",
                  "scene: flexural-rigidity\nstent: stent.h5\nbending: {end_angle_deg: 10, clamp_length_mm: 0.5}\n"
-                 "procedure: {settle_duration_s: 0.002, loading_duration_s: 0.01, hold_duration_s: 0.002, "
-                 "unloading_duration_s: 0.01, samples_per_phase: 6}\nsolver: {mass_scaling: 1000}\n");
+                 "procedure: {settle_duration_s: 0.002, loading_duration_s: 0.025, hold_duration_s: 0.002, "
+                 "unloading_duration_s: 0.025, samples_per_phase: 6}\nsolver: {mass_scaling: 1000}\n");
   }
   static std::string csv_of(const std::string& h5) { return h5.substr(0, h5.size() - 3) + ".csv"; }
   // An interrupted run: exit 1 naming the checkpoint, which exists; no result, no .part.
