@@ -17,7 +17,9 @@ procedure:                      # choice (not in the paper); quasi-static check:
   relax_max_s: 0.02
   relax_kinetic_ratio: 1.0e-4
 contact:
-  wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper
+  wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01,   # paper
+              inner_skin_mm: 0.0025}  # choice: second candidate list at skin/16 (default skin/4): the same
+                                      #   run bitwise, whole kappa = 0.094 case 555 s vs 599-656 s (docs/performance.md §11.3)
   artery: {mu_stick: 0.1, restitution: 0.1, stiffness_fraction: 0.01}      # paper
   catheter: {mu_stick: 0.01, restitution: 0.1, stiffness_fraction: 0.01}   # paper
 solver:
