@@ -169,18 +169,7 @@ ElementRef element_ref(const BeamPairInput& p) {
                     p.e->theta0_b.data(), p.e->rest_length, p.s->EA, p.s->GJ, p.s->EI};
 }
 
-// Element j of `p` into lane j of `in`, and lane j of `o` into `out[j]`.
-template <class T>
-inline void load_inputs(const BeamPairInput* const* p, KernelIn<T>& in) {
-  ElementRef r[kLanes<T>];
-  const ElementRef* pr[kLanes<T>];
-  for (int j = 0; j < kLanes<T>; ++j) {
-    r[j] = element_ref(*p[j]);
-    pr[j] = &r[j];
-  }
-  load(pr, in);
-}
-
+// Lane j of `o` into `out[j]`.
 template <class T>
 inline void store(const KernelOut<T>& o, ElementForces* const* out) {
   for (int j = 0; j < kLanes<T>; ++j) {
@@ -199,10 +188,10 @@ inline void store(const KernelOut<T>& o, ElementForces* const* out) {
 
 void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3& xb,
                  const Mat3& Ra, const Mat3& Rb, ElementForces& out) {
-  const BeamPairInput element{&s, &e, &xa, &xb, &Ra, &Rb};
-  const BeamPairInput* p = &element;
+  const ElementRef element = element_ref(BeamPairInput{&s, &e, &xa, &xb, &Ra, &Rb});
+  const ElementRef* p = &element;
   KernelIn<Real> in;
-  load_inputs(&p, in);
+  load(&p, in);
   Frame<Real> F;
   element_frame_k(in, F);
   Real tha[3], thb[3], ca, da, cb, db;
@@ -224,25 +213,19 @@ void beam_forces(const Section& s, const Element& e, const Vec3& xa, const Vec3&
 
 void beam_forces_pair(const BeamPairInput& p0, const BeamPairInput& p1, ElementForces& out0,
                       ElementForces& out1) {
-  const BeamPairInput* p[2] = {&p0, &p1};
-  ElementForces* out[2] = {&out0, &out1};
 #ifdef BRAID_PACK2
-  {
-    KernelIn<Pack2> in;
-    load_inputs(p, in);
-    Frame<Pack2> F;
-    element_frame_k(in, F);
-    Pack2 tha[3], thb[3], ca, da, cb, db;
-    if (local_logs_series(F, tha, ca, da, thb, cb, db)) {
-      KernelOut<Pack2> o;
-      element_tail(in, F, tha, ca, da, thb, cb, db, o);
-      store(o, out);
-      return;
-    }
+  ElementForces* out[2] = {&out0, &out1};
+  const ElementRef r[2] = {element_ref(p0), element_ref(p1)};
+  const ElementRef* pr[2] = {&r[0], &r[1]};
+  KernelOut<Pack2> o;
+  if (series_kernel(pr, o)) {
+    store(o, out);
+    return;
   }
 #endif
   // some end off the series path (or no vector extension): one element at a time
-  for (int j = 0; j < 2; ++j) beam_forces(*p[j]->s, *p[j]->e, *p[j]->xa, *p[j]->xb, *p[j]->Ra, *p[j]->Rb, *out[j]);
+  beam_forces(*p0.s, *p0.e, *p0.xa, *p0.xb, *p0.Ra, *p0.Rb, out0);
+  beam_forces(*p1.s, *p1.e, *p1.xa, *p1.xb, *p1.Ra, *p1.Rb, out1);
 }
 
 bool beam_forces_quad_vectorized() {

@@ -281,5 +281,19 @@ inline void element_tail(const KernelIn<T>& in, const Frame<T>& F, const T* tha,
   }
 }
 
+// The whole kernel on the series path, element j of `e` in lane j: false, with `o` unset,
+// when some lane's end rotation is off it (the caller then takes one element at a time).
+template <class T>
+inline bool series_kernel(const ElementRef* const* e, KernelOut<T>& o) {
+  KernelIn<T> in;
+  load(e, in);
+  Frame<T> F;
+  element_frame_k(in, F);
+  T tha[3], thb[3], ca, da, cb, db;
+  if (!local_logs_series(F, tha, ca, da, thb, cb, db)) return false;
+  element_tail(in, F, tha, ca, da, thb, cb, db, o);
+  return true;
+}
+
 }  // namespace
 }  // namespace braid::beam_kernel

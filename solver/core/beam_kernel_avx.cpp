@@ -13,16 +13,8 @@
 
 namespace braid::beam_kernel {
 
-bool series_kernel_avx4(const ElementRef* const e[4], KernelOut<Pack4>& o) {
-  KernelIn<Pack4> in;
-  load(e, in);  // here, so that the lanes are put together in AVX registers
-  Frame<Pack4> F;
-  element_frame_k(in, F);
-  Pack4 tha[3], thb[3], ca, da, cb, db;
-  if (!local_logs_series(F, tha, ca, da, thb, cb, db)) return false;
-  element_tail(in, F, tha, ca, da, thb, cb, db, o);
-  return true;
-}
+// The inputs are loaded here too, so that the lanes are put together in AVX registers.
+bool series_kernel_avx4(const ElementRef* const e[4], KernelOut<Pack4>& o) { return series_kernel(e, o); }
 
 }  // namespace braid::beam_kernel
 #endif
