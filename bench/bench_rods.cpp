@@ -76,21 +76,30 @@ void BM_ElementKernel(benchmark::State& st) {
 }
 BENCHMARK(BM_ElementKernel)->Unit(benchmark::kMicrosecond);
 
-// The same kernel two elements per call (the lanes of a vector register), rotation
-// matrices given, as internal_forces calls it.
+// The kernel's inputs for every element of `s`, with the nodes' rotation matrices made
+// once, as internal_forces prepares them; `R` owns the matrices the inputs point to.
+struct KernelInputs {
+  std::vector<Mat3> R;
+  std::vector<BeamPairInput> in;
+  explicit KernelInputs(const Stent& s) : R(s.model.num_nodes()) {
+    for (int i = 0; i < s.model.num_nodes(); ++i) R[i] = s.state.q[i].toRotationMatrix();
+    for (const Element& E : s.model.elements)
+      in.push_back(BeamPairInput{&s.model.sections[0], &E, &s.state.x[E.nodes[0]], &s.state.x[E.nodes[1]],
+                                 &R[E.nodes[0]], &R[E.nodes[1]]});
+  }
+  KernelInputs(const KernelInputs&) = delete;
+  KernelInputs& operator=(const KernelInputs&) = delete;
+};
+
+// The same kernel two elements per call (the lanes of a vector register), as
+// internal_forces calls it without AVX.
 void BM_ElementKernelPair(benchmark::State& st) {
   Stent s = stent();
   const int ne = s.model.num_elements();
-  std::vector<Mat3> R(s.model.num_nodes());
-  for (int i = 0; i < s.model.num_nodes(); ++i) R[i] = s.state.q[i].toRotationMatrix();
+  const KernelInputs k(s);
   std::vector<ElementForces> out(ne);
-  auto input = [&](int e) {
-    const Element& E = s.model.elements[e];
-    return BeamPairInput{&s.model.sections[0], &E, &s.state.x[E.nodes[0]], &s.state.x[E.nodes[1]],
-                         &R[E.nodes[0]], &R[E.nodes[1]]};
-  };
   for (auto _ : st) {
-    for (int e = 0; e + 1 < ne; e += 2) beam_forces_pair(input(e), input(e + 1), out[e], out[e + 1]);
+    for (int e = 0; e + 1 < ne; e += 2) beam_forces_pair(k.in[e], k.in[e + 1], out[e], out[e + 1]);
     benchmark::DoNotOptimize(out.data());
   }
   per_element(st, ne - ne % 2);
@@ -102,18 +111,11 @@ BENCHMARK(BM_ElementKernelPair)->Unit(benchmark::kMicrosecond);
 void BM_ElementKernelQuad(benchmark::State& st) {
   Stent s = stent();
   const int ne = s.model.num_elements();
-  std::vector<Mat3> R(s.model.num_nodes());
-  for (int i = 0; i < s.model.num_nodes(); ++i) R[i] = s.state.q[i].toRotationMatrix();
+  const KernelInputs k(s);
   std::vector<ElementForces> out(ne);
-  std::vector<BeamPairInput> in(ne);
-  for (int e = 0; e < ne; ++e) {
-    const Element& E = s.model.elements[e];
-    in[e] = BeamPairInput{&s.model.sections[0], &E, &s.state.x[E.nodes[0]], &s.state.x[E.nodes[1]],
-                          &R[E.nodes[0]], &R[E.nodes[1]]};
-  }
   for (auto _ : st) {
     for (int e = 0; e + 3 < ne; e += 4) {
-      const BeamPairInput* pin[4] = {&in[e], &in[e + 1], &in[e + 2], &in[e + 3]};
+      const BeamPairInput* pin[4] = {&k.in[e], &k.in[e + 1], &k.in[e + 2], &k.in[e + 3]};
       ElementForces* pout[4] = {&out[e], &out[e + 1], &out[e + 2], &out[e + 3]};
       beam_forces_quad(pin, pout);
     }
