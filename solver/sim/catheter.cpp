@@ -145,4 +145,23 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   return true;
 }
 
+void PusherWall::place(const Vec3& centre, const Vec3& axis, Real radius, Real depth) {
+  c_ = centre;
+  a_ = axis.normalized();
+  radius_ = radius;
+  depth_ = depth;
+  placed_ = true;
+}
+
+bool PusherWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
+  if (!placed_) return false;
+  const Vec3 r = x - c_;
+  const Real d = r.dot(a_);
+  if (d < -depth_ || (r - d * a_).squaredNorm() > radius_ * radius_) return false;
+  out.distance = d;
+  out.normal = a_;
+  out.velocity = Vec3::Zero();
+  return true;
+}
+
 }  // namespace braid

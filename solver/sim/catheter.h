@@ -102,4 +102,30 @@ class CatheterWall : public Wall {
   bool moving_path_ = false;
 };
 
+/// The pusher of the delivery system (a choice, not in the paper: `procedure.pusher`): a
+/// disc across the catheter lumen, fixed in the lab frame, behind the stent's proximal
+/// end.  While the catheter is pulled back it stops the catheter's friction from dragging
+/// the stent proximally, as the held delivery wire of a real system does.
+///
+///     proximal   |  stent ->       free side: distance = (x - centre) . axis
+///   -------------|-----------
+///     pusher     |  axis (distal)  acts within `radius` of the axis line and less than
+///   -------------|-----------      `depth` behind the face; nowhere before place()
+///
+/// Wall velocity 0 (the pusher is held).  Every query is O(1).
+class PusherWall : public Wall {
+ public:
+  /// Put the face at `centre` [m] with the unit normal `axis` (towards the stent).
+  void place(const Vec3& centre, const Vec3& axis, Real radius, Real depth);
+  bool placed() const { return placed_; }
+  bool sample(const Vec3& x, Real t, WallSample& out) const override;
+  const Vec3& centre() const { return c_; }
+  const Vec3& axis() const { return a_; }
+
+ private:
+  bool placed_ = false;
+  Vec3 c_ = Vec3::Zero(), a_ = Vec3::UnitZ();
+  Real radius_ = 0, depth_ = 0;
+};
+
 }  // namespace braid

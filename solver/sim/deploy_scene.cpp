@@ -105,6 +105,7 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
   s.deploy_duration = proc.positive("deploy_duration_s");
   s.relax_max = proc.non_negative_or("relax_max_s", 0.0);
   s.relax_kinetic_ratio = proc.positive_or("relax_kinetic_ratio", s.relax_kinetic_ratio);
+  s.pusher = proc.get_or<bool>("pusher", false);
 
   if (cfg.has("contact")) {
     const Config c = cfg.child("contact");
@@ -115,6 +116,11 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
     }
     if (c.has("artery")) read_contact_params(c.child("artery"), s.artery_contact);
     if (c.has("catheter")) read_contact_params(c.child("catheter"), s.catheter_contact);
+    s.pusher_contact = s.catheter_contact;
+    if (c.has("pusher")) {
+      if (!s.pusher) c.child("pusher").fail("", "contact.pusher is set but procedure.pusher is not true");
+      read_contact_params(c.child("pusher"), s.pusher_contact);
+    }
   }
 
   if (cfg.has("solver")) {
@@ -152,13 +158,17 @@ std::string describe(const DeploySettings& s) {
      << s.tip_flare_length << " m, tip margin " << s.tip_margin << " m\n"
      << "  procedure: crimp " << s.crimp_duration << " s, bend " << s.bend_duration << " s, deploy "
      << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until kinetic/strain < "
-     << s.relax_kinetic_ratio << ")\n"
+     << s.relax_kinetic_ratio << ")" << (s.pusher ? ", pusher held behind the proximal end during deployment" : "")
+     << "\n"
      << "  wire-wire contact: " << (s.wire_wire ? "on" : "off") << ", mu_stick " << s.wire_contact.contact.mu_stick
      << ", e " << s.wire_contact.contact.restitution << ", k_n "
      << (s.wire_contact.contact.k_n > 0 ? std::to_string(s.wire_contact.contact.k_n) + " N/m"
                                         : std::to_string(s.wire_contact.contact.stiffness_fraction) + " EA/l_e")
      << "\n  artery contact: mu_stick " << s.artery_contact.mu_stick << ", e " << s.artery_contact.restitution
      << "\n  catheter contact: mu_stick " << s.catheter_contact.mu_stick << ", e " << s.catheter_contact.restitution
+     << (s.pusher ? "\n  pusher contact: mu_stick " + std::to_string(s.pusher_contact.mu_stick) + ", e " +
+                        std::to_string(s.pusher_contact.restitution)
+                  : std::string())
      << "\n  mass scaling " << s.mass_scaling << ", sphere radius "
      << (s.sphere_radius > 0 ? std::to_string(s.sphere_radius) + " m" : std::string("= wire radius")) << "\n"
      << "  integrator " << (s.integrator.mode == IntegratorSettings::Mode::kFixed ? "fixed" : "adaptive")
@@ -216,6 +226,12 @@ class Deployment {
   std::unique_ptr<CatheterWall> catheter_;
   std::unique_ptr<WireContact> wire_;
   std::unique_ptr<PhaseTerm> catheter_term_, artery_term_;
+  std::unique_ptr<PusherWall> pusher_;      // only with procedure.pusher
+  std::unique_ptr<PhaseTerm> pusher_term_;  // acts in the deployment phase only
+  Real wire_radius_ = 0;                    // [m]
+  /// Put the pusher's face one wire radius behind the stent's proximal end on the bent
+  /// catheter path (s_proximal_), across the crimped lumen.
+  void place_pusher();
   std::unique_ptr<SimWriter> writer_;
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<RunControl> control_;  // checkpoint path, interruption, wall time (checkpointed)
@@ -278,6 +294,7 @@ void Deployment::build() {
 
   // 3. the catheter
   const Real rw = 0.5 * stent.wire_diameter;
+  wire_radius_ = rw;
   sched_.crimp_end = s_.crimp_duration;
   sched_.bend_end = s_.crimp_duration + s_.bend_duration;
   sched_.deploy_end = sched_.bend_end + s_.deploy_duration;
@@ -310,6 +327,13 @@ void Deployment::build() {
   art->add_wall(std::make_shared<SdfWall>(grid), s_.artery_contact, "artery");
   artery_term_ = std::make_unique<PhaseTerm>(std::move(art), nullptr);
   integ_->add_term(artery_term_.get());
+  if (s_.pusher) {
+    pusher_ = std::make_unique<PusherWall>();
+    auto push = std::make_unique<WallContact>(model_);
+    push->add_wall(std::shared_ptr<const Wall>(pusher_.get(), [](const Wall*) {}), s_.pusher_contact, "pusher");
+    pusher_term_ = std::make_unique<PhaseTerm>(std::move(push), nullptr);
+    integ_->add_term(pusher_term_.get());
+  }
   set_phase(0);
   integ_->initialize();
   // what the run read, by content: a restart refuses a checkpoint of other inputs
@@ -326,8 +350,19 @@ void Deployment::set_phase(int phase) {
   // crimped catheter the wires are > 1.5 mm from the artery wall and cannot reach it).
   catheter_term_->enabled = phase <= 2;
   artery_term_->enabled = phase >= 2;
+  if (pusher_term_) pusher_term_->enabled = phase == 2;
   max_ratio_phase_ = 0;
   warned_ = false;
+}
+
+void Deployment::place_pusher() {
+  if (!pusher_) return;
+  // The bent path (bend 1), as the catheter has it from the deployment on.  The face is
+  // as wide as the crimped lumen and 1 mm deep: a node behind it by more has passed the
+  // pusher's side, which the pusher does not stop.
+  const Centerline c = catheter_path().at(1.0);
+  const Real s_face = s_proximal_ - wire_radius_;
+  pusher_->place(c.point(s_face), c.tangent(s_face), sched_.r_crimped, 1e-3);
 }
 
 Real Deployment::deployment_percent(Real tip) const {
@@ -524,6 +559,7 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
   catheter_->reset(catheter_path(), sched_);
+  if (phase_ == 2) place_pusher();
   const std::vector<double> rows = r.doubles("/history", std::vector<long>{-1, 14});
   for (size_t k = 0; k + 14 <= rows.size(); k += 14) {
     HistoryRow h;
@@ -658,6 +694,7 @@ int Deployment::run() {
     catheter_->reset(catheter_path(), sched_);
     catheter_->update(state_.time);
     set_phase(2);
+    place_pusher();
   }
   if (phase_ == 2) {
     // frames when the tip passes the requested deployment percentages

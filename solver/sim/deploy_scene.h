@@ -36,11 +36,15 @@ struct DeploySettings {
   Real crimp_duration = 0, bend_duration = 0, deploy_duration = 0;
   Real relax_max = 0;                ///< final relaxation, at most this long
   Real relax_kinetic_ratio = 1e-4;   ///< relaxation ends when kinetic/strain is below this
+  /// A pusher held behind the stent's proximal end during the pull-back (sim/catheter.h;
+  /// not in the paper, whose stent ends are both free)
+  bool pusher = false;
   // contact
   bool wire_wire = true;
   WireContactParams wire_contact;
   ContactParams artery_contact = default_artery_contact();
   ContactParams catheter_contact = default_catheter_contact();
+  ContactParams pusher_contact = default_catheter_contact();  ///< default: the catheter's
   // mechanics and solver
   Real mass_scaling = 1;             ///< factor on masses and inertias [-]
   Real sphere_radius = 0;            ///< sphere inertia radius [m]; 0 = wire radius

@@ -32,12 +32,13 @@ class DeployCli : public braid_test::ScratchTest {
                   at("artery.stl")).code, 0);
     ASSERT_EQ(run(kBin + "/braid-sdf " + at("artery.h5") + " -o " + at("sdf.h5") + " --cell-mm 0.5").code, 0);
   }
-  std::string scene(const std::string& extra = "") {
+  // `extra`: more top-level keys; `procedure`: more procedure keys (", key: value").
+  std::string scene(const std::string& extra = "", const std::string& procedure = "") {
     return write("scene.yaml", std::string(
                  "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
                  "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
                  "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015, "
-                 "relax_max_s: 0.005}\n"
+                 "relax_max_s: 0.005" + procedure + "}\n"
                  "solver: {mass_scaling: 1000}\n") +
                  (extra.find("output:") == std::string::npos ? "output: {history_every_steps: 50}\n" : "") +
                      extra);
@@ -186,6 +187,62 @@ TEST_F(DeployCli, SharedCrimpGivesEachCurvatureItsWholeRunBitwise) {
   const auto kind = run(kBin + "/braid-sim " + sc + " -o " + at("x.h5") + " --from-crimp " + at("bent_whole.h5"));
   EXPECT_EQ(kind.code, 2) << kind.err;
   EXPECT_NE(kind.err.find("crimp"), std::string::npos) << kind.err;
+}
+
+// procedure.pusher: a disc held behind the proximal end during the pull-back.  With a
+// rough catheter (mu 0.3, a test choice that makes the drag plain) the free stent's
+// proximal end is dragged proximally; with the pusher it stays where the deployment found
+// it.  The pusher does not act before the deployment, and a run stopped mid-deployment
+// restarts bitwise (the pusher is placed again from the checkpoint).
+TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
+  make_inputs();
+  const std::string rough = "contact: {catheter: {mu_stick: 0.3}}\n";
+  // the straight artery lies along z: the proximal end is the smallest z
+  auto z_min = [&](const braid::H5Reader& r, const std::string& label) {
+    const auto x = r.doubles("/frames/" + frame_with_label(r, label) + "/position");
+    double z = 1e9;
+    for (size_t i = 2; i < x.size(); i += 3) z = std::min(z, x[i]);
+    return z;
+  };
+  std::string sc = scene(rough);
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1").code, 0);
+  sc = scene(rough, ", pusher: true");
+  const auto held_run = run(kBin + "/braid-sim " + sc + " -o " + at("held.h5") + " --threads 1");
+  ASSERT_EQ(held_run.code, 0) << held_run.err;
+  EXPECT_NE(held_run.err.find("pusher held behind the proximal end"), std::string::npos) << held_run.err;
+  braid::H5Reader f(at("free.h5")), h(at("held.h5"));
+  const double z0 = z_min(h, "deploy_000");
+  ASSERT_NEAR(z0, -7.0e-3, 0.05e-3);  // the crimped 10 mm stent is 14 mm long, centred at 0
+  // nothing changes before the deployment: the crimped frame and the crimp and bend rows
+  EXPECT_EQ(f.doubles("/frames/" + frame_with_label(f, "crimped") + "/position"),
+            h.doubles("/frames/" + frame_with_label(h, "crimped") + "/position"));
+  const auto phase = h.doubles("/history/phase"), kf = f.doubles("/history/kinetic"), kh = h.doubles("/history/kinetic");
+  size_t before = 0;
+  while (before < phase.size() && phase[before] < 2) ++before;
+  ASSERT_GT(before, 10u);
+  ASSERT_GT(kf.size(), before);
+  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + before), std::vector<double>(kh.begin(), kh.begin() + before));
+  EXPECT_NE(kf, kh);
+  // free: dragged by more than 0.1 mm; held: within 10 um (the contact's penetration)
+  EXPECT_LT(z_min(f, "deploy_100"), z0 - 0.1e-3);
+  for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"}) EXPECT_GT(z_min(h, l), z0 - 10e-6) << l;
+
+  const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 5000");
+  ASSERT_EQ(half.code, 1) << half.err;
+  const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  braid::H5Reader s(at("split.h5"));
+  ASSERT_EQ(s.members("/frames"), h.members("/frames"));
+  for (const auto& k : h.members("/frames"))
+    EXPECT_EQ(h.doubles("/frames/" + k + "/position"), s.doubles("/frames/" + k + "/position")) << k;
+  EXPECT_EQ(h.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
+
+  // the pusher's contact keys without the pusher: exit 2, naming the key
+  scene("contact: {pusher: {mu_stick: 0.1}}\n");
+  const auto orphan = run(kBin + "/braid-sim " + at("scene.yaml") + " -o " + at("x.h5"));
+  EXPECT_EQ(orphan.code, 2) << orphan.err;
+  EXPECT_NE(orphan.err.find("contact.pusher"), std::string::npos) << orphan.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("x.h5")));
 }
 
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {

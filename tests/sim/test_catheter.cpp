@@ -224,3 +224,24 @@ TEST(Catheter, ResetKeepsTheNodeBinding) {
   CatheterWall fresh(CatheterPath(arc_line(50.0), 0), schedule());
   EXPECT_EQ(fresh.bound_nodes(), 0);
 }
+
+// The pusher's face: nothing before place(); the signed distance along the axis with the
+// axis as normal and a held (zero) velocity, within the lumen radius and the depth only.
+TEST(Pusher, FaceActsWithinTheLumenAndDepthOnly) {
+  PusherWall p;
+  WallSample out;
+  EXPECT_FALSE(p.sample(Vec3::Zero(), 0, out));
+  const Vec3 c(1e-3, -2e-3, 3e-3), a = Vec3(1, 2, 2) / 3;
+  p.place(c, 2 * a, 0.35e-3, 1e-3);  // the axis is normalised
+  const Vec3 side = a.unitOrthogonal();
+  for (Real d : {-0.9e-3, -1e-5, 0.0, 2e-5, 5e-3}) {
+    for (Real lat : {0.0, 0.34e-3}) {
+      ASSERT_TRUE(p.sample(c + d * a + lat * side, 0, out)) << d << " " << lat;
+      EXPECT_NEAR(out.distance, d, 1e-15);
+      EXPECT_NEAR((out.normal - a).norm(), 0, 1e-15);
+      EXPECT_EQ(out.velocity, Vec3::Zero());
+    }
+  }
+  EXPECT_FALSE(p.sample(c + 1e-5 * a + 0.36e-3 * side, 0, out));  // beside the pusher, in the catheter wall
+  EXPECT_FALSE(p.sample(c - 1.01e-3 * a, 0, out));                // past its depth
+}
