@@ -6,6 +6,7 @@
 #   make design   the design study of braid angle, wires and friction (results/design_quick/)
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
+#   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -23,7 +24,7 @@ SNAKE   := $(PY) -m snakemake
 # omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study bench-tests stress fuzz clean
 
 all: quick
 
@@ -99,6 +100,13 @@ step-sensitivity: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/step_sensitivity_quick.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/step_sens_quick --out results/step_sens_quick
+
+# The quick stent's work-precision with the pusher (docs/performance.md section 12): 14
+# deployments whose stent is held at its proximal end during the pull-back.
+pusher-study: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_quick.yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 
 bench-tests: build
 	@mkdir -p results/bench_tests

@@ -22,6 +22,9 @@ BroadPhaseParams broad_params(const RodModel& m, const WireContactParams& p) {
     b.skin = 2 * r;
   }
   b.inner_skin = p.inner_skin < 0 ? 0.25 * b.skin : p.inner_skin;
+  if (!p.inner_skin_source.empty() && !(b.inner_skin < b.skin))
+    throw InputError(p.inner_skin_source + ": must be < the skin (" + std::to_string(b.skin * 1e3) + " mm" +
+                     (p.skin > 0 ? "" : ", the default: twice the largest wire radius") + "); 0 = off");
   return b;
 }
 // True when the two segments' bounding boxes are more than `gap` apart along some axis:

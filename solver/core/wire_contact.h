@@ -48,6 +48,9 @@ struct WireContactParams {
   /// Second-level skin of the broad phase [m] (broad_phase.h): < 0 selects skin / 4,
   /// 0 switches the second list off; otherwise it must be < skin.
   Real inner_skin = -1;
+  /// Where inner_skin came from (the config's file and key), for the error when it is not
+  /// below the default skin, which is known only once the model is built; "" = unnamed.
+  std::string inner_skin_source;
   /// Same-wire elements whose indices differ by <= this never touch (>= 1) [-].
   int exclude_neighbours = 1;
   /// |sin angle| below which two segments are treated as parallel (line contact) [-].

@@ -135,6 +135,7 @@ void read_wire_contact_params(const Config& c, WireContactParams& p) {
   if (c.has("inner_skin_mm")) {
     p.inner_skin = kMm * c.non_negative_or("inner_skin_mm", 0.0);
     if (p.skin > 0 && !(p.inner_skin < p.skin)) c.fail("inner_skin_mm", "must be < skin_mm (0 = off)");
+    p.inner_skin_source = c.where("inner_skin_mm");
   }
   p.exclude_neighbours = c.get_or<int>("exclude_neighbours", p.exclude_neighbours);
   if (p.exclude_neighbours < 1) c.fail("exclude_neighbours", "must be >= 1");

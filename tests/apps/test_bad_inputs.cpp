@@ -179,8 +179,8 @@ TEST_F(BadInputs, StepFloorAboveTheStabilityCap) {
                  {"dt_min_s", "stability bound"});
 }
 
-// The broad phase's second-level skin must be below the skin: named by file and key when
-// the skin is given, by both values when the skin is the default (known only with the model).
+// The broad phase's second-level skin must be below the skin: named by file and key, both
+// when the skin is given and when it is the default (known only once the stent is read).
 TEST_F(BadInputs, InnerSkinNotBelowTheSkin) {
   make_case();
   const std::string head =
@@ -193,5 +193,5 @@ TEST_F(BadInputs, InnerSkinNotBelowTheSkin) {
                  {"inner1.yaml", "inner_skin_mm", "must be < skin_mm"});
   const std::string dflt = write("inner2.yaml", head + "contact: {wire_wire: {inner_skin_mm: 0.5}}\n");
   expect_refused(kBin + "/braid-sim " + dflt + " -o " + at("sim.h5"), at("sim.h5"),
-                 {"inner skin (0.500000 mm)", "the skin (0.040000 mm)"});
+                 {"inner2.yaml", "contact.wire_wire.inner_skin_mm", "must be < the skin (0.040000 mm, the default"});
 }
