@@ -2,12 +2,15 @@
 
 A study is a sweep (configs/bench/work_precision_*.yaml) whose cases are named
 ``<group>_<variant>``: every group (one curvature) has a ``ref`` case, the converged
-reference, and variants that each change one knob of the default.  For each case this
-module reads ``summary.json`` (braid-post) and computes, against its group's reference:
+reference, and variants that each change one knob of the default.  Another variant may
+serve as the reference (``reference=``, e.g. a finer run that checks the reference
+itself).  For each case this module reads ``summary.json`` (braid-post) and computes,
+against its group's reference:
 
 - ``phi_max``      |phi_max - phi_max_ref|            (flatness is already a ratio in [0, 1])
 - ``phi_profile``  RMS over s of phi(s) - phi_ref(s)  (final frame, stations both define)
 - ``end_diameter`` max over the two ends of |D - D_ref| / D_ref
+- ``mid_diameter`` |D - D_ref| / D_ref of the mid-section diameter
 - ``bend_energy``, ``twist_energy``  |E - E_ref| / E_ref of the final strain energies
 
 and the cost: wall time and steps of braid-sim.  The flatness errors are absolute (a
@@ -24,11 +27,12 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-QOIS = ("phi_max", "phi_profile", "end_diameter", "bend_energy", "twist_energy")
+QOIS = ("phi_max", "phi_profile", "end_diameter", "mid_diameter", "bend_energy", "twist_energy")
 QOI_LABELS = {
     "phi_max": "max flatness error |Δφ_max|",
     "phi_profile": "flatness profile error, RMS Δφ(s)",
     "end_diameter": "end diameter error |ΔD|/D",
+    "mid_diameter": "mid-section diameter error |ΔD|/D",
     "bend_energy": "final bending energy error |ΔE|/E",
     "twist_energy": "final torsion energy error |ΔE|/E",
 }
@@ -60,6 +64,7 @@ def run_from_summary(name: str, summary: dict) -> Run:
         "phi_max": _num(summary.get("final_phi_max")),
         "proximal_diameter_mm": _num(fm.get("proximal_diameter_mm")),
         "distal_diameter_mm": _num(fm.get("distal_diameter_mm")),
+        "mid_diameter_mm": _num(fm.get("mid_diameter_mm")),
         "bend_energy": _num(e.get("bend")),
         "twist_energy": _num(e.get("twist")),
     }
@@ -92,26 +97,35 @@ def profile_rms(s: np.ndarray, phi: np.ndarray, s_ref: np.ndarray, phi_ref: np.n
     return float(np.sqrt(np.mean(d * d)))
 
 
-def compute_errors(runs: Sequence[Run]) -> List[Run]:
-    refs = {r.group: r for r in runs if r.variant == "ref"}
+def compute_errors(runs: Sequence[Run], reference: str = "ref") -> List[Run]:
+    """Errors of every run against its group's <group>_<reference> case.  Groups without
+    that case are dropped when another reference than "ref" is asked for (e.g. only one
+    curvature has the finer run); with "ref", a group without it is an error."""
+    refs = {r.group: r for r in runs if r.variant == reference}
+    if reference != "ref":
+        if not refs:
+            raise ValueError(f"no <group>_{reference} case")
+        runs = [r for r in runs if r.group in refs]
     for r in runs:
         ref = refs.get(r.group)
         if ref is None:
-            raise ValueError(f"group {r.group!r} has no <group>_ref case")
+            raise ValueError(f"group {r.group!r} has no <group>_{reference} case")
         q, qr = r.qoi, ref.qoi
         r.errors = {
             "phi_max": abs(q["phi_max"] - qr["phi_max"]),
             "phi_profile": profile_rms(r.profile_s, r.profile_phi, ref.profile_s, ref.profile_phi),
             "end_diameter": max(_rel(q["proximal_diameter_mm"], qr["proximal_diameter_mm"]),
                                 _rel(q["distal_diameter_mm"], qr["distal_diameter_mm"])),
+            "mid_diameter": _rel(q["mid_diameter_mm"], qr["mid_diameter_mm"]),
             "bend_energy": _rel(q["bend_energy"], qr["bend_energy"]),
             "twist_energy": _rel(q["twist_energy"], qr["twist_energy"]),
         }
     return list(runs)
 
 
-def load_study(sweep_dir) -> List[Run]:
-    """Every case of results/<sweep>/cases/*/summary.json, with its errors."""
+def load_study(sweep_dir, reference: str = "ref") -> List[Run]:
+    """Every case of results/<sweep>/cases/*/summary.json, with its errors against the
+    group's <group>_<reference> case."""
     root = Path(sweep_dir) / "cases"
     runs = []
     for p in sorted(root.glob("*/summary.json")):
@@ -119,7 +133,7 @@ def load_study(sweep_dir) -> List[Run]:
             runs.append(run_from_summary(p.parent.name, json.load(f)))
     if not runs:
         raise FileNotFoundError(f"{root}: no */summary.json")
-    return compute_errors(runs)
+    return compute_errors(runs, reference)
 
 
 def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
@@ -140,7 +154,7 @@ def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
                     f"{r.qoi['stent_center_mm']:.1f} | {errs} |\n")
 
 
-def plot(runs: Sequence[Run], stem) -> List[Path]:
+def plot(runs: Sequence[Run], stem, reference: str = "ref") -> List[Path]:
     """One panel per quantity of interest: wall time (y) against error (x), one marker
     per case, labelled by its variant; the reference's own cost as a dashed line."""
     from .style import colors, figure_style, save_figure
@@ -154,7 +168,7 @@ def plot(runs: Sequence[Run], stem) -> List[Path]:
         pal = colors()
         for ax, k in zip(axes.flat, QOIS):
             for gi, g in enumerate(groups):
-                rs = [r for r in runs if r.group == g and r.variant != "ref"]
+                rs = [r for r in runs if r.group == g and r.variant != reference]
                 x = np.array([r.errors[k] for r in rs])
                 y = np.array([r.wall_time_s for r in rs])
                 floor = 1e-6
@@ -163,14 +177,14 @@ def plot(runs: Sequence[Run], stem) -> List[Path]:
                 for r, xi, yi in zip(rs, xs, y):
                     if np.isfinite(xi):
                         ax.annotate(r.variant, (xi, yi), fontsize=5, xytext=(2, 2), textcoords="offset points")
-                ref = next(r for r in runs if r.group == g and r.variant == "ref")
+                ref = next(r for r in runs if r.group == g and r.variant == reference)
                 ax.axhline(ref.wall_time_s, color=pal[gi % len(pal)], ls="--", lw=0.7)
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.axvline(0.03, color="0.5", ls=":", lw=0.8)
             ax.set_xlabel(QOI_LABELS[k])
             ax.set_ylabel("braid-sim wall time [s]")
-        axes.flat[-1].axis("off")
         axes.flat[0].legend(title="group (dashed: its reference's cost)", loc="upper right", fontsize=6)
-        fig.suptitle("Work-precision, quick stent (dotted: the 3 % target)")
+        fig.suptitle("Work-precision, quick stent (dotted: the 3 % target)" +
+                     ("" if reference == "ref" else f"; reference <group>_{reference}"))
         return save_figure(fig, stem)

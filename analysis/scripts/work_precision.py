@@ -2,9 +2,11 @@
 """Tables and plot of a work-precision study (docs/performance.md).
 
     /usr/bin/python3 analysis/scripts/work_precision.py results/wp_quick --out results/bench
+    /usr/bin/python3 analysis/scripts/work_precision.py results/pusher_quick --reference ref_ms1
 
 Reads results/<sweep>/cases/<group>_<variant>/summary.json, compares every case with its
-group's <group>_ref, and writes <out>/work_precision_<sweep>.{csv,md,pdf,png}.
+group's <group>_ref (or <group>_<REFERENCE>: only the groups that have it), and writes
+<out>/work_precision_<sweep>.{csv,md,pdf,png} (..._<sweep>_vs_<REFERENCE>.* with --reference).
 """
 import argparse
 import pathlib
@@ -19,18 +21,20 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep_dir", help="results/<sweep> of a work-precision sweep")
     ap.add_argument("--out", default="results/bench", help="output folder [results/bench]")
+    ap.add_argument("--reference", default="ref", metavar="VARIANT",
+                    help="the variant each group is compared with [ref]")
     a = ap.parse_args(argv)
     sweep = pathlib.Path(a.sweep_dir)
     try:
-        runs = load_study(sweep)
+        runs = load_study(sweep, a.reference)
     except (OSError, ValueError, KeyError) as e:
         print(f"work_precision: {e}", file=sys.stderr)
         return 1
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    stem = out / f"work_precision_{sweep.name}"
+    stem = out / (f"work_precision_{sweep.name}" + ("" if a.reference == "ref" else f"_vs_{a.reference}"))
     write_table(runs, stem.with_suffix(".csv"), stem.with_suffix(".md"))
-    plot(runs, stem)
+    plot(runs, stem, a.reference)
     print(stem.with_suffix(".md").read_text(), end="")
     print(f"wrote {stem}.csv/.md/.pdf/.png")
     return 0

@@ -8,10 +8,10 @@ import pytest
 from braidsim_analysis.work_precision import load_study, plot, profile_rms, write_table
 
 
-def _summary(phi_max, dp, dd, bend, twist, phi, wall=10.0, steps=100):
+def _summary(phi_max, dp, dd, bend, twist, phi, wall=10.0, steps=100, dm=None):
     s = [-1.0, -0.5, 0.0, 0.5, 1.0]
     return {"final_phi_max": phi_max, "wall_time_s": wall, "steps": steps,
-            "fish_mouth": {"proximal_diameter_mm": dp, "distal_diameter_mm": dd},
+            "fish_mouth": {"proximal_diameter_mm": dp, "distal_diameter_mm": dd, "mid_diameter_mm": dm},
             "energy_final_J": {"bend": bend, "twist": twist},
             "final_s_mm": s, "final_phi": phi, "final_stent_s_range_mm": [-12.0, 10.0]}
 
@@ -56,3 +56,22 @@ def test_missing_reference_is_an_error(tmp_path):
     _write(tmp_path, "k0_ms400", _summary(0.02, 4.0, 4.0, 1.0, 1.0, [0, 0, 0, 0, 0]))
     with pytest.raises(ValueError, match="k0.*ref"):
         load_study(tmp_path)
+
+
+def test_another_variant_as_the_reference(tmp_path):
+    # only k0 has the finer run: k0p094 is left out, k0_ref is compared with it like any case
+    _write(tmp_path, "k0_ref", _summary(0.01, 4.0, 3.0, 1.0, 1.0, [0, 0, 0, 0, 0], dm=3.6))
+    _write(tmp_path, "k0_ref_ms1", _summary(0.03, 4.0, 3.3, 1.25, 1.0, [0, 0, 0, 0, 0], dm=3.8, wall=300))
+    _write(tmp_path, "k0p094_ref", _summary(0.5, 4.0, 3.0, 2.0, 1.0, [0, 0, 0, 0, 0]))
+    runs = {f"{r.group}_{r.variant}": r for r in load_study(tmp_path, "ref_ms1")}
+    assert sorted(runs) == ["k0_ref", "k0_ref_ms1"]
+    e = runs["k0_ref"].errors
+    assert e["phi_max"] == pytest.approx(0.02)
+    assert e["end_diameter"] == pytest.approx(0.3 / 3.3)
+    assert e["mid_diameter"] == pytest.approx(0.2 / 3.8)
+    assert e["bend_energy"] == pytest.approx(0.2)
+    assert runs["k0_ref_ms1"].errors["bend_energy"] == 0
+    paths = plot(list(runs.values()), tmp_path / "wp", "ref_ms1")
+    assert all(p.stat().st_size > 0 for p in paths)
+    with pytest.raises(ValueError, match="ref_ms2"):
+        load_study(tmp_path, "ref_ms2")

@@ -5,8 +5,9 @@
 # reference of configs/bench/work_precision_quick.yaml (mass scaling 10, phases twice as
 # long, tolerance 1e-4, SDF cell 0.5 mm), with the pusher.  k0_sf0p79 / k0_sf0p81 sample
 # the step-sensitivity floor (docs/performance.md section 6.4) in this procedure;
-# <k>_free is the default without the pusher (the paper's free ends), for contrast.
-# Run: make pusher-study (14 deployments, ~35 min on 2 cores; results/pusher_quick/).
+# <k>_free is the default without the pusher (the paper's free ends), k0_ref_free the
+# reference without it, for contrast.
+# Run: make pusher-study (19 deployments, ~50 min on 2 cores; results/pusher_quick/).
 sweep: pusher_quick
 bin_dir: build/bin
 analysis_dir: analysis
@@ -30,7 +31,35 @@ cases:
       mass_scaling: 10
       integrator: {tolerance: 0.0001}
     procedure: {crimp_duration_s: 0.08, bend_duration_s: 0.06, deploy_duration_s: 0.1}
+# the reference's settings with lower mass scalings, down to the real mass (1): whether
+# the reference itself has converged
+- name: k0_ref_ms2p5
+  curvature_per_mm: 0.0
+  sdf_cell_mm: 0.5
+  scene_overrides:
+    solver:
+      mass_scaling: 2.5
+      integrator: {tolerance: 0.0001}
+    procedure: {crimp_duration_s: 0.08, bend_duration_s: 0.06, deploy_duration_s: 0.1}
+- name: k0_ref_ms1
+  curvature_per_mm: 0.0
+  sdf_cell_mm: 0.5
+  scene_overrides:
+    solver:
+      mass_scaling: 1
+      integrator: {tolerance: 0.0001}
+    procedure: {crimp_duration_s: 0.08, bend_duration_s: 0.06, deploy_duration_s: 0.1}
+- name: k0_ref_free
+  curvature_per_mm: 0.0
+  sdf_cell_mm: 0.5
+  scene_overrides:
+    solver:
+      mass_scaling: 10
+      integrator: {tolerance: 0.0001}
+    procedure: {crimp_duration_s: 0.08, bend_duration_s: 0.06, deploy_duration_s: 0.1, pusher: false}
 - {name: k0_default, curvature_per_mm: 0.0}
+- {name: k0_ms10, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10}}}
+- {name: k0_sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5}
 - {name: k0_ms25, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 25}}}
 - {name: k0_ms400, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 400}}}
 - name: k0_dur0p5

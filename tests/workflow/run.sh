@@ -153,6 +153,18 @@ else
   tail -20 "$TMP/dry-sens.txt"; fail "step-sensitivity dry run"
 fi
 
+if (cd "$dir" && snake --configfile configs/studies/pusher_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
+      >"$TMP/dry-push.txt" 2>&1); then
+  n=$(grep -c 'rule sim:' "$TMP/dry-push.txt" || true)
+  if [ "$n" -eq 19 ] && grep -q 'k0_ref_ms1/sdf.h5 --cell-mm 0.5' "$TMP/dry-push.txt"; then
+    ok "pusher-study dry run: $n sims, per-case SDF cells"
+  else
+    fail "pusher-study dry run: $n sims (expected 19), or a per-case SDF cell not passed"
+  fi
+else
+  tail -20 "$TMP/dry-push.txt"; fail "pusher-study dry run"
+fi
+
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
 dir=$(sandbox mock-quick placeholders)
