@@ -184,7 +184,10 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref") -> List[Path]:
             ax.axvline(0.03, color="0.5", ls=":", lw=0.8)
             ax.set_xlabel(QOI_LABELS[k])
             ax.set_ylabel("braid-sim wall time [s]")
-        axes.flat[0].legend(title="group (dashed: its reference's cost)", loc="upper right", fontsize=6)
+        handles, labels = axes.flat[0].get_legend_handles_labels()
+        fig.legend(handles, labels, title="group (dashed: its reference's cost)", loc="lower center",
+                   ncol=max(1, len(groups)), fontsize=7, title_fontsize=7)
+        fig.subplots_adjust(bottom=0.17)
         fig.suptitle("Work-precision, quick stent (dotted: the 3 % target)" +
                      ("" if reference == "ref" else f"; reference <group>_{reference}"))
         return save_figure(fig, stem)

@@ -156,10 +156,10 @@ fi
 if (cd "$dir" && snake --configfile configs/studies/pusher_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
       >"$TMP/dry-push.txt" 2>&1); then
   n=$(grep -c 'rule sim:' "$TMP/dry-push.txt" || true)
-  if [ "$n" -eq 19 ] && grep -q 'k0_ref_ms1/sdf.h5 --cell-mm 0.5' "$TMP/dry-push.txt"; then
+  if [ "$n" -eq 26 ] && grep -q 'k0_ref_ms1/sdf.h5 --cell-mm 0.5' "$TMP/dry-push.txt"; then
     ok "pusher-study dry run: $n sims, per-case SDF cells"
   else
-    fail "pusher-study dry run: $n sims (expected 19), or a per-case SDF cell not passed"
+    fail "pusher-study dry run: $n sims (expected 26), or a per-case SDF cell not passed"
   fi
 else
   tail -20 "$TMP/dry-push.txt"; fail "pusher-study dry run"
