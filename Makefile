@@ -101,12 +101,14 @@ step-sensitivity: build
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/step_sens_quick --out results/step_sens_quick
 
-# The quick stent's work-precision with the pusher (docs/performance.md section 12): 14
-# deployments whose stent is held at its proximal end during the pull-back.
+# The quick stent's work-precision with the pusher (docs/performance.md section 12): 26
+# deployments whose stent is held at its proximal end during the pull-back, compared with
+# each group's <k>_ref and with its real-mass run <k>_ref_ms1.
 pusher-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_quick.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
+	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
 
 bench-tests: build
 	@mkdir -p results/bench_tests
