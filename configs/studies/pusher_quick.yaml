@@ -8,7 +8,7 @@
 # k0_ref_sf0p79 / k0_ref_ms2p5_sf0p79 the floor of the reference settings;
 # <k>_free is the default without the pusher (the paper's free ends), k0_ref_free the
 # reference without it, for contrast.
-# Run: make pusher-study (26 deployments, ~75 min on 2 cores; results/pusher_quick/).
+# Run: make pusher-study (26 deployments, ~60 min on 2 cores; results/pusher_quick/).
 sweep: pusher_quick
 bin_dir: build/bin
 analysis_dir: analysis
