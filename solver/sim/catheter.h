@@ -117,10 +117,7 @@ class PusherWall : public Wall {
  public:
   /// Put the face at `centre` [m] with the unit normal `axis` (towards the stent).
   void place(const Vec3& centre, const Vec3& axis, Real radius, Real depth);
-  bool placed() const { return placed_; }
   bool sample(const Vec3& x, Real t, WallSample& out) const override;
-  const Vec3& centre() const { return c_; }
-  const Vec3& axis() const { return a_; }
 
  private:
   bool placed_ = false;
