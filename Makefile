@@ -2,11 +2,13 @@
 #   make          set up, build, run the quick reproduction sweep (results/quick/)
 #   make paper    the full-resolution paper sweep (results/paper/)
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
-#   make bench    the benchmarks (results/bench/)
+#   make bench    the benchmarks: micro, and the two work-precision studies below (results/bench/)
 #   make design   the design study of braid angle, wires and friction (results/design_quick/)
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
+#   make pusher-paper-study  the same for the paper stent, 9 deployments (results/pusher_paper/)
+#   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -24,7 +26,7 @@ SNAKE   := $(PY) -m snakemake
 # omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study bench-tests stress fuzz clean
 
 all: quick
 
@@ -73,13 +75,21 @@ test-workflow: build
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the quick stent's work-precision study (21
 # runs, ~1 h on 2 cores: 6,360 s of single-thread runs, two at a time) and its table and plot, all into results/bench/.
+# The benchmark suite: the micro benchmarks, then the work-precision studies of the quick
+# and the paper stent with the pusher (their tables and plots are copied to results/bench/).
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
+	$(MAKE) pusher-study pusher-paper-study
+	cp results/pusher_quick/work_precision_pusher_quick*.* results/pusher_paper/work_precision_pusher_paper*.* results/bench/
+
+# The first work-precision study (docs/performance.md section 4): the paper's free ends,
+# against a reference at mass scaling 10 that is not converged (section 12.1).
+wp-free-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/bench/work_precision_quick.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	$(PY) analysis/scripts/work_precision.py results/wp_quick --out results/bench
+	$(PY) analysis/scripts/work_precision.py results/wp_quick --out results/wp_quick
 
 # The design study (braid angle, wire count and diameter, friction): deployment at
 # 0.094/mm and the bench tests per stent, figures in results/design_quick/report.html.
@@ -109,6 +119,13 @@ pusher-study: build
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
+
+pusher-paper-study: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper --reference default
+	$(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper --reference ms25sdf0p5
+	$(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper --reference ms10sdf0p5
 
 bench-tests: build
 	@mkdir -p results/bench_tests

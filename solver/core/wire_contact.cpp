@@ -147,10 +147,18 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.friction = r.friction_work;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
+  // The pairs in contact, in increasing k, listed without a branch (whether a candidate
+  // touches follows no predictable pattern); the gather and commit() then visit only those.
+  in_contact_.resize(P);
+  int n_in = 0;
+  for (int k = 0; k < P; ++k) {
+    in_contact_[n_in] = k;
+    n_in += active_[k];
+  }
+  in_contact_.resize(n_in);
   // Ordered gather.
   Real el = 0, dd = 0, df = 0;
-  for (int k = 0; k < P; ++k) {
-    if (!active_[k]) continue;
+  for (const int k : in_contact_) {
     const Slot& sl = slots_[k];
     const Vec3& F = sl.force;
     out.f[sl.nodes[0]] += (1 - sl.s) * F;
@@ -177,13 +185,10 @@ void WireContact::commit() {
     if (pairs.size() != active_.size()) throw std::logic_error("wire contact: commit without a matching accumulate");
     std::vector<Hist>& next = next_;
     next.clear();
-    for (size_t k = 0; k < pairs.size(); ++k) {
-      if (active_[k]) {
-        hist_of_[k] = static_cast<int>(next.size());
-        next.push_back(Hist{key(pairs[k].first, pairs[k].second), slots_[k].xi, slots_[k].e_t});
-      } else {
-        hist_of_[k] = -1;
-      }
+    std::fill(hist_of_.begin(), hist_of_.end(), -1);
+    for (const int k : in_contact_) {
+      hist_of_[k] = static_cast<int>(next.size());
+      next.push_back(Hist{key(pairs[k].first, pairs[k].second), slots_[k].xi, slots_[k].e_t});
     }
     // Springs of pairs that separated: their energy is dissipated.
     size_t j = 0;
@@ -238,6 +243,7 @@ void WireContact::load_state(const std::vector<Real>& in) {
   points_.clear();
   recorded_ = false;
   active_.clear();
+  in_contact_.clear();
   remap_ = true;  // the candidate list is rebuilt at the next accumulate()
   staged_ = false;
 }

@@ -125,6 +125,7 @@ class WireContact : public ForceTerm {
   bool record_ = false;
   bool recorded_ = false;  // the last accumulate() recorded points_
   std::vector<unsigned char> active_;  // in contact at the last accumulate()
+  std::vector<int> in_contact_;        // the k with active_[k], in increasing order
   std::vector<int> hist_of_;           // index of its committed spring in hist_, or -1
   bool remap_ = true;                  // hist_of_ must be rebuilt before use
   std::vector<Hist> hist_;  // committed, sorted by key

@@ -228,6 +228,8 @@ class Deployment {
   std::unique_ptr<PhaseTerm> catheter_term_, artery_term_;
   std::unique_ptr<PusherWall> pusher_;      // only with procedure.pusher
   std::unique_ptr<PhaseTerm> pusher_term_;  // acts in the deployment phase only
+  const WallContact* catheter_contact_ = nullptr;  // inside catheter_term_ / pusher_term_:
+  const WallContact* pusher_contact_ = nullptr;    // their forces for the history rows
   Real wire_radius_ = 0;                    // [m]
   /// Put the pusher's face one wire radius behind the stent's proximal end on the bent
   /// catheter path (s_proximal_), across the crimped lumen.
@@ -321,6 +323,7 @@ void Deployment::build() {
   auto cat = std::make_unique<WallContact>(model_);
   std::shared_ptr<const Wall> cat_wall(catheter_.get(), [](const Wall*) {});
   cat->add_wall(cat_wall, s_.catheter_contact, "catheter");
+  catheter_contact_ = cat.get();
   catheter_term_ = std::make_unique<PhaseTerm>(std::move(cat), catheter_.get());
   integ_->add_term(catheter_term_.get());
   auto art = std::make_unique<WallContact>(model_);
@@ -331,6 +334,7 @@ void Deployment::build() {
     pusher_ = std::make_unique<PusherWall>();
     auto push = std::make_unique<WallContact>(model_);
     push->add_wall(std::shared_ptr<const Wall>(pusher_.get(), [](const Wall*) {}), s_.pusher_contact, "pusher");
+    pusher_contact_ = push.get();
     pusher_term_ = std::make_unique<PhaseTerm>(std::move(push), nullptr);
     integ_->add_term(pusher_term_.get());
   }
@@ -381,6 +385,10 @@ void Deployment::record_history() {
   r.dt = integ_->next_dt();
   r.energy = integ_->energies();
   r.steps = integ_->steps();
+  // The normal forces of the last evaluation (the accepted step's); a term that does not
+  // act in this phase exerts none.
+  r.catheter_force = phase_ <= 2 ? catheter_contact_->total_normal_force(0) : 0;
+  r.pusher_force = pusher_contact_ ? (phase_ == 2 ? pusher_contact_->total_normal_force(0) : 0) : 0;
   rows_.push_back(r);
   if (writer_) writer_->history(r);
   monitor();
@@ -496,6 +504,9 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
                              e.damping_dissipated, e.external_work, double(r.steps)});
   }
   w.write("/history", rows, {rows_.size(), 14});
+  std::vector<double> forces;
+  for (const auto& r : rows_) forces.insert(forces.end(), {r.catheter_force, r.pusher_force});
+  w.write("/history_forces", forces, {rows_.size(), 2});
   for (size_t k = 0; k < frames_.size(); ++k) {
     const FrameRecord& f = frames_[k];
     const std::string g = "/frames/" + std::to_string(k);
@@ -561,6 +572,10 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
   catheter_->reset(catheter_path(), sched_);
   if (phase_ == 2) place_pusher();
   const std::vector<double> rows = r.doubles("/history", std::vector<long>{-1, 14});
+  // catheter and pusher force per row; absent from the checkpoints of older binaries
+  const std::vector<double> forces =
+      r.has("/history_forces") ? r.doubles("/history_forces", std::vector<long>{long(rows.size() / 14), 2})
+                               : std::vector<double>();
   for (size_t k = 0; k + 14 <= rows.size(); k += 14) {
     HistoryRow h;
     h.time = rows[k];
@@ -578,6 +593,10 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
     e.damping_dissipated = rows[k + 11];
     e.external_work = rows[k + 12];
     h.steps = static_cast<int64_t>(rows[k + 13]);
+    if (!forces.empty()) {
+      h.catheter_force = forces[2 * (k / 14)];
+      h.pusher_force = forces[2 * (k / 14) + 1];
+    }
     rows_.push_back(h);
     if (writer_) writer_->history(h);
     if (h.phase < 4 && e.strain() > 0)
@@ -612,7 +631,10 @@ int Deployment::run() {
   progress_ = std::make_unique<Progress>(2.0, o_.quiet);
   control_ = std::make_unique<RunControl>(o_, s_.checkpoint_every_wall_s);
   // a crimp-only run writes its crimp file at the end of the crimp, no simulation file
-  if (!o_.crimp_only) writer_ = std::make_unique<SimWriter>(o_.output, model_);
+  if (!o_.crimp_only) {
+    writer_ = std::make_unique<SimWriter>(o_.output, model_);
+    writer_->force_columns(true, s_.pusher);
+  }
   if (!o_.quiet) {
     std::cerr << describe(s_) << "  model: " << model_.wires.size() << " wires, " << model_.num_nodes()
               << " nodes, " << model_.num_elements() << " elements; element stability bound "

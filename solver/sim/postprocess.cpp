@@ -449,6 +449,30 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     }
     return o + "}";
   };
+  // Contact forces of the deployment's history (docs/formats.md): the largest catheter
+  // force (the crimp's) and the pusher's largest and mean force over the deployment phase.
+  auto column_or_null = [&](const char* name, auto reduce) {
+    const auto it = r.history.find(name);
+    if (it == r.history.end() || it->second.empty()) return std::string("null");
+    return J(reduce(it->second));
+  };
+  const auto ph = r.history.find("phase");
+  auto deploy_rows = [&](const std::vector<double>& v, bool mean) {
+    double m = 0;
+    int n = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (ph == r.history.end() || i >= ph->second.size() || ph->second[i] != 2) continue;
+      m = mean ? m + v[i] : std::max(m, v[i]);
+      ++n;
+    }
+    return mean && n > 0 ? m / n : m;
+  };
+  const std::string forces =
+      "{\"catheter_max\": " +
+      column_or_null("catheter_force", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }) +
+      ", \"pusher_max\": " + column_or_null("pusher_force", [&](const std::vector<double>& v) { return deploy_rows(v, false); }) +
+      ", \"pusher_mean_deploy\": " + column_or_null("pusher_force", [&](const std::vector<double>& v) { return deploy_rows(v, true); }) +
+      "}";
   std::vector<double> s_mm, phi, dia;
   for (size_t k = 0; k < r.station_s.size(); ++k) {
     s_mm.push_back(1e3 * r.station_s[k]);
@@ -503,6 +527,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << ", \"distal_diameter_mm\": " << J(1e3 * m.distal_diameter) << ", \"mid_diameter_mm\": "
     << J(1e3 * m.mid_diameter) << ", \"proximal_ratio\": " << J(m.proximal_ratio)
     << ", \"distal_ratio\": " << J(m.distal_ratio) << "},\n"
+    << "  \"contact_forces_N\": " << forces << ",\n"
     << "  \"energy_source\": " << json_escape(hist ? "history" : "frames") << ",\n"
     << "  \"energy_initial_J\": " << energies(true) << ",\n"
     << "  \"energy_final_J\": " << energies(false) << "\n"

@@ -83,6 +83,8 @@ void SimWriter::finish(const std::map<std::string, double>& numbers,
   column("damping_dissipated", [](const HistoryRow& h) { return h.energy.damping_dissipated; });
   column("external_work", [](const HistoryRow& h) { return h.energy.external_work; });
   column("steps", [](const HistoryRow& h) { return double(h.steps); });
+  if (catheter_column_) column("catheter_force", [](const HistoryRow& h) { return h.catheter_force; });
+  if (pusher_column_) column("pusher_force", [](const HistoryRow& h) { return h.pusher_force; });
   for (const auto& [k, v] : numbers) h5_->attr("/", k, v);
   for (const auto& [k, v] : strings) h5_->attr("/", k, v);
   h5_->attr("/", "steps", static_cast<int64_t>(rows_.empty() ? 0 : rows_.back().steps));

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -29,6 +30,12 @@ struct HistoryRow {
   Real dt = 0;           ///< current step [s]
   EnergyTally energy;    ///< [J]
   int64_t steps = 0;     ///< accepted steps so far
+  /// Deployment scene only (written where SimWriter::force_columns() says): the sum of
+  /// the normal contact forces on the catheter [N] (0 once the catheter is gone) and on
+  /// the pusher's face [N] (0 outside the deployment phase); NaN where not recorded
+  /// (rows restored from a checkpoint of a binary before these columns).
+  Real catheter_force = std::numeric_limits<Real>::quiet_NaN();
+  Real pusher_force = std::numeric_limits<Real>::quiet_NaN();
 };
 
 class SimWriter {
@@ -43,6 +50,11 @@ class SimWriter {
              const std::string& label);
   /// One history row (kept in memory, written by finish()).
   void history(const HistoryRow& row);
+  /// Also write the /history columns catheter_force and/or pusher_force.
+  void force_columns(bool catheter, bool pusher) {
+    catheter_column_ = catheter;
+    pusher_column_ = pusher;
+  }
   int frames() const { return frames_; }
   /// Largest kinetic / strain energy ratio over the history rows with strain > 0.
   Real max_kinetic_strain_ratio() const;
@@ -56,6 +68,7 @@ class SimWriter {
   std::unique_ptr<H5Writer> h5_;
   int frames_ = 0;
   std::vector<HistoryRow> rows_;
+  bool catheter_column_ = false, pusher_column_ = false;
 };
 
 }  // namespace braid

@@ -227,6 +227,38 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_LT(z_min(f, "deploy_100"), z0 - 0.1e-3);
   for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"}) EXPECT_GT(z_min(h, l), z0 - 10e-6) << l;
 
+  // the contact forces of the history: the catheter's in every deployment, the pusher's
+  // only with it, and the pusher's only in the deployment phase
+  EXPECT_TRUE(f.has("/history/catheter_force"));
+  EXPECT_FALSE(f.has("/history/pusher_force"));
+  const auto fc = h.doubles("/history/catheter_force"), fp = h.doubles("/history/pusher_force");
+  ASSERT_EQ(fc.size(), phase.size());
+  ASSERT_EQ(fp.size(), phase.size());
+  double crimp_max = 0, mean_c = 0, mean_p = 0;
+  int n_deploy = 0, pushing = 0;
+  for (size_t i = 0; i < phase.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(fc[i]) && std::isfinite(fp[i])) << i;
+    EXPECT_GE(fc[i], 0) << i;
+    EXPECT_GE(fp[i], 0) << i;
+    if (phase[i] == 0) crimp_max = std::max(crimp_max, fc[i]);
+    if (phase[i] != 2) EXPECT_EQ(fp[i], 0) << "row " << i << ", phase " << phase[i];
+    if (phase[i] >= 3) EXPECT_EQ(fc[i], 0) << "row " << i << ", phase " << phase[i];
+    if (phase[i] == 2) {
+      ++n_deploy;
+      mean_c += fc[i];
+      mean_p += fp[i];
+      pushing += fp[i] > 0;
+    }
+  }
+  EXPECT_GT(crimp_max, 0.1);  // the catheter squeezes the stent to 0.7 mm: measured 0.8 N
+  ASSERT_GT(n_deploy, 20);
+  EXPECT_GT(pushing, 5);
+  // Axial balance of the held stent: the pusher carries at most the catheter's sliding
+  // friction (mu_slip 0.27 times its normal force; the artery's friction takes the rest),
+  // averaged over the sampled rows of a contact that comes and goes (measured 0.57).
+  EXPECT_GT(mean_p, 0.1 * 0.27 * mean_c);
+  EXPECT_LT(mean_p, 1.5 * 0.27 * mean_c);
+
   const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 5000");
   ASSERT_EQ(half.code, 1) << half.err;
   const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
@@ -236,6 +268,8 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   for (const auto& k : h.members("/frames"))
     EXPECT_EQ(h.doubles("/frames/" + k + "/position"), s.doubles("/frames/" + k + "/position")) << k;
   EXPECT_EQ(h.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
+  EXPECT_EQ(fc, s.doubles("/history/catheter_force"));
+  EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
 
   // the pusher's contact keys without the pusher: exit 2, naming the key
   scene("contact: {pusher: {mu_stick: 0.1}}\n");

@@ -74,6 +74,11 @@ void write_sim(const std::string& path, const std::string& skip = "") {
   w.write("/history/bend", std::vector<double>{4, 5, 6});
   w.write("/history/twist", std::vector<double>{7, 8, 9});
   w.write("/history/kinetic", std::vector<double>{0, 0.01, 0});
+  if (skip != "forces") {  // a deployment's contact forces; the pusher's first row is outside phase 2
+    w.write("/history/phase", std::vector<double>{0, 2, 2});
+    w.write("/history/catheter_force", std::vector<double>{0.8, 0.1, 0});
+    w.write("/history/pusher_force", std::vector<double>{0.5, 0.02, 0.04});
+  }
   w.attr("/", "steps", static_cast<int64_t>(20));
   w.attr("/", "wall_time", 1.5);
   w.attr("/", "max_kinetic_strain_ratio", 0.002);
@@ -148,8 +153,16 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
                           "\"final_diameter_mm\"", "\"fish_mouth\"", "\"proximal_ratio\": 1,",
                           "\"energy_initial_J\"", "\"energy_final_J\"", "\"bend\": 6",
                           "\"contact\": null", "\"max_kinetic_strain_ratio\": 0.002",
-                          "\"crimp_wall_time_s\": 0.75"})
+                          "\"crimp_wall_time_s\": 0.75",
+                          "\"contact_forces_N\": {\"catheter_max\": 0.8, \"pusher_max\": 0.04, \"pusher_mean_deploy\": 0.03}"})
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
+  // without the force columns (a rod scene, or a deployment before they existed): null
+  write_sim(d / "sim_nf.h5", "forces");
+  ASSERT_EQ(run(d / "sim_nf.h5" + " " + d / "artery.h5" + " -o " + d / "post_nf.h5" + " --summary " +
+                d / "summary_nf.json" + " -q", &err), 0) << err;
+  const std::string nf = slurp(d / "summary_nf.json");
+  EXPECT_NE(nf.find("\"contact_forces_N\": {\"catheter_max\": null, \"pusher_max\": null, \"pusher_mean_deploy\": null}"),
+            std::string::npos) << nf;
   EXPECT_TRUE(fs::exists(d / "tables/frames.csv"));
   const std::string st = slurp(d / "tables/000001_final_stations.csv");
   EXPECT_EQ(st.substr(0, st.find('\n')), "s_mm,a_mm,b_mm,phi,diameter_mm,n_points");

@@ -165,6 +165,19 @@ else
   tail -20 "$TMP/dry-push.txt"; fail "pusher-study dry run"
 fi
 
+if (cd "$dir" && snake --configfile configs/studies/pusher_paper.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
+      >"$TMP/dry-push-paper.txt" 2>&1); then
+  n=$(grep -c 'rule sim:' "$TMP/dry-push-paper.txt" || true)
+  c=$(grep -c 'rule crimp:' "$TMP/dry-push-paper.txt" || true)
+  if [ "$n" -eq 9 ] && [ "$c" -eq 3 ] && grep -q 'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' "$TMP/dry-push-paper.txt"; then
+    ok "pusher-paper-study dry run: $n sims, $c shared crimps, per-case SDF cells"
+  else
+    fail "pusher-paper-study dry run: $n sims (expected 9), $c crimps (expected 3), or a per-case SDF cell not passed"
+  fi
+else
+  tail -20 "$TMP/dry-push-paper.txt"; fail "pusher-paper-study dry run"
+fi
+
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
 dir=$(sandbox mock-quick placeholders)
