@@ -79,14 +79,16 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       sc[2] = r.friction_work;
       sc[3] = r.force.dot(ws.velocity) * dt;
     }
-    Real el = 0, dd = 0, df = 0, de = 0;
+    Real el = 0, dd = 0, df = 0, de = 0, fn = 0;
     for (int i = 0; i < n_; ++i) {
       const Real* sc = &scratch_[4 * size_t(i)];
       el += sc[0];
       dd += sc[1];
       df += sc[2];
       de += sc[3];
+      fn += w.fn_staged[i];
     }
+    w.fn_sum_staged = fn;
     w.elastic_staged = el;
     w.d_damping = dd;
     w.d_friction = df;
@@ -120,12 +122,6 @@ int WallContact::active_contacts(int wall) const {
   int n = 0;
   for (Real f : walls_.at(wall).fn_staged) n += f > 0;
   return n;
-}
-
-Real WallContact::total_normal_force(int wall) const {
-  Real s = 0;
-  for (Real f : walls_.at(wall).fn_staged) s += f;
-  return s;
 }
 
 const std::vector<Vec3>& WallContact::tangential_spring(int wall) const { return walls_.at(wall).xi; }

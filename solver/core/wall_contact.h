@@ -46,7 +46,7 @@ class WallContact : public ForceTerm {
 
   // Diagnostics of the last accumulate() (staged, i.e. the trial step).
   int active_contacts(int wall) const;                 ///< nodes in contact with the wall
-  Real total_normal_force(int wall) const;             ///< sum of f_n [N]
+  Real total_normal_force(int wall) const { return walls_.at(wall).fn_sum_staged; }  ///< sum of f_n [N]
   const std::vector<Real>& normal_forces(int wall) const { return walls_.at(wall).fn_staged; }  ///< f_n per node [N]
   const std::vector<Vec3>& tangential_spring(int wall) const;  ///< committed xi per node (empty without friction)
   Real node_stiffness(int node, int wall) const;       ///< k_n used at the node [N/m]
@@ -60,6 +60,7 @@ class WallContact : public ForceTerm {
     std::vector<Real> k_n;                 // per node [N/m]
     std::vector<Vec3> xi, xi_staged;       // per node, friction only
     std::vector<Real> fn_staged;           // per node [N]
+    Real fn_sum_staged = 0;                // their sum, in node order [N]
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;
     Real d_damping = 0, d_friction = 0, d_external = 0, elastic_staged = 0;

@@ -227,8 +227,9 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_LT(z_min(f, "deploy_100"), z0 - 0.1e-3);
   for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"}) EXPECT_GT(z_min(h, l), z0 - 10e-6) << l;
 
-  // the contact forces of the history: the catheter's in every deployment, the pusher's
-  // only with it, and the pusher's only in the deployment phase
+  // the contact forces of the history (means over the interval since the previous row):
+  // the catheter's in every deployment, the pusher's only with it, and only in the
+  // deployment phase
   EXPECT_TRUE(f.has("/history/catheter_force"));
   EXPECT_FALSE(f.has("/history/pusher_force"));
   const auto fc = h.doubles("/history/catheter_force"), fp = h.doubles("/history/pusher_force");
@@ -250,12 +251,12 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
       pushing += fp[i] > 0;
     }
   }
-  EXPECT_GT(crimp_max, 0.1);  // the catheter squeezes the stent to 0.7 mm: measured 0.8 N
+  EXPECT_GT(crimp_max, 0.1);  // the catheter squeezes the stent to 0.7 mm: measured 0.48 N
   ASSERT_GT(n_deploy, 20);
   EXPECT_GT(pushing, 5);
   // Axial balance of the held stent: the pusher carries at most the catheter's sliding
   // friction (mu_slip 0.27 times its normal force; the artery's friction takes the rest),
-  // averaged over the sampled rows of a contact that comes and goes (measured 0.57).
+  // averaged over the rows of a contact that comes and goes (measured 0.60).
   EXPECT_GT(mean_p, 0.1 * 0.27 * mean_c);
   EXPECT_LT(mean_p, 1.5 * 0.27 * mean_c);
 
