@@ -154,9 +154,10 @@ def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
                     f"{r.qoi['stent_center_mm']:.1f} | {errs} |\n")
 
 
-def plot(runs: Sequence[Run], stem, reference: str = "ref") -> List[Path]:
+def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "") -> List[Path]:
     """One panel per quantity of interest: wall time (y) against error (x), one marker
-    per case, labelled by its variant; the reference's own cost as a dashed line."""
+    per case, labelled by its variant; the reference's own cost as a dashed line.
+    `study` (e.g. the sweep's name) goes into the title."""
     from .style import colors, figure_style, save_figure
     import matplotlib.pyplot as plt
 
@@ -188,6 +189,6 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref") -> List[Path]:
         fig.legend(handles, labels, title="group (dashed: its reference's cost)", loc="lower center",
                    ncol=max(1, len(groups)), fontsize=7, title_fontsize=7)
         fig.subplots_adjust(bottom=0.17)
-        fig.suptitle("Work-precision, quick stent (dotted: the 3 % target)" +
+        fig.suptitle("Work-precision" + (f", {study}" if study else "") + " (dotted: the 3 % target)" +
                      ("" if reference == "ref" else f"; reference <group>_{reference}"))
         return save_figure(fig, stem)

@@ -34,7 +34,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     stem = out / (f"work_precision_{sweep.name}" + ("" if a.reference == "ref" else f"_vs_{a.reference}"))
     write_table(runs, stem.with_suffix(".csv"), stem.with_suffix(".md"))
-    plot(runs, stem, a.reference)
+    plot(runs, stem, a.reference, sweep.name)
     print(stem.with_suffix(".md").read_text(), end="")
     print(f"wrote {stem}.csv/.md/.pdf/.png")
     return 0

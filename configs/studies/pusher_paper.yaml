@@ -8,7 +8,7 @@
 # answer under the knobs that mattered for the quick stent, not the distance to a
 # converged reference.
 # <k>_free is the paper sweep's own case (free ends, SDF cell 1 mm).
-# Run: make pusher-paper-study (9 deployments, ~80 min on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (9 deployments, ~2 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
