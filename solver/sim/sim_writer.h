@@ -32,8 +32,9 @@ struct HistoryRow {
   int64_t steps = 0;     ///< accepted steps so far
   /// Deployment scene only (written where SimWriter::force_columns() says): the sum of
   /// the normal contact forces on the catheter [N] (0 once the catheter is gone) and on
-  /// the pusher's face [N] (0 outside the deployment phase); NaN where not recorded
-  /// (rows restored from a checkpoint of a binary before these columns).
+  /// the pusher's face [N] (0 outside the deployment phase), each the mean over the
+  /// interval since the previous row; NaN where not recorded (rows restored from a
+  /// checkpoint of a binary before these columns).
   Real catheter_force = std::numeric_limits<Real>::quiet_NaN();
   Real pusher_force = std::numeric_limits<Real>::quiet_NaN();
 };
