@@ -73,10 +73,9 @@ test-workflow: build
 	else echo "workflow tests: workflow not implemented yet"; fi
 
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
-# step, each against its baseline), then the quick stent's work-precision study (21
-# runs, ~1 h on 2 cores: 6,360 s of single-thread runs, two at a time) and its table and plot, all into results/bench/.
-# The benchmark suite: the micro benchmarks, then the work-precision studies of the quick
-# and the paper stent with the pusher (their tables and plots are copied to results/bench/).
+# step, each against its baseline), then the work-precision studies of the quick and the
+# paper stent with the pusher (≈ 3 h on 2 cores; their tables and plots are copied to
+# results/bench/).
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
@@ -120,6 +119,8 @@ pusher-study: build
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
 
+# The paper stent's work-precision with the pusher (docs/performance.md section 13): 9
+# deployments, compared with the default and with mass scaling 25 and 10 (0.5 mm cell).
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
