@@ -7,7 +7,7 @@
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
-#   make pusher-paper-study  the same for the paper stent, 9 deployments (results/pusher_paper/)
+#   make pusher-paper-study  the same for the paper stent, 23 deployments (results/pusher_paper/)
 #   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
@@ -119,8 +119,9 @@ pusher-study: build
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
 
-# The paper stent's work-precision with the pusher (docs/performance.md section 13): 9
-# deployments, compared with the default and with mass scaling 25 and 10 (0.5 mm cell).
+# The paper stent's work-precision with the pusher (docs/performance.md sections 13-14): 23
+# deployments (the knobs of section 14 on the 0.5 mm cell), compared with the default and
+# with mass scaling 25 and 10 (0.5 mm cell).
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries

@@ -8,7 +8,12 @@
 # answer under the knobs that mattered for the quick stent, not the distance to a
 # converged reference.
 # <k>_free is the paper sweep's own case (free ends, SDF cell 1 mm).
-# Run: make pusher-paper-study (9 deployments, ~2 h on 2 cores; results/pusher_paper/).
+# The knob cases (session 12, docs/performance.md section 14) change one more knob of
+# <k>_sdf0p5 (pusher, 0.5 mm cell): psi, the three contact stiffness fractions together,
+# the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
+# step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
+# in the default).  The two curvatures of each knob share one crimp.
+# Run: make pusher-paper-study (23 deployments, ~6 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -25,6 +30,23 @@ cases:
 - {name: k0p094_default, curvature_per_mm: 0.094}
 - {name: k0p094_sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5}
 - {name: k0p094_ms25sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 25}}}
+# The kappa = 0.094 reference at mass scaling 10 (section 14) crimps on its own: sharing the
+# crimp of k0_ms10sdf0p5, which ran first, would re-run that case.
+- {name: k0p094_ms10sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, share_crimp: false,
+   scene_overrides: {solver: {mass_scaling: 10}}}
+- {name: k0p094_psi50sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {psi_per_s: 50}}}}
+- {name: k0p094_psi200sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {psi_per_s: 200}}}}
+- {name: k0p094_kn0p005sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.005}, artery: {stiffness_fraction: 0.005}, catheter: {stiffness_fraction: 0.005}}}}
+- {name: k0p094_kn0p02sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.02}, artery: {stiffness_fraction: 0.02}, catheter: {stiffness_fraction: 0.02}}}}
+- {name: k0p094_dur0p5sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {procedure: {crimp_duration_s: 0.02, bend_duration_s: 0.015, deploy_duration_s: 0.025}}}
+- {name: k0p094_el0p2sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, stent: configs/bench/work_precision/paper_el02.yaml, scene_overrides: {solver: {sphere_radius_mm: 0.1}}}
+- {name: k0p094_tol1e-4sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {tolerance: 0.0001}}}}
+- {name: k0_psi50sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {psi_per_s: 50}}}}
+- {name: k0_psi200sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {psi_per_s: 200}}}}
+- {name: k0_kn0p005sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.005}, artery: {stiffness_fraction: 0.005}, catheter: {stiffness_fraction: 0.005}}}}
+- {name: k0_kn0p02sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.02}, artery: {stiffness_fraction: 0.02}, catheter: {stiffness_fraction: 0.02}}}}
+- {name: k0_dur0p5sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {procedure: {crimp_duration_s: 0.02, bend_duration_s: 0.015, deploy_duration_s: 0.025}}}
+- {name: k0_el0p2sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, stent: configs/bench/work_precision/paper_el02.yaml, scene_overrides: {solver: {sphere_radius_mm: 0.1}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0

@@ -169,10 +169,11 @@ if (cd "$dir" && snake --configfile configs/studies/pusher_paper.yaml --config "
       >"$TMP/dry-push-paper.txt" 2>&1); then
   n=$(grep -c 'rule sim:' "$TMP/dry-push-paper.txt" || true)
   c=$(grep -c 'rule crimp:' "$TMP/dry-push-paper.txt" || true)
-  if [ "$n" -eq 9 ] && [ "$c" -eq 3 ] && grep -q 'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' "$TMP/dry-push-paper.txt"; then
-    ok "pusher-paper-study dry run: $n sims, $c shared crimps, per-case SDF cells"
+  if [ "$n" -eq 23 ] && [ "$c" -eq 9 ] && grep -q 'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' "$TMP/dry-push-paper.txt" \
+      && grep -q 'stents/paper_el02/stent.h5' "$TMP/dry-push-paper.txt"; then
+    ok "pusher-paper-study dry run: $n sims, $c shared crimps, per-case SDF cells and stents"
   else
-    fail "pusher-paper-study dry run: $n sims (expected 9), $c crimps (expected 3), or a per-case SDF cell not passed"
+    fail "pusher-paper-study dry run: $n sims (expected 23), $c crimps (expected 9), or a per-case SDF cell or stent not passed"
   fi
 else
   tail -20 "$TMP/dry-push-paper.txt"; fail "pusher-paper-study dry run"

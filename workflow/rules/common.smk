@@ -98,6 +98,7 @@ def build_cases():
             sdf_source=sdf["source_generated"],
             scene_overrides={},
             sdf_cell_mm=sdf["cell_mm"],
+            share_crimp=True,
         )
     for c in config["cases"]:
         name = c["name"]
@@ -115,6 +116,7 @@ def build_cases():
             sdf_source=c.get("sdf_source", sdf["source_user"] if user else sdf["source_generated"]),
             scene_overrides=c.get("scene_overrides", {}),
             sdf_cell_mm=c.get("sdf_cell_mm", sdf["cell_mm"]),
+            share_crimp=c.get("share_crimp", True),
         )
     if not cases:
         raise ValueError("config: no cases (curvatures_per_mm and cases are both empty)")
@@ -141,12 +143,13 @@ def build_crimp_groups():
     artery YAML (the curvature changes only the bend; the straight catheter is anchored
     at the exact tangent of s = 0), one stent, the same scene_overrides.  Groups of two
     or more share one crimp file; braid-sim checks that the crimp is really the same
-    (scene text, stent, catheter) and refuses otherwise."""
+    (scene text, stent, catheter) and refuses otherwise.  A case with share_crimp: false
+    crimps on its own."""
     if not config.get("share_crimp", True):
         return {}
     groups = {}
     for name, c in CASES.items():
-        if c["kind"] == "user":
+        if c["kind"] == "user" or not c["share_crimp"]:
             continue
         key = json.dumps([c["stent"], c["artery"], c["scene_overrides"]], sort_keys=True)
         groups.setdefault(key, []).append(name)
