@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -775,6 +776,12 @@ int Deployment::run() {
   Real fres = 0, mres = 0;
   integ_->residual(fres, mres);
   const double wall = control_->wall();
+  // Did the relaxation reach its criterion, or stop at relax_max_s?  Judged on the final
+  // history row (the final state), as the relax loop judges every row.
+  const EnergyTally& e_final = rows_.back().energy;
+  const Real final_ratio = e_final.strain() > 0 ? e_final.kinetic / e_final.strain()
+                                                : std::numeric_limits<Real>::quiet_NaN();
+  const bool relaxed = final_ratio < s_.relax_kinetic_ratio;
   writer_->finish({{"wall_time", wall},
                    {"stable_dt", integ_->stable_dt()},
                    {"rejected_steps", double(integ_->rejected_steps())},
@@ -787,6 +794,10 @@ int Deployment::run() {
                    {"max_kinetic_strain_ratio_bend", max_ratio_[1]},
                    {"max_kinetic_strain_ratio_deploy", max_ratio_[2]},
                    {"max_kinetic_strain_ratio_relax", max_ratio_[3]},
+                   {"final_kinetic_strain_ratio", final_ratio},
+                   {"relax_kinetic_ratio", s_.relax_kinetic_ratio},
+                   {"relax_time", state_.time - sched_.deploy_end},
+                   {"relax_converged", relaxed ? 1.0 : 0.0},
                    {"crimp_wall_time", crimp_wall_}},
                   {{"scene", s_.scene_text},
                    {"scene_kind", "deployment"},
@@ -796,9 +807,13 @@ int Deployment::run() {
                    {"crimp_file", crimp_file_}});
   std::remove(control_->checkpoint().c_str());
   if (progress_) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "done: %ld steps (%ld rejected), t = %.4g s, max kinetic/strain %.3g",
-                  integ_->steps(), integ_->rejected_steps(), state_.time, writer_->max_kinetic_strain_ratio());
+    char buf[320];
+    int n = std::snprintf(buf, sizeof buf, "done: %ld steps (%ld rejected), t = %.4g s, max kinetic/strain %.3g",
+                          integ_->steps(), integ_->rejected_steps(), state_.time, writer_->max_kinetic_strain_ratio());
+    if (!relaxed && n > 0 && n < static_cast<int>(sizeof buf))
+      std::snprintf(buf + n, sizeof buf - n,
+                    "; not relaxed: final kinetic/strain %.3g >= relax_kinetic_ratio %.3g at relax_max_s = %.4g s",
+                    final_ratio, s_.relax_kinetic_ratio, s_.relax_max);
     progress_->done(buf);
   }
   return kExitOk;

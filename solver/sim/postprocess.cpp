@@ -128,6 +128,10 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   r.wall_time = sim.root_number("wall_time");
   r.crimp_wall_time = sim.root_number("crimp_wall_time");
   r.max_kinetic_strain_ratio = sim.root_number("max_kinetic_strain_ratio");
+  r.relax_converged = sim.root_number("relax_converged");
+  r.relax_time = sim.root_number("relax_time");
+  r.relax_kinetic_ratio = sim.root_number("relax_kinetic_ratio");
+  r.final_kinetic_strain_ratio = sim.root_number("final_kinetic_strain_ratio");
   r.history = sim.history();
   r.sim_path = sim.path();
   const Centerline cl = artery.centerline();
@@ -500,6 +504,10 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << "  \"wall_time_s\": " << O(r.wall_time) << ",\n"
     << "  \"crimp_wall_time_s\": " << O(r.crimp_wall_time) << ",\n"
     << "  \"max_kinetic_strain_ratio\": " << O(r.max_kinetic_strain_ratio) << ",\n"
+    << "  \"relaxation\": {\"converged\": "
+    << (r.relax_converged ? std::string(*r.relax_converged != 0 ? "true" : "false") : std::string("null"))
+    << ", \"duration_s\": " << O(r.relax_time) << ", \"final_kinetic_strain_ratio\": "
+    << O(r.final_kinetic_strain_ratio) << ", \"criterion\": " << O(r.relax_kinetic_ratio) << "},\n"
     << "  \"settings\": {\"station_spacing_mm\": " << J(1e3 * ps.station_spacing)
     << ", \"bin_mm\": " << J(1e3 * ps.bin_width) << ", \"min_points\": " << ps.min_points
     << ", \"min_wire_fraction\": " << J(ps.min_wire_fraction)

@@ -88,6 +88,10 @@ struct PostResult {
   /// Root attribute crimp_wall_time: the wall time of the shared crimp a run started from
   /// (--from-crimp; 0 when the run crimped itself, its wall_time then includes the crimp).
   std::optional<double> crimp_wall_time;
+  /// Root attributes of a deployment's relaxation (null in files older than them):
+  /// relax_converged (1: the final kinetic/strain is below relax_kinetic_ratio; 0: the
+  /// run stopped at relax_max_s above it), relax_time [s], final_kinetic_strain_ratio.
+  std::optional<double> relax_converged, relax_time, relax_kinetic_ratio, final_kinetic_strain_ratio;
   std::string sim_path, artery_path, sim_sha256, artery_sha256;
 };
 

@@ -242,8 +242,12 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
     EXPECT_GE(fc[i], 0) << i;
     EXPECT_GE(fp[i], 0) << i;
     if (phase[i] == 0) crimp_max = std::max(crimp_max, fc[i]);
-    if (phase[i] != 2) EXPECT_EQ(fp[i], 0) << "row " << i << ", phase " << phase[i];
-    if (phase[i] >= 3) EXPECT_EQ(fc[i], 0) << "row " << i << ", phase " << phase[i];
+    if (phase[i] != 2) {
+      EXPECT_EQ(fp[i], 0) << "row " << i << ", phase " << phase[i];
+    }
+    if (phase[i] >= 3) {
+      EXPECT_EQ(fc[i], 0) << "row " << i << ", phase " << phase[i];
+    }
     if (phase[i] == 2) {
       ++n_deploy;
       mean_c += fc[i];
@@ -278,6 +282,45 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_EQ(orphan.code, 2) << orphan.err;
   EXPECT_NE(orphan.err.find("contact.pusher"), std::string::npos) << orphan.err;
   EXPECT_FALSE(braid_test::fs::exists(at("x.h5")));
+}
+
+// The relaxation ends at the criterion kinetic < relax_kinetic_ratio x strain, checked at
+// every history row, or at relax_max_s.  The result says which, from the final row.
+TEST_F(DeployCli, RecordsWhetherTheRelaxationConverged) {
+  make_inputs();
+  struct Case {
+    std::string procedure;
+    bool converged;
+  } cases[] = {{", relax_kinetic_ratio: 1.0e-12", false}, {", relax_kinetic_ratio: 0.5", true}};
+  for (const auto& c : cases) {
+    const std::string sc = scene("", c.procedure);
+    const auto res = run(kBin + "/braid-sim " + sc + " -o " + at("relax.h5") + " --threads 1");
+    ASSERT_EQ(res.code, 0) << res.err;
+    braid::H5Reader r(at("relax.h5"));
+    EXPECT_EQ(r.attr_double("/", "relax_converged"), c.converged ? 1.0 : 0.0) << c.procedure;
+    const double criterion = c.converged ? 0.5 : 1e-12;
+    EXPECT_EQ(r.attr_double("/", "relax_kinetic_ratio"), criterion);
+    // the final ratio is the last history row's
+    const auto kin = r.doubles("/history/kinetic"), st = r.doubles("/history/stretch"),
+               be = r.doubles("/history/bend"), tw = r.doubles("/history/twist"), t = r.doubles("/history/time"),
+               phase = r.doubles("/history/phase");
+    ASSERT_FALSE(kin.empty());
+    const size_t n = kin.size() - 1;
+    const double ratio = r.attr_double("/", "final_kinetic_strain_ratio");
+    EXPECT_DOUBLE_EQ(ratio, kin[n] / (st[n] + be[n] + tw[n]));
+    EXPECT_EQ(ratio < criterion, c.converged);
+    // the relaxation starts at the end of the deployment (0.01 + 0.002 + 0.015 s)
+    const double relax_time = r.attr_double("/", "relax_time");
+    EXPECT_NEAR(relax_time, t[n] - 0.027, 1e-9);
+    EXPECT_EQ(phase[n], 3);
+    if (c.converged) {
+      EXPECT_LT(relax_time, 0.005 - 1e-6);  // stopped by the criterion, before relax_max_s
+      EXPECT_EQ(res.err.find("not relaxed"), std::string::npos) << res.err;
+    } else {
+      EXPECT_NEAR(relax_time, 0.005, 1e-9);  // ran to relax_max_s
+      EXPECT_NE(res.err.find("not relaxed: final kinetic/strain"), std::string::npos) << res.err;
+    }
+  }
 }
 
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {

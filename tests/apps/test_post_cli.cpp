@@ -78,6 +78,10 @@ void write_sim(const std::string& path, const std::string& skip = "") {
     w.write("/history/phase", std::vector<double>{0, 2, 2});
     w.write("/history/catheter_force", std::vector<double>{0.8, 0.1, 0});
     w.write("/history/pusher_force", std::vector<double>{0.5, 0.02, 0.04});
+    w.attr("/", "relax_converged", 0.0);  // a deployment's relaxation, stopped at relax_max_s
+    w.attr("/", "relax_time", 0.02);
+    w.attr("/", "relax_kinetic_ratio", 1e-4);
+    w.attr("/", "final_kinetic_strain_ratio", 4.5e-4);
   }
   w.attr("/", "steps", static_cast<int64_t>(20));
   w.attr("/", "wall_time", 1.5);
@@ -154,14 +158,20 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
                           "\"energy_initial_J\"", "\"energy_final_J\"", "\"bend\": 6",
                           "\"contact\": null", "\"max_kinetic_strain_ratio\": 0.002",
                           "\"crimp_wall_time_s\": 0.75",
-                          "\"contact_forces_N\": {\"catheter_max\": 0.8, \"pusher_max\": 0.04, \"pusher_mean_deploy\": 0.03}"})
+                          "\"contact_forces_N\": {\"catheter_max\": 0.8, \"pusher_max\": 0.04, \"pusher_mean_deploy\": 0.03}",
+                          "\"relaxation\": {\"converged\": false, \"duration_s\": 0.02, "
+                          "\"final_kinetic_strain_ratio\": 0.00045, \"criterion\": 0.0001}"})
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
-  // without the force columns (a rod scene, or a deployment before they existed): null
+  // without the force columns and the relaxation attributes (a rod scene, or a deployment
+  // before they existed): null
   write_sim(d / "sim_nf.h5", "forces");
   ASSERT_EQ(run(d / "sim_nf.h5" + " " + d / "artery.h5" + " -o " + d / "post_nf.h5" + " --summary " +
                 d / "summary_nf.json" + " -q", &err), 0) << err;
   const std::string nf = slurp(d / "summary_nf.json");
   EXPECT_NE(nf.find("\"contact_forces_N\": {\"catheter_max\": null, \"pusher_max\": null, \"pusher_mean_deploy\": null}"),
+            std::string::npos) << nf;
+  EXPECT_NE(nf.find("\"relaxation\": {\"converged\": null, \"duration_s\": null, "
+                    "\"final_kinetic_strain_ratio\": null, \"criterion\": null}"),
             std::string::npos) << nf;
   EXPECT_TRUE(fs::exists(d / "tables/frames.csv"));
   const std::string st = slurp(d / "tables/000001_final_stations.csv");

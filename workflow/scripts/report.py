@@ -91,6 +91,8 @@ KEY_QUANTITIES = (
     ("wall_time_s", "wall time [s]"),
     ("crimp_wall_time_s", "shared crimp wall time [s] (once per group)"),
     ("max_kinetic_strain_ratio", "max kinetic/strain energy"),
+    ("relaxation.converged", "relaxed (final kinetic/strain below the criterion)"),
+    ("relaxation.final_kinetic_strain_ratio", "final kinetic/strain energy"),
 )
 
 
