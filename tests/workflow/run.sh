@@ -119,65 +119,37 @@ else
   sed -n '/affected files/,/^$/p' "$TMP/dry-repo.txt" | grep -v 'affected files' | sort -u | head -12 | sed 's/^ */   | missing: /'
 fi
 
-# the studies: per-case SDF cells and scene overrides reach the commands
-if (cd "$dir" && snake --configfile configs/bench/work_precision_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
-      >"$TMP/dry-wp.txt" 2>&1); then
-  n=$(grep -c 'rule sim:' "$TMP/dry-wp.txt" || true)
-  if [ "$n" -eq 21 ] && grep -q 'k0p094_sdf2/sdf.h5 --cell-mm 2.0' "$TMP/dry-wp.txt" \
-       && grep -q 'k0p094_ref/sdf.h5 --cell-mm 0.5' "$TMP/dry-wp.txt" \
-       && grep -q 'k0p094_default/sdf.h5 --cell-mm 1.0' "$TMP/dry-wp.txt"; then
-    ok "work-precision dry run: $n sims, per-case SDF cells"
-  else
-    fail "work-precision dry run: $n sims, or a per-case SDF cell not passed"
+# the studies: per-case SDF cells, stents and scene overrides reach the commands.
+# study_dry LABEL CONFIG TARGET RULE COUNT [CHECK...]: dry-run CONFIG for TARGET ("" = the
+# default target) in $dir with the stand-in stages; RULE must have COUNT jobs, and each
+# CHECK holds: "count:RULE2:N" (RULE2 has N jobs) or a text the printed commands contain.
+study_dry() {
+  local label=$1 cfg=$2 target=$3 rule=$4 want=$5 out="$TMP/dry-$1.txt" n c r k
+  shift 5
+  if ! (cd "$dir" && snake --configfile "$cfg" --config "${MOCK_CONFIG[@]}" -n -p $target >"$out" 2>&1); then
+    tail -20 "$out"; fail "$label dry run"; return 0
   fi
-else
-  tail -20 "$TMP/dry-wp.txt"; fail "work-precision dry run"
-fi
-if (cd "$dir" && snake --configfile configs/design/braid_quick.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/dry-design.txt" 2>&1); then
-  nb=$(grep -c 'rule bench_test:' "$TMP/dry-design.txt" || true)
-  [ "$nb" -eq 12 ] && ok "design-study dry run: $nb bench tests (6 stents x 2)" || fail "design-study dry run: $nb bench tests, expected 12"
-else
-  tail -20 "$TMP/dry-design.txt"; fail "design-study dry run"
-fi
-if (cd "$dir" && snake --configfile configs/studies/flattening_quick.yaml --config "${MOCK_CONFIG[@]}" -n >"$TMP/dry-flat.txt" 2>&1); then
-  n=$(grep -c 'rule sim:' "$TMP/dry-flat.txt" || true)
-  [ "$n" -eq 6 ] && ok "flattening-study dry run: $n sims" || fail "flattening-study dry run: $n sims, expected 6"
-else
-  tail -20 "$TMP/dry-flat.txt"; fail "flattening-study dry run"
-fi
-if (cd "$dir" && snake --configfile configs/studies/step_sensitivity_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
-      >"$TMP/dry-sens.txt" 2>&1); then
-  n=$(grep -c 'rule sim:' "$TMP/dry-sens.txt" || true)
-  [ "$n" -eq 12 ] && ok "step-sensitivity dry run: $n sims" || fail "step-sensitivity dry run: $n sims, expected 12"
-else
-  tail -20 "$TMP/dry-sens.txt"; fail "step-sensitivity dry run"
-fi
-
-if (cd "$dir" && snake --configfile configs/studies/pusher_quick.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
-      >"$TMP/dry-push.txt" 2>&1); then
-  n=$(grep -c 'rule sim:' "$TMP/dry-push.txt" || true)
-  if [ "$n" -eq 26 ] && grep -q 'k0_ref_ms1/sdf.h5 --cell-mm 0.5' "$TMP/dry-push.txt"; then
-    ok "pusher-study dry run: $n sims, per-case SDF cells"
-  else
-    fail "pusher-study dry run: $n sims (expected 26), or a per-case SDF cell not passed"
-  fi
-else
-  tail -20 "$TMP/dry-push.txt"; fail "pusher-study dry run"
-fi
-
-if (cd "$dir" && snake --configfile configs/studies/pusher_paper.yaml --config "${MOCK_CONFIG[@]}" -n -p summaries \
-      >"$TMP/dry-push-paper.txt" 2>&1); then
-  n=$(grep -c 'rule sim:' "$TMP/dry-push-paper.txt" || true)
-  c=$(grep -c 'rule crimp:' "$TMP/dry-push-paper.txt" || true)
-  if [ "$n" -eq 23 ] && [ "$c" -eq 9 ] && grep -q 'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' "$TMP/dry-push-paper.txt" \
-      && grep -q 'stents/paper_el02/stent.h5' "$TMP/dry-push-paper.txt"; then
-    ok "pusher-paper-study dry run: $n sims, $c shared crimps, per-case SDF cells and stents"
-  else
-    fail "pusher-paper-study dry run: $n sims (expected 23), $c crimps (expected 9), or a per-case SDF cell or stent not passed"
-  fi
-else
-  tail -20 "$TMP/dry-push-paper.txt"; fail "pusher-paper-study dry run"
-fi
+  n=$(grep -c "rule $rule:" "$out" || true)
+  if [ "$n" -ne "$want" ]; then fail "$label dry run: $n $rule jobs, expected $want"; return 0; fi
+  for c in "$@"; do
+    if [[ $c == count:* ]]; then
+      r=${c#count:}; r=${r%%:*}; k=$(grep -c "rule $r:" "$out" || true)
+      if [ "$k" -ne "${c##*:}" ]; then fail "$label dry run: $k $r jobs, expected ${c##*:}"; return 0; fi
+    elif ! grep -qF -- "$c" "$out"; then
+      fail "$label dry run: no command contains '$c'"; return 0
+    fi
+  done
+  ok "$label dry run: $n $rule jobs, $# more checks"
+}
+study_dry work-precision configs/bench/work_precision_quick.yaml summaries sim 21 \
+  'k0p094_sdf2/sdf.h5 --cell-mm 2.0' 'k0p094_ref/sdf.h5 --cell-mm 0.5' 'k0p094_default/sdf.h5 --cell-mm 1.0'
+study_dry design-study configs/design/braid_quick.yaml "" bench_test 12   # 6 stents x 2
+study_dry flattening-study configs/studies/flattening_quick.yaml "" sim 6
+study_dry step-sensitivity configs/studies/step_sensitivity_quick.yaml summaries sim 12
+study_dry pusher-study configs/studies/pusher_quick.yaml summaries sim 26 'k0_ref_ms1/sdf.h5 --cell-mm 0.5'
+# 23 deployments, 9 shared crimps: k0p094_ms10sdf0p5 (share_crimp: false) and k0_ms10sdf0p5 crimp alone
+study_dry pusher-paper-study configs/studies/pusher_paper.yaml summaries sim 23 count:crimp:9 \
+  'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' 'stents/paper_el02/stent.h5'
 
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
