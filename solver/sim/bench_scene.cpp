@@ -18,6 +18,7 @@
 #include "io/stent_file.h"
 #include "io/version.h"
 #include "sim/checkpoint.h"
+#include "sim/interval_means.h"
 #include "sim/progress.h"
 #include "sim/rod_scene.h"
 
@@ -482,11 +483,10 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
     for (const Vec3& p : state.x) f.x.insert(f.x.end(), {p.x(), p.y(), p.z()});
     put_frame(std::move(f));
   };
-  // The wall force is averaged over the interval since the previous sample (impulse /
-  // time): the instantaneous sum chatters as single nodes touch and leave the wall.
-  Real impulse = 0, t_last = state.time;
+  // The wall force is averaged over the interval since the previous sample.
+  IntervalMeans<1> wall_force(state.time);
   run.after_step = [&](Real h) {
-    impulse += h * walls.total_normal_force(0);
+    wall_force.add(0, h, walls.total_normal_force(0));
     if (!state.x[0].allFinite())
       throw InstabilityError("node 0 position is not finite at t = " + std::to_string(state.time) + " s");
     char buf[160];
@@ -500,9 +500,8 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
     r.phase = phase;
     r.diameter = 2 * sched.radius(state.time);
     const std::vector<Real>& fn = walls.normal_forces(0);
-    r.force = state.time > t_last ? impulse / (state.time - t_last) : walls.total_normal_force(0);
-    impulse = 0;
-    t_last = state.time;
+    r.force = wall_force.elapsed(state.time) ? wall_force.mean(0, state.time) : walls.total_normal_force(0);
+    wall_force.restart(state.time);
     Real zlo = 1e9, zhi = -1e9, clo = 1e9, chi = -1e9, rho = 0;
     for (int i = 0; i < n; ++i) {
       const Vec3& x = state.x[i];
@@ -560,7 +559,7 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   run.targets.push_back({run.targets.back().time, [&] { frame("final"); }});
 
   run.save = [&](H5Writer& w) {
-    w.write("/scene/tallies", std::vector<double>{impulse, t_last});
+    w.write("/scene/tallies", wall_force.save());
     write_rows(w, "/scene/settled", std::vector<Sample>{settled}, kSampleWidth, pack_sample);
     write_rows(w, "/scene/samples", rows, kSampleWidth, pack_sample);
     for (size_t k = 0; k < frames.size(); ++k) {
@@ -572,9 +571,7 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
     }
   };
   run.load = [&](const H5Reader& r) {
-    const std::vector<double> t = r.doubles("/scene/tallies", std::vector<long>{2});
-    impulse = t[0];
-    t_last = t[1];
+    wall_force.load(r.doubles("/scene/tallies", std::vector<long>{2}), r.path() + ": /scene/tallies");
     const std::vector<Sample> one = read_rows<Sample>(r, "/scene/settled", kSampleWidth, unpack_sample);
     if (one.size() != 1) throw InputError(r.path() + ": dataset /scene/settled must hold one sample");
     settled = one[0];
@@ -793,8 +790,8 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   run.inputs.add_text("scene", s.scene_text);
   run.inputs.add_file("stent", s.stent_file);
   H5Writer h5(opt.output, "bench");
-  // End moments averaged over the interval since the previous sample (as the radial force).
-  Real imp_prox = 0, imp_dist = 0, t_last = state.time;
+  // End moments averaged over the interval since the previous sample (0 proximal, 1 distal).
+  IntervalMeans<2> end_moments(state.time);
   auto moment = [&](int which) {  // y-moment of the clamp reactions about the end centre
     const NodalForces& f = integ.forces();
     Real m = 0;
@@ -806,8 +803,8 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
     return m;
   };
   run.after_step = [&](Real h) {
-    imp_prox += h * moment(-1);
-    imp_dist += h * moment(+1);
+    end_moments.add(0, h, moment(-1));
+    end_moments.add(1, h, moment(+1));
     char buf[120];
     std::snprintf(buf, sizeof buf, "t %.4g s | phi %.4g rad | steps %ld", state.time, phi(state.time), integ.steps());
     progress.update(state.time / t4, buf);
@@ -825,10 +822,10 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   std::vector<std::string> phase;
   auto sample = [&](const char* ph) {
     const EnergyTally e = integ.energies();
-    const Real dt = state.time - t_last;
-    const Real a = phi(state.time), mp = dt > 0 ? imp_prox / dt : moment(-1), md = dt > 0 ? imp_dist / dt : moment(+1);
-    imp_prox = imp_dist = 0;
-    t_last = state.time;
+    const bool dt = end_moments.elapsed(state.time);
+    const Real a = phi(state.time), mp = dt ? end_moments.mean(0, state.time) : moment(-1),
+               md = dt ? end_moments.mean(1, state.time) : moment(+1);
+    end_moments.restart(state.time);
     time.push_back(state.time);
     angle.push_back(a);
     curvature.push_back(2 * a / L0);
@@ -841,10 +838,7 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
     if (!std::isfinite(md) || !std::isfinite(e.strain())) throw InstabilityError("moment or energy is not finite");
   };
   const int m = s.samples_per_phase;
-  run.targets.push_back({t1, [&] {
-                           imp_prox = imp_dist = 0;
-                           t_last = state.time;
-                         }});
+  run.targets.push_back({t1, [&] { end_moments.restart(state.time); }});
   for (int k = 0; k < m; ++k)
     run.targets.push_back({t1 + (t2 - t1) * ramp_inverse(Real(k) / (m - 1)), [&] { sample("loading"); }});
   for (int k = 0; k < m; ++k)
@@ -854,15 +848,12 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
       {"time", &time}, {"end_angle", &angle}, {"curvature", &curvature}, {"moment_proximal", &m_prox},
       {"moment_distal", &m_dist}, {"moment", &m_mean}, {"kinetic", &kinetic}, {"strain", &strain}};
   run.save = [&](H5Writer& w) {
-    w.write("/scene/tallies", std::vector<double>{imp_prox, imp_dist, t_last});
+    w.write("/scene/tallies", end_moments.save());
     for (const auto& c : columns) w.write(std::string("/scene/") + c.first, *c.second);
     w.write_strings("/scene/phase", phase);
   };
   run.load = [&](const H5Reader& r) {
-    const std::vector<double> t = r.doubles("/scene/tallies", std::vector<long>{3});
-    imp_prox = t[0];
-    imp_dist = t[1];
-    t_last = t[2];
+    end_moments.load(r.doubles("/scene/tallies", std::vector<long>{3}), r.path() + ": /scene/tallies");
     phase = r.strings("/scene/phase");
     for (const auto& c : columns)
       *c.second = r.doubles(std::string("/scene/") + c.first, std::vector<long>{long(phase.size())});

@@ -22,6 +22,7 @@
 #include "io/stent_file.h"
 #include "sim/catheter.h"
 #include "sim/checkpoint.h"
+#include "sim/interval_means.h"
 #include "sim/progress.h"
 #include "sim/rod_scene.h"
 #include "sim/sim_writer.h"
@@ -231,14 +232,13 @@ class Deployment {
   std::unique_ptr<PhaseTerm> pusher_term_;  // acts in the deployment phase only
   const WallContact* catheter_contact_ = nullptr;  // inside catheter_term_ / pusher_term_:
   const WallContact* pusher_contact_ = nullptr;    // their forces for the history rows
-  // Impulse of the catheter's and the pusher's normal forces since the history row at
-  // t_forces_ [N s]: a row reports impulse / interval, as the bench's radial force (the
-  // instantaneous sum chatters as single nodes touch and leave).
-  Real impulse_catheter_ = 0, impulse_pusher_ = 0, t_forces_ = 0;
+  // The catheter's (0) and the pusher's (1) total normal force, averaged over the
+  // interval since the last history row, as the bench's radial force.
+  IntervalMeans<2> forces_{0};
   /// After an accepted step of length h: add its impulses (forces of the step's evaluation).
   void tally_forces(Real h) {
-    if (phase_ <= 2) impulse_catheter_ += h * catheter_contact_->total_normal_force(0);
-    if (pusher_contact_ && phase_ == 2) impulse_pusher_ += h * pusher_contact_->total_normal_force(0);
+    if (phase_ <= 2) forces_.add(0, h, catheter_contact_->total_normal_force(0));
+    if (pusher_contact_ && phase_ == 2) forces_.add(1, h, pusher_contact_->total_normal_force(0));
   }
   Real wire_radius_ = 0;                    // [m]
   /// Put the pusher's face one wire radius behind the stent's proximal end on the bent
@@ -396,11 +396,10 @@ void Deployment::record_history() {
   r.energy = integ_->energies();
   r.steps = integ_->steps();
   // Mean normal forces since the previous row (the first row: 0, nothing has acted yet).
-  const Real interval = state_.time - t_forces_;
-  r.catheter_force = interval > 0 ? impulse_catheter_ / interval : 0;
-  r.pusher_force = interval > 0 ? impulse_pusher_ / interval : 0;
-  impulse_catheter_ = impulse_pusher_ = 0;
-  t_forces_ = state_.time;
+  const bool elapsed = forces_.elapsed(state_.time);
+  r.catheter_force = elapsed ? forces_.mean(0, state_.time) : 0;
+  r.pusher_force = elapsed ? forces_.mean(1, state_.time) : 0;
+  forces_.restart(state_.time);
   rows_.push_back(r);
   if (writer_) writer_->history(r);
   monitor();
@@ -519,7 +518,7 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
   std::vector<double> forces;
   for (const auto& r : rows_) forces.insert(forces.end(), {r.catheter_force, r.pusher_force});
   w.write("/history_forces", forces, {rows_.size(), 2});
-  w.write("/history_forces_tally", std::vector<double>{impulse_catheter_, impulse_pusher_, t_forces_});
+  w.write("/history_forces_tally", forces_.save());
   for (size_t k = 0; k < frames_.size(); ++k) {
     const FrameRecord& f = frames_[k];
     const std::string g = "/frames/" + std::to_string(k);
@@ -611,18 +610,15 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
       h.pusher_force = forces[2 * (k / 14) + 1];
     }
     rows_.push_back(h);
-    t_forces_ = h.time;
+    forces_.restart(h.time);
     if (writer_) writer_->history(h);
     if (h.phase < 4 && e.strain() > 0)
       max_ratio_[h.phase] = std::max(max_ratio_[h.phase], e.kinetic / e.strain());
   }
-  impulse_catheter_ = impulse_pusher_ = 0;
-  if (r.has("/history_forces_tally")) {
-    const std::vector<double> t = r.doubles("/history_forces_tally", std::vector<long>{3});
-    impulse_catheter_ = t[0];
-    impulse_pusher_ = t[1];
-    t_forces_ = t[2];
-  }
+  // the impulses since the last row (absent in checkpoints older than the force columns:
+  // the interval then starts at the last row, with nothing tallied)
+  if (r.has("/history_forces_tally"))
+    forces_.load(r.doubles("/history_forces_tally", std::vector<long>{3}), r.path() + ": /history_forces_tally");
   const int n = static_cast<int>(state_.x.size());
   for (size_t k = 0; r.has("/frames/" + std::to_string(k)); ++k) {
     const std::string g = "/frames/" + std::to_string(k);
