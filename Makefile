@@ -120,14 +120,15 @@ pusher-study: build
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
 
 # The paper stent's work-precision with the pusher (docs/performance.md sections 13-14): 23
-# deployments (the knobs of section 14 on the 0.5 mm cell), compared with the default and
-# with mass scaling 25 and 10 (0.5 mm cell).
+# deployments (the knobs of section 14 on the 0.5 mm cell), compared with the default, with
+# its 0.5 mm cell variant (the knobs' base) and with mass scaling 25 and 10 (0.5 mm cell);
+# cost axis: steps (the cases run from shared crimps; wall times leave those out).
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	$(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper --reference default
-	$(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper --reference ms25sdf0p5
-	$(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper --reference ms10sdf0p5
+	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5; do \
+	    $(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper \
+	        --reference $$ref --cost steps || exit 1; done
 
 bench-tests: build
 	@mkdir -p results/bench_tests

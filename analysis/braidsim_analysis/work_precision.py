@@ -154,10 +154,22 @@ def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
                     f"{r.qoi['stent_center_mm']:.1f} | {errs} |\n")
 
 
-def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "") -> List[Path]:
-    """One panel per quantity of interest: wall time (y) against error (x), one marker
-    per case, labelled by its variant; the reference's own cost as a dashed line.
-    `study` (e.g. the sweep's name) goes into the title."""
+COSTS = {
+    "wall": ("wall_time_s", "braid-sim wall time [s]"),
+    # steps count from the start, a shared crimp's included; the wall time of a run from a
+    # shared crimp does not include it, and it varies with the machine's load
+    "steps": ("steps", "time steps"),
+}
+
+
+def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cost: str = "wall") -> List[Path]:
+    """One panel per quantity of interest: the cost (y; `cost` "wall": braid-sim's wall
+    time, "steps": time steps) against error (x), one marker per case, labelled by its
+    variant; the reference's own cost as a dashed line.  `study` (e.g. the sweep's name)
+    goes into the title."""
+    if cost not in COSTS:
+        raise ValueError(f"cost {cost!r}: expected one of {', '.join(COSTS)}")
+    attr, ylabel = COSTS[cost]
     from .style import colors, figure_style, save_figure
     import matplotlib.pyplot as plt
 
@@ -171,7 +183,7 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "") -> 
             for gi, g in enumerate(groups):
                 rs = [r for r in runs if r.group == g and r.variant != reference]
                 x = np.array([r.errors[k] for r in rs])
-                y = np.array([r.wall_time_s for r in rs])
+                y = np.array([float(getattr(r, attr)) for r in rs])
                 floor = 1e-6
                 xs = np.where(np.isfinite(x), np.maximum(x, floor), np.nan)
                 ax.scatter(xs, y, s=14, marker=markers[gi % len(markers)], color=pal[gi % len(pal)], label=g)
@@ -179,12 +191,12 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "") -> 
                     if np.isfinite(xi):
                         ax.annotate(r.variant, (xi, yi), fontsize=5, xytext=(2, 2), textcoords="offset points")
                 ref = next(r for r in runs if r.group == g and r.variant == reference)
-                ax.axhline(ref.wall_time_s, color=pal[gi % len(pal)], ls="--", lw=0.7)
+                ax.axhline(float(getattr(ref, attr)), color=pal[gi % len(pal)], ls="--", lw=0.7)
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.axvline(0.03, color="0.5", ls=":", lw=0.8)
             ax.set_xlabel(QOI_LABELS[k])
-            ax.set_ylabel("braid-sim wall time [s]")
+            ax.set_ylabel(ylabel)
         handles, labels = axes.flat[0].get_legend_handles_labels()
         fig.legend(handles, labels, title="group (dashed: its reference's cost)", loc="lower center",
                    ncol=max(1, len(groups)), fontsize=7, title_fontsize=7)

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 analysis/scripts/work_precision.py results/wp_quick --out results/bench
     /usr/bin/python3 analysis/scripts/work_precision.py results/pusher_quick --reference ref_ms1
+    /usr/bin/python3 analysis/scripts/work_precision.py results/pusher_paper --reference ms25sdf0p5 --cost steps
 
 Reads results/<sweep>/cases/<group>_<variant>/summary.json, compares every case with its
 group's <group>_ref (or <group>_<REFERENCE>: only the groups that have it), and writes
@@ -23,6 +24,10 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="results/bench", help="output folder [results/bench]")
     ap.add_argument("--reference", default="ref", metavar="VARIANT",
                     help="the variant each group is compared with [ref]")
+    ap.add_argument("--cost", choices=["wall", "steps"], default="wall",
+                    help="the plot's cost axis: braid-sim's wall time, or time steps (a study run "
+                         "beside other work, or with shared crimps: the wall time of a run from a "
+                         "shared crimp leaves the crimp out) [wall]")
     a = ap.parse_args(argv)
     sweep = pathlib.Path(a.sweep_dir)
     try:
@@ -34,7 +39,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     stem = out / (f"work_precision_{sweep.name}" + ("" if a.reference == "ref" else f"_vs_{a.reference}"))
     write_table(runs, stem.with_suffix(".csv"), stem.with_suffix(".md"))
-    plot(runs, stem, a.reference, sweep.name)
+    plot(runs, stem, a.reference, sweep.name, a.cost)
     print(stem.with_suffix(".md").read_text(), end="")
     print(f"wrote {stem}.csv/.md/.pdf/.png")
     return 0

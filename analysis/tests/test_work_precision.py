@@ -75,3 +75,25 @@ def test_another_variant_as_the_reference(tmp_path):
     assert all(p.stat().st_size > 0 for p in paths)
     with pytest.raises(ValueError, match="ref_ms2"):
         load_study(tmp_path, "ref_ms2")
+
+
+def test_cost_axis_steps_or_wall(tmp_path, monkeypatch):
+    # the plotted cost is the wall time by default, the steps with cost="steps"
+    _write(tmp_path, "k0_ref", _summary(0.01, 4.0, 3.0, 1.0, 1.0, [0, 0, 0, 0, 0], wall=50.0, steps=4000))
+    _write(tmp_path, "k0_cheap", _summary(0.02, 4.0, 3.0, 1.1, 1.0, [0, 0, 0, 0, 0], wall=7.0, steps=1000))
+    runs = load_study(tmp_path)
+    import braidsim_analysis.style as style
+    seen = []
+
+    def keep(fig, stem):
+        ax = fig.axes[0]
+        seen.append((ax.collections[0].get_offsets()[:, 1].tolist(), ax.get_ylabel(), ax.lines[0].get_ydata()[0]))
+        return []
+
+    monkeypatch.setattr(style, "save_figure", keep)
+    plot(runs, tmp_path / "wp")
+    plot(runs, tmp_path / "wp", cost="steps")
+    assert seen[0] == ([7.0], "braid-sim wall time [s]", 50.0)  # the case; the reference's cost dashed
+    assert seen[1] == ([1000.0], "time steps", 4000.0)
+    with pytest.raises(ValueError, match="cost 'cpu'"):
+        plot(runs, tmp_path / "wp", cost="cpu")
