@@ -822,9 +822,9 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   std::vector<std::string> phase;
   auto sample = [&](const char* ph) {
     const EnergyTally e = integ.energies();
-    const bool dt = end_moments.elapsed(state.time);
-    const Real a = phi(state.time), mp = dt ? end_moments.mean(0, state.time) : moment(-1),
-               md = dt ? end_moments.mean(1, state.time) : moment(+1);
+    const bool have_interval = end_moments.elapsed(state.time);
+    const Real a = phi(state.time), mp = have_interval ? end_moments.mean(0, state.time) : moment(-1),
+               md = have_interval ? end_moments.mean(1, state.time) : moment(+1);
     end_moments.restart(state.time);
     time.push_back(state.time);
     angle.push_back(a);
