@@ -777,7 +777,8 @@ int Deployment::run() {
   const EnergyTally& e_final = rows_.back().energy;
   const Real final_ratio = e_final.strain() > 0 ? e_final.kinetic / e_final.strain()
                                                 : std::numeric_limits<Real>::quiet_NaN();
-  const bool relaxed = final_ratio < s_.relax_kinetic_ratio;
+  // the relax loop's own test (not final_ratio < criterion, which can differ by rounding)
+  const bool relaxed = e_final.strain() > 0 && e_final.kinetic < s_.relax_kinetic_ratio * e_final.strain();
   writer_->finish({{"wall_time", wall},
                    {"stable_dt", integ_->stable_dt()},
                    {"rejected_steps", double(integ_->rejected_steps())},
