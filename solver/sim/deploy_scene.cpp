@@ -216,6 +216,10 @@ class Deployment {
     return CatheterPath(artery_.centerline(), 0.0, artery_.tangent_at(0.0));
   }
   void set_phase(int phase);
+  /// The relaxation's end criterion: kinetic < relax_kinetic_ratio x strain energy.
+  bool relaxed(const EnergyTally& e) const {
+    return e.strain() > 0 && e.kinetic < s_.relax_kinetic_ratio * e.strain();
+  }
   void monitor();
   void status();
   bool interrupted();
@@ -758,10 +762,7 @@ int Deployment::run() {
       tally_forces(integ_->step(t_end - state_.time));
       periodic();
       if (interrupted()) return kExitRuntime;
-      if (integ_->steps() == last_history_step_) {
-        const EnergyTally& e = rows_.back().energy;
-        if (e.strain() > 0 && e.kinetic < s_.relax_kinetic_ratio * e.strain()) break;
-      }
+      if (integ_->steps() == last_history_step_ && relaxed(rows_.back().energy)) break;
     }
     record_history();
     write_frame(100, "final");
@@ -777,8 +778,7 @@ int Deployment::run() {
   const EnergyTally& e_final = rows_.back().energy;
   const Real final_ratio = e_final.strain() > 0 ? e_final.kinetic / e_final.strain()
                                                 : std::numeric_limits<Real>::quiet_NaN();
-  // the relax loop's own test (not final_ratio < criterion, which can differ by rounding)
-  const bool relaxed = e_final.strain() > 0 && e_final.kinetic < s_.relax_kinetic_ratio * e_final.strain();
+  const bool relaxed_at_end = relaxed(e_final);  // the relax loop's test, not final_ratio < criterion
   writer_->finish({{"wall_time", wall},
                    {"stable_dt", integ_->stable_dt()},
                    {"rejected_steps", double(integ_->rejected_steps())},
@@ -794,7 +794,7 @@ int Deployment::run() {
                    {"final_kinetic_strain_ratio", final_ratio},
                    {"relax_kinetic_ratio", s_.relax_kinetic_ratio},
                    {"relax_time", state_.time - sched_.deploy_end},
-                   {"relax_converged", relaxed ? 1.0 : 0.0},
+                   {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
                    {"crimp_wall_time", crimp_wall_}},
                   {{"scene", s_.scene_text},
                    {"scene_kind", "deployment"},
@@ -807,7 +807,7 @@ int Deployment::run() {
     char buf[320];
     int n = std::snprintf(buf, sizeof buf, "done: %ld steps (%ld rejected), t = %.4g s, max kinetic/strain %.3g",
                           integ_->steps(), integ_->rejected_steps(), state_.time, writer_->max_kinetic_strain_ratio());
-    if (!relaxed && n > 0 && n < static_cast<int>(sizeof buf))
+    if (!relaxed_at_end && n > 0 && n < static_cast<int>(sizeof buf))
       std::snprintf(buf + n, sizeof buf - n,
                     "; not relaxed: final kinetic/strain %.3g >= relax_kinetic_ratio %.3g at relax_max_s = %.4g s",
                     final_ratio, s_.relax_kinetic_ratio, s_.relax_max);
