@@ -123,10 +123,14 @@ pusher-study: build
 # deployments (the knobs of section 14 on the 0.5 mm cell), compared with the default, with
 # its 0.5 mm cell variant (the knobs' base) and with mass scaling 25 and 10 (0.5 mm cell);
 # cost axis: steps (the cases run from shared crimps; wall times leave those out).
+# The real-mass reference (~6 M steps) runs first with every core, then the rest one
+# thread per case.
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
+	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5; do \
+	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms1sdf0p5; do \
 	    $(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper \
 	        --reference $$ref --cost steps || exit 1; done
 

@@ -2,18 +2,19 @@
 # (docs/performance.md section 13; docs/deployment.md "The pusher").  The quick-stent
 # study (pusher_quick.yaml, section 12) found the default numerical settings within 3 %
 # of a real-mass reference at kappa = 0 once the SDF cell is 0.5 mm; this study asks how
-# far that carries to the paper's resolution.  A real-mass run of the paper stent would
-# take about 10 M steps (hours on this machine), so the lowest mass scaling here is 10
-# (kappa = 0) and 25 (kappa = 0.094): the cases measure the spread of the paper stent's
-# answer under the knobs that mattered for the quick stent, not the distance to a
-# converged reference.
+# far that carries to the paper's resolution.  Sections 13-14 went down to mass scaling 10
+# at both curvatures; the step scales with
+# sqrt(mass scaling), so a real-mass run takes ~6 M steps (~1.6 h on 2 threads).
+# k0_ms1sdf0p5 (session 13, section 15) is that run at kappa = 0: the reference for the
+# end diameters.  The other cases measure the spread of the paper stent's answer under
+# each knob.
 # <k>_free is the paper sweep's own case (free ends, SDF cell 1 mm).
 # The knob cases (session 12, docs/performance.md section 14) change one more knob of
 # <k>_sdf0p5 (pusher, 0.5 mm cell): psi, the three contact stiffness fractions together,
 # the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
 # step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
 # in the default).  The two curvatures of each knob share one crimp.
-# Run: make pusher-paper-study (23 deployments, ~4 h on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (24 deployments, ~6 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -47,6 +48,9 @@ cases:
 - {name: k0_kn0p02sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.02}, artery: {stiffness_fraction: 0.02}, catheter: {stiffness_fraction: 0.02}}}}
 - {name: k0_dur0p5sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {procedure: {crimp_duration_s: 0.02, bend_duration_s: 0.015, deploy_duration_s: 0.025}}}
 - {name: k0_el0p2sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, stent: configs/bench/work_precision/paper_el02.yaml, scene_overrides: {solver: {sphere_radius_mm: 0.1}}}
+# The real-mass reference at kappa = 0 (section 15): ~6 M steps; make pusher-paper-study
+# runs it first, alone, with every core.
+- {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0
