@@ -14,7 +14,7 @@
 # the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
 # step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
 # in the default).  The two curvatures of each knob share one crimp.
-# Run: make pusher-paper-study (24 deployments, ~6 h on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (28 deployments, ~6.5 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -51,6 +51,14 @@ cases:
 # The real-mass reference at kappa = 0 (section 15): ~6 M steps; make pusher-paper-study
 # runs it first, alone, with every core.
 - {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}}}
+# The perturbation floor at the paper's resolution (section 15; section 6.4 for the quick
+# stent): the base with stability factors 0.79 and 0.81 (default 0.8), which change every
+# step by ~1 %.  Their spread, with the base's and tol1e-4's, is the scatter against which
+# the distance to a reference is read.
+- {name: k0_sf0p79sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.79}}}}
+- {name: k0_sf0p81sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
+- {name: k0p094_sf0p79sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.79}}}}
+- {name: k0p094_sf0p81sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0
