@@ -110,17 +110,41 @@ def compute_errors(runs: Sequence[Run], reference: str = "ref") -> List[Run]:
         ref = refs.get(r.group)
         if ref is None:
             raise ValueError(f"group {r.group!r} has no <group>_{reference} case")
-        q, qr = r.qoi, ref.qoi
-        r.errors = {
-            "phi_max": abs(q["phi_max"] - qr["phi_max"]),
-            "phi_profile": profile_rms(r.profile_s, r.profile_phi, ref.profile_s, ref.profile_phi),
-            "end_diameter": max(_rel(q["proximal_diameter_mm"], qr["proximal_diameter_mm"]),
-                                _rel(q["distal_diameter_mm"], qr["distal_diameter_mm"])),
-            "mid_diameter": _rel(q["mid_diameter_mm"], qr["mid_diameter_mm"]),
-            "bend_energy": _rel(q["bend_energy"], qr["bend_energy"]),
-            "twist_energy": _rel(q["twist_energy"], qr["twist_energy"]),
-        }
+        r.errors = errors_against(r, ref)
     return list(runs)
+
+
+def errors_against(r: Run, ref: Run) -> Dict[str, float]:
+    """The errors of run `r` against run `ref` (the module docstring's definitions)."""
+    q, qr = r.qoi, ref.qoi
+    return {
+        "phi_max": abs(q["phi_max"] - qr["phi_max"]),
+        "phi_profile": profile_rms(r.profile_s, r.profile_phi, ref.profile_s, ref.profile_phi),
+        "end_diameter": max(_rel(q["proximal_diameter_mm"], qr["proximal_diameter_mm"]),
+                            _rel(q["distal_diameter_mm"], qr["distal_diameter_mm"])),
+        "mid_diameter": _rel(q["mid_diameter_mm"], qr["mid_diameter_mm"]),
+        "bend_energy": _rel(q["bend_energy"], qr["bend_energy"]),
+        "twist_energy": _rel(q["twist_energy"], qr["twist_energy"]),
+    }
+
+
+def perturbation_floor(runs: Sequence[Run], members: Sequence[str]) -> Dict[str, Dict[str, float]]:
+    """Per group, the spread of a set of runs that differ only by a perturbation (e.g. the
+    default and the same with stability factors 0.79 / 0.81, docs/performance.md 6.4):
+    for each quantity the largest error of one member against another, in the errors'
+    own measure.  Differences from the reference below it do not tell settings apart.
+    Groups with fewer than two of the members get no floor; each floor lists the members
+    it was taken over ("members"), so that a misspelt name shows."""
+    floors = {}
+    for g in sorted({r.group for r in runs}):
+        rs = [r for r in runs if r.group == g and r.variant in members]
+        if len(rs) < 2:
+            continue
+        pairs = [errors_against(a, b) for a in rs for b in rs if a is not b]
+        floors[g] = {k: float(np.nanmax([e[k] for e in pairs])) if any(math.isfinite(e[k]) for e in pairs)
+                     else float("nan") for k in QOIS}
+        floors[g]["members"] = [r.variant for r in rs]
+    return floors
 
 
 def load_study(sweep_dir, reference: str = "ref") -> List[Run]:
@@ -136,7 +160,10 @@ def load_study(sweep_dir, reference: str = "ref") -> List[Run]:
     return compute_errors(runs, reference)
 
 
-def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
+def write_table(runs: Sequence[Run], csv_path, md_path, floors: Optional[Dict[str, dict]] = None) -> None:
+    """The cases' costs and errors; with `floors` (perturbation_floor) one more row per
+    group, variant "floor", whose cost columns are empty."""
+    floors = floors or {}
     cols = ["group", "variant", "wall_time_s", "steps", "phi_max", "stent_center_mm"] + [f"err_{k}" for k in QOIS]
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
@@ -145,6 +172,8 @@ def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
             w.writerow([r.group, r.variant, f"{r.wall_time_s:.1f}", r.steps, f"{r.qoi['phi_max']:.4f}",
                         f"{r.qoi['stent_center_mm']:.2f}"] +
                        [f"{r.errors[k]:.4g}" for k in QOIS])
+        for g, fl in floors.items():
+            w.writerow([g, "floor", "", "", "", ""] + [f"{fl[k]:.4g}" for k in QOIS])
     with open(md_path, "w") as f:
         f.write("| case | wall [s] | steps | φ_max | stent centre s [mm] | " + " | ".join(f"err {k}" for k in QOIS) + " |\n")
         f.write("|---" * (5 + len(QOIS)) + "|\n")
@@ -152,6 +181,9 @@ def write_table(runs: Sequence[Run], csv_path, md_path) -> None:
             errs = " | ".join("–" if not math.isfinite(r.errors[k]) else f"{r.errors[k]:.3g}" for k in QOIS)
             f.write(f"| {r.group}_{r.variant} | {r.wall_time_s:.0f} | {r.steps} | {r.qoi['phi_max']:.3f} | "
                     f"{r.qoi['stent_center_mm']:.1f} | {errs} |\n")
+        for g, fl in floors.items():
+            vals = " | ".join("–" if not math.isfinite(fl[k]) else f"{fl[k]:.3g}" for k in QOIS)
+            f.write(f"| {g} floor ({', '.join(fl['members'])}) | | | | | {vals} |\n")
 
 
 COSTS = {
@@ -162,11 +194,14 @@ COSTS = {
 }
 
 
-def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cost: str = "wall") -> List[Path]:
+def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cost: str = "wall",
+         floors: Optional[Dict[str, dict]] = None) -> List[Path]:
     """One panel per quantity of interest: the cost (y; `cost` "wall": braid-sim's wall
     time, "steps": time steps) against error (x), one marker per case, labelled by its
-    variant; the reference's own cost as a dashed line.  `study` (e.g. the sweep's name)
-    goes into the title."""
+    variant; the reference's own cost as a dashed line; with `floors`
+    (perturbation_floor) each group's floor as a shaded band from the left edge.  `study`
+    (e.g. the sweep's name) goes into the title."""
+    floors = floors or {}
     if cost not in COSTS:
         raise ValueError(f"cost {cost!r}: expected one of {', '.join(COSTS)}")
     attr, ylabel = COSTS[cost]
@@ -192,6 +227,9 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cos
                         ax.annotate(r.variant, (xi, yi), fontsize=5, xytext=(2, 2), textcoords="offset points")
                 ref = next(r for r in runs if r.group == g and r.variant == reference)
                 ax.axhline(float(getattr(ref, attr)), color=pal[gi % len(pal)], ls="--", lw=0.7)
+                fl = floors.get(g, {}).get(k, float("nan"))
+                if math.isfinite(fl) and fl > floor:
+                    ax.axvspan(floor, fl, color=pal[gi % len(pal)], alpha=0.12, lw=0)
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.axvline(0.03, color="0.5", ls=":", lw=0.8)
@@ -201,6 +239,7 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cos
         fig.legend(handles, labels, title="group (dashed: its reference's cost)", loc="lower center",
                    ncol=max(1, len(groups)), fontsize=7, title_fontsize=7)
         fig.subplots_adjust(bottom=0.17)
-        fig.suptitle("Work-precision" + (f", {study}" if study else "") + " (dotted: the 3 % target)" +
+        fig.suptitle("Work-precision" + (f", {study}" if study else "") + " (dotted: the 3 % target" +
+                     ("; shaded: perturbation floor)" if floors else ")") +
                      ("" if reference == "ref" else f"; reference <group>_{reference}"))
         return save_figure(fig, stem)

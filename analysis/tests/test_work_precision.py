@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from braidsim_analysis.work_precision import load_study, plot, profile_rms, write_table
+from braidsim_analysis.work_precision import load_study, perturbation_floor, plot, profile_rms, write_table
 
 
 def _summary(phi_max, dp, dd, bend, twist, phi, wall=10.0, steps=100, dm=None):
@@ -97,3 +97,34 @@ def test_cost_axis_steps_or_wall(tmp_path, monkeypatch):
     assert seen[1] == ([1000.0], "time steps", 4000.0)
     with pytest.raises(ValueError, match="cost 'cpu'"):
         plot(runs, tmp_path / "wp", cost="cpu")
+
+
+def test_perturbation_floor_is_the_members_largest_spread(tmp_path, monkeypatch):
+    # k0: three perturbed runs of one setting; their floor is the largest pairwise error,
+    # in the errors' own measure (phi absolute, the rest relative to the other member)
+    _write(tmp_path, "k0_ref", _summary(0.01, 4.0, 3.0, 1.0, 1.0, [0, 0, 0, 0, 0]))
+    _write(tmp_path, "k0_base", _summary(0.02, 4.0, 3.0, 1.00, 2.0, [0, 0, 0, 0, 0]))
+    _write(tmp_path, "k0_sfa", _summary(0.05, 4.4, 3.0, 1.02, 2.0, [0.1, 0.1, 0.1, 0.1, 0.1]))
+    _write(tmp_path, "k0_sfb", _summary(0.03, 4.0, 3.0, 0.98, 2.5, [0, 0, 0, 0, 0]))
+    _write(tmp_path, "k0p094_ref", _summary(0.5, 4.0, 3.0, 2.0, 1.0, [0, 0, 0, 0, 0]))
+    _write(tmp_path, "k0p094_base", _summary(0.6, 4.0, 3.0, 2.0, 1.0, [0, 0, 0, 0, 0]))
+    runs = load_study(tmp_path)
+    floors = perturbation_floor(runs, ["base", "sfa", "sfb", "nosuch"])
+    assert sorted(floors) == ["k0"]                          # k0p094 has one member only
+    f = floors["k0"]
+    assert f["members"] == ["base", "sfa", "sfb"]
+    assert f["phi_max"] == pytest.approx(0.03)               # 0.05 vs 0.02
+    assert f["end_diameter"] == pytest.approx(0.1)           # 4.4 vs 4.0, against 4.0
+    assert f["bend_energy"] == pytest.approx(0.04 / 0.98)    # 1.02 against 0.98
+    assert f["twist_energy"] == pytest.approx(0.25)          # 2.5 against 2.0
+    assert f["phi_profile"] == pytest.approx(0.1)
+    write_table(runs, tmp_path / "t.csv", tmp_path / "t.md", floors)
+    assert "| k0 floor (base, sfa, sfb) |" in (tmp_path / "t.md").read_text()
+    rows = [l.split(",") for l in (tmp_path / "t.csv").read_text().splitlines()]
+    assert [r[:4] for r in rows if r[1] == "floor"] == [["k0", "floor", "", ""]]
+    import braidsim_analysis.style as style
+    spans = []
+    monkeypatch.setattr(style, "save_figure", lambda fig, stem: spans.append(
+        [p.get_xy()[:, 0].max() for p in fig.axes[0].patches]) or [])
+    plot(runs, tmp_path / "wp", floors=floors)
+    assert spans == [[pytest.approx(0.03)]]                 # one band, k0's, in the phi_max panel
