@@ -13,7 +13,8 @@ against its group's reference:
 - ``mid_diameter`` |D - D_ref| / D_ref of the mid-section diameter
 - ``bend_energy``, ``twist_energy``  |E - E_ref| / E_ref of the final strain energies
 
-and the cost: wall time and steps of braid-sim.  The flatness errors are absolute (a
+and the cost: wall time (with and without the shared crimp a run started from) and steps
+of braid-sim.  The flatness errors are absolute (a
 straight vessel has phi ~ 0, where a relative error means nothing); the others relative.
 """
 from __future__ import annotations
@@ -48,6 +49,13 @@ class Run:
     profile_s: np.ndarray = field(repr=False)
     profile_phi: np.ndarray = field(repr=False)
     errors: Dict[str, float] = field(default_factory=dict)
+    # the wall time of the shared crimp the run started from (0 when it crimped itself)
+    crimp_wall_time_s: float = 0.0
+
+    @property
+    def total_wall_s(self) -> float:
+        """What the case costs run on its own: its wall time plus its shared crimp's."""
+        return self.wall_time_s + self.crimp_wall_time_s
 
 
 def _num(v) -> float:
@@ -76,7 +84,8 @@ def run_from_summary(name: str, summary: dict) -> Run:
     phi = np.array([np.nan if v is None else v for v in summary.get("final_phi", [])], dtype=float)
     if s.shape != phi.shape:
         raise ValueError(f"case {name!r}: final_s_mm and final_phi differ in length")
-    return Run(group, variant, float(summary["wall_time_s"]), int(summary["steps"]), qoi, s, phi)
+    return Run(group, variant, float(summary["wall_time_s"]), int(summary["steps"]), qoi, s, phi,
+               crimp_wall_time_s=float(summary.get("crimp_wall_time_s") or 0.0))
 
 
 def _rel(a: float, b: float) -> float:
@@ -164,16 +173,17 @@ def write_table(runs: Sequence[Run], csv_path, md_path, floors: Optional[Dict[st
     """The cases' costs and errors; with `floors` (perturbation_floor) one more row per
     group, variant "floor", whose cost columns are empty."""
     floors = floors or {}
-    cols = ["group", "variant", "wall_time_s", "steps", "phi_max", "stent_center_mm"] + [f"err_{k}" for k in QOIS]
+    cols = (["group", "variant", "wall_time_s", "steps", "phi_max", "stent_center_mm"] + [f"err_{k}" for k in QOIS] +
+            ["crimp_wall_time_s"])
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(cols)
         for r in runs:
             w.writerow([r.group, r.variant, f"{r.wall_time_s:.1f}", r.steps, f"{r.qoi['phi_max']:.4f}",
                         f"{r.qoi['stent_center_mm']:.2f}"] +
-                       [f"{r.errors[k]:.4g}" for k in QOIS])
+                       [f"{r.errors[k]:.4g}" for k in QOIS] + [f"{r.crimp_wall_time_s:.1f}"])
         for g, fl in floors.items():
-            w.writerow([g, "floor", "", "", "", ""] + [f"{fl[k]:.4g}" for k in QOIS])
+            w.writerow([g, "floor", "", "", "", ""] + [f"{fl[k]:.4g}" for k in QOIS] + [""])
     with open(md_path, "w") as f:
         f.write("| case | wall [s] | steps | φ_max | stent centre s [mm] | " + " | ".join(f"err {k}" for k in QOIS) + " |\n")
         f.write("|---" * (5 + len(QOIS)) + "|\n")
@@ -188,16 +198,18 @@ def write_table(runs: Sequence[Run], csv_path, md_path, floors: Optional[Dict[st
 
 COSTS = {
     "wall": ("wall_time_s", "braid-sim wall time [s]"),
+    # the run and the shared crimp it started from: the case's cost on its own
+    "total": ("total_wall_s", "wall time with its crimp [s]"),
     # steps count from the start, a shared crimp's included; the wall time of a run from a
     # shared crimp does not include it, and it varies with the machine's load
     "steps": ("steps", "time steps"),
 }
 
 
-def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cost: str = "wall",
+def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cost: str = "total",
          floors: Optional[Dict[str, dict]] = None) -> List[Path]:
     """One panel per quantity of interest: the cost (y; `cost` "wall": braid-sim's wall
-    time, "steps": time steps) against error (x), one marker per case, labelled by its
+    time, "total": the same plus the shared crimp's, "steps": time steps) against error (x), one marker per case, labelled by its
     variant; the reference's own cost as a dashed line; with `floors`
     (perturbation_floor) each group's floor as a shaded band from the left edge.  `study`
     (e.g. the sweep's name) goes into the title."""

@@ -28,10 +28,10 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="results/bench", help="output folder [results/bench]")
     ap.add_argument("--reference", default="ref", metavar="VARIANT",
                     help="the variant each group is compared with [ref]")
-    ap.add_argument("--cost", choices=["wall", "steps"], default="wall",
-                    help="the plot's cost axis: braid-sim's wall time, or time steps (a study run "
-                         "beside other work, or with shared crimps: the wall time of a run from a "
-                         "shared crimp leaves the crimp out) [wall]")
+    ap.add_argument("--cost", choices=["total", "wall", "steps"], default="total",
+                    help="the plot's cost axis: braid-sim's wall time plus that of the shared crimp "
+                         "the run started from (total), without it (wall), or time steps (for a "
+                         "study run beside other work, whose wall times vary with the load) [total]")
     ap.add_argument("--floor", default="", metavar="VARIANT,...",
                     help="variants that differ only by a perturbation; their spread is the floor")
     a = ap.parse_args(argv)

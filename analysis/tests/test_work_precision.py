@@ -78,9 +78,12 @@ def test_another_variant_as_the_reference(tmp_path):
 
 
 def test_cost_axis_steps_or_wall(tmp_path, monkeypatch):
-    # the plotted cost is the wall time by default, the steps with cost="steps"
+    # the plotted cost is the wall time with the shared crimp's by default, without it with
+    # cost="wall", the steps with cost="steps"
     _write(tmp_path, "k0_ref", _summary(0.01, 4.0, 3.0, 1.0, 1.0, [0, 0, 0, 0, 0], wall=50.0, steps=4000))
-    _write(tmp_path, "k0_cheap", _summary(0.02, 4.0, 3.0, 1.1, 1.0, [0, 0, 0, 0, 0], wall=7.0, steps=1000))
+    cheap = _summary(0.02, 4.0, 3.0, 1.1, 1.0, [0, 0, 0, 0, 0], wall=7.0, steps=1000)
+    cheap["crimp_wall_time_s"] = 3.0
+    _write(tmp_path, "k0_cheap", cheap)
     runs = load_study(tmp_path)
     import braidsim_analysis.style as style
     seen = []
@@ -92,9 +95,14 @@ def test_cost_axis_steps_or_wall(tmp_path, monkeypatch):
 
     monkeypatch.setattr(style, "save_figure", keep)
     plot(runs, tmp_path / "wp")
+    plot(runs, tmp_path / "wp", cost="wall")
     plot(runs, tmp_path / "wp", cost="steps")
-    assert seen[0] == ([7.0], "braid-sim wall time [s]", 50.0)  # the case; the reference's cost dashed
-    assert seen[1] == ([1000.0], "time steps", 4000.0)
+    assert seen[0] == ([10.0], "wall time with its crimp [s]", 50.0)  # the case; the reference's cost dashed
+    assert seen[1] == ([7.0], "braid-sim wall time [s]", 50.0)
+    assert seen[2] == ([1000.0], "time steps", 4000.0)
+    write_table(runs, tmp_path / "t.csv", tmp_path / "t.md")
+    rows = (tmp_path / "t.csv").read_text().splitlines()
+    assert rows[0].endswith(",crimp_wall_time_s") and rows[1].endswith(",3.0")  # k0_cheap sorts first
     with pytest.raises(ValueError, match="cost 'cpu'"):
         plot(runs, tmp_path / "wp", cost="cpu")
 
