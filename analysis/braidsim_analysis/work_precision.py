@@ -208,11 +208,12 @@ COSTS = {
 
 def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cost: str = "total",
          floors: Optional[Dict[str, dict]] = None) -> List[Path]:
-    """One panel per quantity of interest: the cost (y; `cost` "wall": braid-sim's wall
-    time, "total": the same plus the shared crimp's, "steps": time steps) against error (x), one marker per case, labelled by its
-    variant; the reference's own cost as a dashed line; with `floors`
-    (perturbation_floor) each group's floor as a shaded band from the left edge.  `study`
-    (e.g. the sweep's name) goes into the title."""
+    """One panel per quantity of interest: the cost (y; `cost` "total": braid-sim's wall
+    time plus that of the shared crimp the run started from, "wall": without it, "steps":
+    time steps) against error (x), one marker per case, labelled by its variant; the
+    reference's own cost as a dashed line; with `floors` (perturbation_floor) each group's
+    floor as a shaded band from the left edge.  `study` (e.g. the sweep's name) goes into
+    the title."""
     floors = floors or {}
     if cost not in COSTS:
         raise ValueError(f"cost {cost!r}: expected one of {', '.join(COSTS)}")
