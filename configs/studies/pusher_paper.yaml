@@ -3,8 +3,8 @@
 # study (pusher_quick.yaml, section 12) found the default numerical settings within 3 %
 # of a real-mass reference at kappa = 0 once the SDF cell is 0.5 mm; this study asks how
 # far that carries to the paper's resolution.  Sections 13-14 went down to mass scaling 10
-# at both curvatures; the step scales with
-# sqrt(mass scaling), so a real-mass run takes ~6 M steps (~1.6 h on 2 threads).
+# at both curvatures; the step scales with sqrt(mass scaling), so a real-mass run takes
+# 5-6 M steps (~1.5 h on 2 threads).
 # k0_ms1sdf0p5 (session 13, section 15) is that run at kappa = 0: the reference for the
 # end diameters.  The other cases measure the spread of the paper stent's answer under
 # each knob.
