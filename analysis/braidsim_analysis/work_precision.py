@@ -232,8 +232,8 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cos
                 rs = [r for r in runs if r.group == g and r.variant != reference]
                 x = np.array([r.errors[k] for r in rs])
                 y = np.array([float(getattr(r, attr)) for r in rs])
-                floor = 1e-6
-                xs = np.where(np.isfinite(x), np.maximum(x, floor), np.nan)
+                x_min = 1e-6  # errors below it (0 included) are drawn at it on the log axis
+                xs = np.where(np.isfinite(x), np.maximum(x, x_min), np.nan)
                 ax.scatter(xs, y, s=14, marker=markers[gi % len(markers)], color=pal[gi % len(pal)], label=g)
                 for r, xi, yi in zip(rs, xs, y):
                     if np.isfinite(xi):
@@ -241,8 +241,8 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cos
                 ref = next(r for r in runs if r.group == g and r.variant == reference)
                 ax.axhline(float(getattr(ref, attr)), color=pal[gi % len(pal)], ls="--", lw=0.7)
                 fl = floors.get(g, {}).get(k, float("nan"))
-                if math.isfinite(fl) and fl > floor:
-                    ax.axvspan(floor, fl, color=pal[gi % len(pal)], alpha=0.12, lw=0)
+                if math.isfinite(fl) and fl > x_min:
+                    ax.axvspan(x_min, fl, color=pal[gi % len(pal)], alpha=0.12, lw=0)
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.axvline(0.03, color="0.5", ls=":", lw=0.8)
