@@ -110,16 +110,14 @@ step-sensitivity: build
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/step_sens_quick --out results/step_sens_quick
 
-# The quick stent's work-precision with the pusher (docs/performance.md sections 12, 15): 27
-# deployments whose stent is held at its proximal end during the pull-back, compared with
-# each group's <k>_ref, with its real-mass run <k>_ref_ms1, and at κ = 0 with the real-mass
-# run relaxed to the mass-scaled criterion (k0_ref_ms1_relax1e-6).
+# The quick stent's work-precision with the pusher (docs/performance.md sections 12, 15, 16):
+# 26 deployments whose stent is held at its proximal end during the pull-back, compared
+# with each group's <k>_ref and with its real-mass run <k>_ref_ms1.
 pusher-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_quick.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
-	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1_relax1e-6
 
 # The paper stent's work-precision with the pusher (docs/performance.md sections 13-15): 28
 # deployments (the knobs of section 14 on the 0.5 mm cell, the stability-factor

@@ -15,7 +15,7 @@ procedure:                      # choice (not in the paper); quasi-static check:
   bend_duration_s: 0.03
   deploy_duration_s: 0.05
   relax_max_s: 0.02
-  relax_kinetic_ratio: 1.0e-4
+  relax_real_kinetic_ratio: 1.0e-6  # kinetic energy at the real masses / strain energy
 contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01,   # paper
               inner_skin_mm: 0.0025}  # choice: second candidate list at skin/16 (default skin/4): the same

@@ -22,11 +22,11 @@ cases:
 - name: k0p094_relax0p1                    # relaxation 0.1 s instead of <= 0.02 s
   curvature_per_mm: 0.094
   scene_overrides:
-    procedure: {relax_max_s: 0.1, relax_kinetic_ratio: 1.0e-12}   # the full time: no early stop
+    procedure: {relax_max_s: 0.1, relax_real_kinetic_ratio: 1.0e-14}   # the full time: no early stop
 - name: k0p094_relax0p3
   curvature_per_mm: 0.094
   scene_overrides:
-    procedure: {relax_max_s: 0.3, relax_kinetic_ratio: 1.0e-12}
+    procedure: {relax_max_s: 0.3, relax_real_kinetic_ratio: 1.0e-14}
 - name: k0p094_cath1p2
   curvature_per_mm: 0.094
   scene_overrides:

@@ -48,15 +48,13 @@ cases:
 - {name: k0_kn0p02sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.02}, artery: {stiffness_fraction: 0.02}, catheter: {stiffness_fraction: 0.02}}}}
 - {name: k0_dur0p5sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {procedure: {crimp_duration_s: 0.02, bend_duration_s: 0.015, deploy_duration_s: 0.025}}}
 - {name: k0_el0p2sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, stent: configs/bench/work_precision/paper_el02.yaml, scene_overrides: {solver: {sphere_radius_mm: 0.1}}}
-# The real-mass reference at kappa = 0 (section 15): ~6 M steps; make pusher-paper-study
-# runs it first, alone, with every core.  The relaxation criterion is a kinetic/strain
-# energy ratio, and the kinetic energy is that of the scaled masses: at the same
-# velocities it is 100x smaller at the real mass than at the default mass scaling 100.
-# With the default 1e-4 the real-mass run stopped relaxing 23 us after the deployment,
-# its proximal end still half crimped (section 15.2); 1e-6 stops it at the velocities at
-# which the default run stops.
-- {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5,
-   scene_overrides: {solver: {mass_scaling: 1}, procedure: {relax_kinetic_ratio: 1.0e-6}}}
+# The real-mass reference at kappa = 0 (sections 15-16): ~6 M steps; make
+# pusher-paper-study runs it first, alone, with every core.  The relaxation criterion is
+# on the real masses' kinetic energy (procedure.relax_real_kinetic_ratio, section 16), so
+# every mass scaling stops at the same velocities.  (With the former criterion on the
+# scaled masses' energy, 1e-4, this run stopped relaxing 23 us after the deployment, its
+# proximal end still half crimped: section 15.2.)
+- {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}}}
 # The perturbation floor at the paper's resolution (section 15; section 6.4 for the quick
 # stent): the base with stability factors 0.79 and 0.81 (default 0.8), which change every
 # step by ~1 %.  Their spread, with the base's and tol1e-4's, is the scatter against which

@@ -8,7 +8,7 @@
 # k0_ref_sf0p79 / k0_ref_ms2p5_sf0p79 the floor of the reference settings;
 # <k>_free is the default without the pusher (the paper's free ends), k0_ref_free the
 # reference without it, for contrast.
-# Run: make pusher-study (27 deployments, ~70 min on 2 cores; results/pusher_quick/).
+# Run: make pusher-study (26 deployments, ~1 h on 2 cores; results/pusher_quick/).
 sweep: pusher_quick
 bin_dir: build/bin
 analysis_dir: analysis
@@ -112,18 +112,6 @@ cases:
       mass_scaling: 1
       integrator: {tolerance: 0.0001}
     procedure: {crimp_duration_s: 0.08, bend_duration_s: 0.06, deploy_duration_s: 0.1}
-# k0_ref_ms1 with the relaxation criterion scaled to its mass (docs/performance.md
-# section 15.2): the kinetic energy is the scaled masses', so 1e-4 at the real mass stops
-# at velocities 10x higher than 1e-4 at mass scaling 100; 1e-6 stops at the same ones.
-- name: k0_ref_ms1_relax1e-6
-  curvature_per_mm: 0.0
-  sdf_cell_mm: 0.5
-  scene_overrides:
-    solver:
-      mass_scaling: 1
-      integrator: {tolerance: 0.0001}
-    procedure: {crimp_duration_s: 0.08, bend_duration_s: 0.06, deploy_duration_s: 0.1,
-                relax_kinetic_ratio: 1.0e-6}
 - {name: k0p094_default, curvature_per_mm: 0.094}
 - {name: k0p094_sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5}
 - {name: k0p094_ms25, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 25}}}

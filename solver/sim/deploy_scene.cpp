@@ -106,7 +106,11 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
   s.bend_duration = proc.positive("bend_duration_s");
   s.deploy_duration = proc.positive("deploy_duration_s");
   s.relax_max = proc.non_negative_or("relax_max_s", 0.0);
-  s.relax_kinetic_ratio = proc.positive_or("relax_kinetic_ratio", s.relax_kinetic_ratio);
+  if (proc.has("relax_kinetic_ratio"))
+    proc.fail("relax_kinetic_ratio",
+              "replaced by relax_real_kinetic_ratio, the ratio of the kinetic energy at the real masses "
+              "(old value / solver.mass_scaling: 1.0e-6 for the old 1.0e-4 at mass scaling 100)");
+  s.relax_real_kinetic_ratio = proc.positive_or("relax_real_kinetic_ratio", s.relax_real_kinetic_ratio);
   s.pusher = proc.get_or<bool>("pusher", false);
 
   if (cfg.has("contact")) {
@@ -159,8 +163,9 @@ std::string describe(const DeploySettings& s) {
      << "  catheter: diameter " << s.initial_diameter << " -> " << s.crimped_diameter << " m, tip flare "
      << s.tip_flare_length << " m, tip margin " << s.tip_margin << " m\n"
      << "  procedure: crimp " << s.crimp_duration << " s, bend " << s.bend_duration << " s, deploy "
-     << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until kinetic/strain < "
-     << s.relax_kinetic_ratio << ")" << (s.pusher ? ", pusher held behind the proximal end during deployment" : "")
+     << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until real-mass kinetic/strain < "
+     << s.relax_real_kinetic_ratio << ", scaled-mass " << s.relax_kinetic_ratio() << ")"
+     << (s.pusher ? ", pusher held behind the proximal end during deployment" : "")
      << "\n"
      << "  wire-wire contact: " << (s.wire_wire ? "on" : "off") << ", mu_stick " << s.wire_contact.contact.mu_stick
      << ", e " << s.wire_contact.contact.restitution << ", k_n "
@@ -216,9 +221,11 @@ class Deployment {
     return CatheterPath(artery_.centerline(), 0.0, artery_.tangent_at(0.0));
   }
   void set_phase(int phase);
-  /// The relaxation's end criterion: kinetic < relax_kinetic_ratio x strain energy.
+  /// The relaxation's end criterion: kinetic (scaled masses) < relax_real_kinetic_ratio x
+  /// mass_scaling x strain energy, i.e. the real masses' kinetic energy below
+  /// relax_real_kinetic_ratio x strain.
   bool relaxed(const EnergyTally& e) const {
-    return e.strain() > 0 && e.kinetic < s_.relax_kinetic_ratio * e.strain();
+    return e.strain() > 0 && e.kinetic < s_.relax_kinetic_ratio() * e.strain();
   }
   void monitor();
   void status();
@@ -792,7 +799,8 @@ int Deployment::run() {
                    {"max_kinetic_strain_ratio_deploy", max_ratio_[2]},
                    {"max_kinetic_strain_ratio_relax", max_ratio_[3]},
                    {"final_kinetic_strain_ratio", final_ratio},
-                   {"relax_kinetic_ratio", s_.relax_kinetic_ratio},
+                   {"relax_kinetic_ratio", s_.relax_kinetic_ratio()},
+                   {"relax_real_kinetic_ratio", s_.relax_real_kinetic_ratio},
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
                    {"crimp_wall_time", crimp_wall_}},
@@ -804,13 +812,15 @@ int Deployment::run() {
                    {"crimp_file", crimp_file_}});
   std::remove(control_->checkpoint().c_str());
   if (progress_) {
-    char buf[320];
+    char buf[400];
     int n = std::snprintf(buf, sizeof buf, "done: %ld steps (%ld rejected), t = %.4g s, max kinetic/strain %.3g",
                           integ_->steps(), integ_->rejected_steps(), state_.time, writer_->max_kinetic_strain_ratio());
     if (!relaxed_at_end && n > 0 && n < static_cast<int>(sizeof buf))
       std::snprintf(buf + n, sizeof buf - n,
-                    "; not relaxed: final kinetic/strain %.3g >= relax_kinetic_ratio %.3g at relax_max_s = %.4g s",
-                    final_ratio, s_.relax_kinetic_ratio, s_.relax_max);
+                    "; not relaxed: final kinetic/strain %.3g >= %.3g (relax_real_kinetic_ratio %.3g x mass scaling %.3g) "
+                    "at relax_max_s = %.4g s",
+                    final_ratio, s_.relax_kinetic_ratio(), s_.relax_real_kinetic_ratio, s_.mass_scaling,
+                    s_.relax_max);
     progress_->done(buf);
   }
   return kExitOk;

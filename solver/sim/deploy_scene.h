@@ -35,7 +35,10 @@ struct DeploySettings {
   // procedure [s]
   Real crimp_duration = 0, bend_duration = 0, deploy_duration = 0;
   Real relax_max = 0;                ///< final relaxation, at most this long
-  Real relax_kinetic_ratio = 1e-4;   ///< relaxation ends when kinetic/strain is below this
+  /// The relaxation ends when the kinetic energy at the real masses (the integrated, scaled
+  /// kinetic energy / mass_scaling) is below this times the strain energy [-].  At the same
+  /// velocities it does not depend on the mass scaling (docs/deployment.md).
+  Real relax_real_kinetic_ratio = 1e-6;
   /// A pusher held behind the stent's proximal end during the pull-back (sim/catheter.h;
   /// not in the paper, whose stent ends are both free)
   bool pusher = false;
@@ -47,6 +50,9 @@ struct DeploySettings {
   ContactParams pusher_contact = default_catheter_contact();  ///< default: the catheter's
   // mechanics and solver
   Real mass_scaling = 1;             ///< factor on masses and inertias [-]
+  /// The criterion on the kinetic energy of the scaled masses, which the history records:
+  /// relax_real_kinetic_ratio x mass_scaling [-].
+  Real relax_kinetic_ratio() const { return relax_real_kinetic_ratio * mass_scaling; }
   Real sphere_radius = 0;            ///< sphere inertia radius [m]; 0 = wire radius
   IntegratorSettings integrator;
   Real kinetic_ratio_warning = 0.05; ///< quasi-static monitor threshold (kinetic/strain)

@@ -284,22 +284,25 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_FALSE(braid_test::fs::exists(at("x.h5")));
 }
 
-// The relaxation ends at the criterion kinetic < relax_kinetic_ratio x strain, checked at
-// every history row, or at relax_max_s.  The result says which, from the final row.
+// The relaxation ends when the real masses' kinetic energy (the scaled one / mass_scaling)
+// is below relax_real_kinetic_ratio x strain, checked at every history row, or at
+// relax_max_s.  The result says which, from the final row.  The scene's mass scaling is
+// 1000, so the criteria on the recorded (scaled-mass) ratio are 1e-12 and 0.5.
 TEST_F(DeployCli, RecordsWhetherTheRelaxationConverged) {
   make_inputs();
   struct Case {
     std::string procedure;
     bool converged;
-  } cases[] = {{", relax_kinetic_ratio: 1.0e-12", false}, {", relax_kinetic_ratio: 0.5", true}};
+  } cases[] = {{", relax_real_kinetic_ratio: 1.0e-15", false}, {", relax_real_kinetic_ratio: 5.0e-4", true}};
   for (const auto& c : cases) {
     const std::string sc = scene("", c.procedure);
     const auto res = run(kBin + "/braid-sim " + sc + " -o " + at("relax.h5") + " --threads 1");
     ASSERT_EQ(res.code, 0) << res.err;
     braid::H5Reader r(at("relax.h5"));
     EXPECT_EQ(r.attr_double("/", "relax_converged"), c.converged ? 1.0 : 0.0) << c.procedure;
-    const double criterion = c.converged ? 0.5 : 1e-12;
-    EXPECT_EQ(r.attr_double("/", "relax_kinetic_ratio"), criterion);
+    const double real_criterion = c.converged ? 5e-4 : 1e-15, criterion = 1000 * real_criterion;
+    EXPECT_EQ(r.attr_double("/", "relax_real_kinetic_ratio"), real_criterion);
+    EXPECT_DOUBLE_EQ(r.attr_double("/", "relax_kinetic_ratio"), criterion);
     // the final ratio is the last history row's
     const auto kin = r.doubles("/history/kinetic"), st = r.doubles("/history/stretch"),
                be = r.doubles("/history/bend"), tw = r.doubles("/history/twist"), t = r.doubles("/history/time"),
@@ -319,8 +322,15 @@ TEST_F(DeployCli, RecordsWhetherTheRelaxationConverged) {
     } else {
       EXPECT_NEAR(relax_time, 0.005, 1e-9);  // ran to relax_max_s
       EXPECT_NE(res.err.find("not relaxed: final kinetic/strain"), std::string::npos) << res.err;
+      EXPECT_NE(res.err.find("relax_real_kinetic_ratio 1e-15 x mass scaling 1e+03"), std::string::npos) << res.err;
     }
   }
+  // the former criterion on the scaled masses' ratio is refused, naming its replacement
+  const auto old = run(kBin + "/braid-sim " + scene("", ", relax_kinetic_ratio: 1.0e-4") + " -o " + at("old.h5"));
+  EXPECT_EQ(old.code, 2) << old.err;
+  EXPECT_NE(old.err.find("procedure.relax_kinetic_ratio"), std::string::npos) << old.err;
+  EXPECT_NE(old.err.find("relax_real_kinetic_ratio"), std::string::npos) << old.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("old.h5")));
 }
 
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
