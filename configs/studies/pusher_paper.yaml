@@ -14,7 +14,7 @@
 # the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
 # step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
 # in the default).  The two curvatures of each knob share one crimp.
-# Run: make pusher-paper-study (28 deployments, ~6.5 h on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (29 deployments, ~7 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -55,6 +55,9 @@ cases:
 # scaled masses' energy, 1e-4, this run stopped relaxing 23 us after the deployment, its
 # proximal end still half crimped: section 15.2.)
 - {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}}}
+# Between mass scaling 10 (proximal end open, 3.38 mm) and the real mass (closed,
+# 0.48 mm: section 16.2): where the end stops opening.  ~2.8 M steps, two threads.
+- {name: k0_ms4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 4}}}
 # The perturbation floor at the paper's resolution (section 15; section 6.4 for the quick
 # stent): the base with stability factors 0.79 and 0.81 (default 0.8), which change every
 # step by ~1 %.  Their spread, with the base's and tol1e-4's, is the scatter against which
