@@ -7,7 +7,7 @@
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
-#   make pusher-paper-study  the same for the paper stent, 28 deployments (results/pusher_paper/)
+#   make pusher-paper-study  the same for the paper stent, 29 deployments (results/pusher_paper/)
 #   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
@@ -119,16 +119,17 @@ pusher-study: build
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
 
-# The paper stent's work-precision with the pusher (docs/performance.md sections 13-15): 28
+# The paper stent's work-precision with the pusher (docs/performance.md sections 13-16): 29
 # deployments (the knobs of section 14 on the 0.5 mm cell, the stability-factor
-# perturbations of section 15), compared with the default, with its 0.5 mm cell variant
-# (the knobs' base), with mass scaling 25 and 10 and with the real mass (κ = 0 only; all on
-# the 0.5 mm cell); the floor: the base's spread under the perturbations.  Cost axis: steps
-# (the cases run from shared crimps; wall times leave those out).  The real-mass
-# reference (~6 M steps) runs first with every core, then the rest one thread per case.
+# perturbations of section 15, mass scaling 4 at κ = 0 of section 16), compared with the
+# default, with its 0.5 mm cell variant (the knobs' base), with mass scaling 25 and 10 and
+# with the real mass (κ = 0 only; all on the 0.5 mm cell); the floor: the base's spread
+# under the perturbations.  Cost axis: steps (the cases run from shared crimps; wall times
+# leave those out).  The real-mass reference (~5.5 M steps) and mass scaling 4 (~3 M) run
+# first with every core, then the rest one thread per case.
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
-	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json
+	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json results/pusher_paper/cases/k0_ms4sdf0p5/summary.json
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms1sdf0p5; do \
