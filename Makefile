@@ -122,8 +122,8 @@ pusher-study: build
 # The paper stent's work-precision with the pusher (docs/performance.md sections 13-16): 29
 # deployments (the knobs of section 14 on the 0.5 mm cell, the stability-factor
 # perturbations of section 15, mass scaling 4 at κ = 0 of section 16), compared with the
-# default, with its 0.5 mm cell variant (the knobs' base), with mass scaling 25 and 10 and
-# with the real mass (κ = 0 only; all on the 0.5 mm cell); the floor: the base's spread
+# default, with its 0.5 mm cell variant (the knobs' base), with mass scaling 25, 10 and 4 and
+# with the real mass (4 and 1: κ = 0 only; all on the 0.5 mm cell); the floor: the base's spread
 # under the perturbations.  Cost axis: steps (the cases run from shared crimps; wall times
 # leave those out).  The real-mass reference (~5.5 M steps) and mass scaling 4 (~3 M) run
 # first with every core, then the rest one thread per case.
@@ -132,7 +132,7 @@ pusher-paper-study: build
 	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json results/pusher_paper/cases/k0_ms4sdf0p5/summary.json
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms1sdf0p5; do \
+	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms4sdf0p5 ms1sdf0p5; do \
 	    $(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper \
 	        --reference $$ref --cost steps --floor sdf0p5,sf0p79sdf0p5,sf0p81sdf0p5,tol1e-4sdf0p5 \
 	        || exit 1; done
