@@ -48,15 +48,14 @@ cases:
 - {name: k0_kn0p02sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {stiffness_fraction: 0.02}, artery: {stiffness_fraction: 0.02}, catheter: {stiffness_fraction: 0.02}}}}
 - {name: k0_dur0p5sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {procedure: {crimp_duration_s: 0.02, bend_duration_s: 0.015, deploy_duration_s: 0.025}}}
 - {name: k0_el0p2sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, stent: configs/bench/work_precision/paper_el02.yaml, scene_overrides: {solver: {sphere_radius_mm: 0.1}}}
-# The real-mass reference at kappa = 0 (sections 15-16): ~6 M steps; make
-# pusher-paper-study runs it first, alone, with every core.  The relaxation criterion is
-# on the real masses' kinetic energy (procedure.relax_real_kinetic_ratio, section 16), so
-# every mass scaling stops at the same velocities.  (With the former criterion on the
-# scaled masses' energy, 1e-4, this run stopped relaxing 23 us after the deployment, its
-# proximal end still half crimped: section 15.2.)
+# The real-mass reference at kappa = 0 (sections 15-16): 5.5 M steps, 1 h on two
+# threads; make pusher-paper-study runs it first, alone, with every core.  The relaxation
+# criterion is on the real masses' kinetic energy (procedure.relax_real_kinetic_ratio,
+# section 16), so every mass scaling stops at the same velocities.  Its proximal end stays
+# locked at 0.48 mm however long it relaxes (section 16.2).
 - {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}}}
 # Between mass scaling 10 (proximal end open, 3.38 mm) and the real mass (closed,
-# 0.48 mm: section 16.2): where the end stops opening.  ~2.8 M steps, two threads.
+# 0.48 mm: section 16.2): it opens (3.41 mm, section 16.3).  2.9 M steps, 32 min on two threads.
 - {name: k0_ms4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 4}}}
 # The perturbation floor at the paper's resolution (section 15; section 6.4 for the quick
 # stent): the base with stability factors 0.79 and 0.81 (default 0.8), which change every
