@@ -15,7 +15,15 @@ other.  For every frame of a braid-sim output this module reports
   sign cannot change without the wires touching through each other or turning parallel,
   so a flip means a pass-through or a crossing that slid out of the window;
 - ``parallel``       crossings whose two wires are now within asin(0.05) = 3° of parallel (order
-  undefined: not counted as flips), as where a flattened braid's layers lie on each other.
+  undefined: not counted as flips), as where a flattened braid's layers lie on each other;
+- ``contacts_proximal`` / ``contacts_distal``  element pairs in contact (centre lines closer
+  than one wire diameter) with both elements within ``end_mm`` of arc length of the
+  stent's proximal / distal end, and ``same_hand_*`` those of them whose two wires have
+  the same hand.  Wires of one hand run parallel in a braid and meet only where its ends
+  are bunched: a count that stays high after the end left the catheter is a jammed end
+  (docs/performance.md section 17).  Proximal is the end at negative stent z, where
+  braid-sim places the stent's proximal end (docs/formats.md: s < 0 is proximal).  The
+  columns need the stent file's wire hands and node positions; without them they are -1.
 
 Inputs are the stent file of braid-geometry (elements, crossings, wire diameter) and the
 simulation file of braid-sim (frames/*/position); docs/formats.md.
@@ -23,7 +31,7 @@ simulation file of braid-sim (frames/*/position); docs/formats.md.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -53,6 +61,28 @@ class Braid:
     wire: np.ndarray       # (E,) wire of every element
     crossings: np.ndarray  # (C, 2) element pairs of the crossings
     diameter: float        # wire diameter [m]
+    hand: Optional[np.ndarray] = None      # (W,) hand (+1 / -1) of every wire
+    proximal: Optional[np.ndarray] = None  # (E,) bool: element near the proximal end
+    distal: Optional[np.ndarray] = None    # (E,) bool: element near the distal end
+
+
+def end_masks(nodes: np.ndarray, wire: np.ndarray, z: np.ndarray, rest_length: np.ndarray,
+              end_len: float) -> Tuple[np.ndarray, np.ndarray]:
+    """Elements whose arc-length distance from their wire's low-z end (proximal) or high-z
+    end (distal) is below end_len.  An element is "near" an end if any part of it is.
+    Elements of a wire are taken in index order (braid-geometry writes them so)."""
+    low = np.zeros(len(nodes), bool)
+    high = np.zeros(len(nodes), bool)
+    for w in np.unique(wire):
+        ids = np.nonzero(wire == w)[0]
+        start = np.concatenate([[0.0], np.cumsum(rest_length[ids])[:-1]])
+        to_end = start[-1] + rest_length[ids[-1]] - start - rest_length[ids]
+        near_first, near_last = start < end_len, to_end < end_len
+        if z[nodes[ids[0], 0]] <= z[nodes[ids[-1], 1]]:
+            low[ids], high[ids] = near_first, near_last
+        else:
+            low[ids], high[ids] = near_last, near_first
+    return low, high
 
 
 def crossing_order(x: np.ndarray, braid: Braid, window: int = 4,
@@ -89,12 +119,17 @@ def crossing_order(x: np.ndarray, braid: Braid, window: int = 4,
 def close_pairs(x: np.ndarray, braid: Braid, block: int = 256) -> np.ndarray:
     """Centre-line distances of all element pairs that could be in contact (different
     wires, or more than two elements apart on one wire) and are within 1.5 diameters."""
+    return close_pair_indices(x, braid, block)[2]
+
+
+def close_pair_indices(x: np.ndarray, braid: Braid, block: int = 256) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The pairs of close_pairs as element indices I < J and their distances d."""
     P, Q = x[braid.nodes[:, 0]], x[braid.nodes[:, 1]]
     mid = 0.5 * (P + Q)
     half = 0.5 * np.linalg.norm(Q - P, axis=1)
     reach = 1.5 * braid.diameter
     idx = np.arange(len(mid))
-    out: List[np.ndarray] = []
+    out: List[Tuple[np.ndarray, np.ndarray, np.ndarray]] = []
     for lo in range(0, len(mid), block):
         rows = idx[lo:lo + block]
         dm = np.linalg.norm(mid[rows, None, :] - mid[None, :, :], axis=2)
@@ -108,13 +143,33 @@ def close_pairs(x: np.ndarray, braid: Braid, block: int = 256) -> np.ndarray:
         I = rows[I]
         c1, c2 = segment_closest(P[I], Q[I], P[J], Q[J])
         d = np.linalg.norm(c1 - c2, axis=1)
-        out.append(d[d <= reach])
-    return np.concatenate(out) if out else np.zeros(0)
+        keep = d <= reach
+        out.append((I[keep], J[keep], d[keep]))
+    if not out:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)
+    return tuple(np.concatenate([o[k] for o in out]) for k in range(3))
+
+
+def end_contacts(I: np.ndarray, J: np.ndarray, d: np.ndarray, braid: Braid) -> dict:
+    """contacts_* and same_hand_* of the module docstring from close_pair_indices."""
+    row = {}
+    touching = d < braid.diameter
+    for name in ("proximal", "distal"):
+        mask = getattr(braid, name)
+        if mask is None or braid.hand is None:
+            row[f"contacts_{name}"] = row[f"same_hand_{name}"] = -1
+            continue
+        at_end = touching & mask[I] & mask[J]
+        same = braid.hand[braid.wire[I]] == braid.hand[braid.wire[J]]
+        row[f"contacts_{name}"] = int(np.sum(at_end))
+        row[f"same_hand_{name}"] = int(np.sum(at_end & same))
+    return row
 
 
 def frame_row(label: str, x: np.ndarray, braid: Braid, ref_signs: np.ndarray, window: int = 4) -> dict:
     signs, cd = crossing_order(x, braid, window)
-    d = close_pairs(x, braid) / braid.diameter
+    I, J, dist = close_pair_indices(x, braid)
+    d = dist / braid.diameter
     row = {
         "frame": label,
         "crossings": int(len(signs)),
@@ -125,23 +180,34 @@ def frame_row(label: str, x: np.ndarray, braid: Braid, ref_signs: np.ndarray, wi
     }
     for t in THRESHOLDS:
         row[f"close_pairs_{t:g}"] = int(np.sum(d < t))
+    row.update(end_contacts(I, J, dist, braid))
     return row, signs
 
 
-def load_braid(stent_h5) -> Braid:
+def load_braid(stent_h5, end_mm: float = 1.0) -> Braid:
+    """The braid of a braid-geometry stent file; elements within end_mm of either end are
+    marked for the end columns (if the file has wire hands, node positions and rest
+    lengths)."""
     import h5py
+    if not end_mm > 0:
+        raise ValueError(f"end_mm must be > 0, got {end_mm}")
     with h5py.File(stent_h5, "r") as f:
         if "crossings/elements" not in f or "elements/nodes" not in f:
             raise ValueError(f"{stent_h5}: not a braid-geometry stent file (needs /elements/nodes and /crossings/elements)")
-        return Braid(nodes=f["elements/nodes"][()].astype(np.int64), wire=f["elements/wire"][()],
-                     crossings=f["crossings/elements"][()].astype(np.int64),
-                     diameter=float(f.attrs["wire_diameter"]))
+        braid = Braid(nodes=f["elements/nodes"][()].astype(np.int64), wire=f["elements/wire"][()],
+                      crossings=f["crossings/elements"][()].astype(np.int64),
+                      diameter=float(f.attrs["wire_diameter"]))
+        if all(k in f for k in ("wires/hand", "nodes/position", "elements/rest_length")):
+            braid.hand = f["wires/hand"][()]
+            braid.proximal, braid.distal = end_masks(braid.nodes, braid.wire, f["nodes/position"][()][:, 2],
+                                                     f["elements/rest_length"][()], end_mm * 1e-3)
+        return braid
 
 
-def check(sim_h5, stent_h5, window: int = 4) -> List[dict]:
+def check(sim_h5, stent_h5, window: int = 4, end_mm: float = 1.0) -> List[dict]:
     """One row per frame of sim_h5 (see the module docstring)."""
     import h5py
-    braid = load_braid(stent_h5)
+    braid = load_braid(stent_h5, end_mm)
     rows: List[dict] = []
     with h5py.File(sim_h5, "r") as f:
         if "frames" not in f or len(f["frames"]) == 0:
@@ -161,7 +227,9 @@ def check(sim_h5, stent_h5, window: int = 4) -> List[dict]:
     return rows
 
 
-COLUMNS = ("frame", "crossings", "flips", "parallel", "crossing_gap_min", "min_gap") + tuple(f"close_pairs_{t:g}" for t in THRESHOLDS)
+COLUMNS = (("frame", "crossings", "flips", "parallel", "crossing_gap_min", "min_gap")
+           + tuple(f"close_pairs_{t:g}" for t in THRESHOLDS)
+           + ("contacts_proximal", "same_hand_proximal", "contacts_distal", "same_hand_distal"))
 
 
 def markdown(rows: Sequence[dict], title: str = "") -> str:
