@@ -14,7 +14,7 @@
 # the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
 # step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
 # in the default).  The two curvatures of each knob share one crimp.
-# Run: make pusher-paper-study (29 deployments, ~7 h on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (31 deployments, ~8.5 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -65,6 +65,11 @@ cases:
 - {name: k0_sf0p81sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
 - {name: k0p094_sf0p79sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.79}}}}
 - {name: k0p094_sf0p81sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
+# Is the real mass's locked proximal end (section 16.2) its answer or its chance?  The
+# real-mass case with stability factors 0.79 and 0.81, as the floor cases above do for the
+# default mass scaling (section 17).  5.5 M steps each, ~1.2 h on one thread each.
+- {name: k0_ms1sf0p79sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.79}}}}
+- {name: k0_ms1sf0p81sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0
