@@ -52,7 +52,8 @@ cases:
 # threads; make pusher-paper-study runs it first, alone, with every core.  The relaxation
 # criterion is on the real masses' kinetic energy (procedure.relax_real_kinetic_ratio,
 # section 16), so every mass scaling stops at the same velocities.  Its proximal end stays
-# locked at 0.48 mm however long it relaxes (section 16.2).
+# jammed at 0.48 mm however long it relaxes (sections 16.2, 17.1).  The jam is chance:
+# k0_ms1sf0p79sdf0p5 below opens it (section 17.2).
 - {name: k0_ms1sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}}}
 # Between mass scaling 10 (proximal end open, 3.38 mm) and the real mass (closed,
 # 0.48 mm: section 16.2): it opens (3.41 mm, section 16.3).  2.9 M steps, 32 min on two threads.
@@ -67,7 +68,9 @@ cases:
 - {name: k0p094_sf0p81sdf0p5, curvature_per_mm: 0.094, sdf_cell_mm: 0.5, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
 # Is the real mass's locked proximal end (section 16.2) its answer or its chance?  The
 # real-mass case with stability factors 0.79 and 0.81, as the floor cases above do for the
-# default mass scaling (section 17).  5.5 M steps each, ~1.2 h on one thread each.
+# default mass scaling (section 17.2): 5.8 / 5.5 M steps, 1.3 / 1.2 h on one thread each,
+# side by side.  sf 0.79 opens the end (3.34 mm), sf 0.81 keeps it jammed (0.60 mm).
+# make pusher-paper-study also compares every case with the open run.
 - {name: k0_ms1sf0p79sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.79}}}}
 - {name: k0_ms1sf0p81sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}}}
 sdf:
