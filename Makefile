@@ -7,7 +7,7 @@
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
-#   make pusher-paper-study  the same for the paper stent, 31 deployments (results/pusher_paper/)
+#   make pusher-paper-study  the same for the paper stent, 32 deployments (results/pusher_paper/)
 #   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
@@ -74,7 +74,7 @@ test-workflow: build
 
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the work-precision studies of the quick and the
-# paper stent with the pusher (≈ 8.5 h on 2 cores; their tables and plots are copied to
+# paper stent with the pusher (≈ 9.5 h on 2 cores; their tables and plots are copied to
 # results/bench/).
 bench: build
 	@mkdir -p results/bench
@@ -125,12 +125,13 @@ pusher-study: build
 # default, with its 0.5 mm cell variant (the knobs' base), with mass scaling 25, 10 and 4 and
 # with the real mass (4 and 1: κ = 0 only; all on the 0.5 mm cell); the floor: the base's spread
 # under the perturbations.  Cost axis: steps (the cases run from shared crimps; wall times
-# leave those out).  The real-mass reference (~5.5 M steps) and mass scaling 4 (~3 M) run
-# first with every core, then the real mass's two perturbations (§17) side by side, then
-# the rest, one thread per case.
+# leave those out).  The real-mass reference (~5.5 M steps), mass scaling 4 (~3 M) and one
+# real-mass perturbation run first with every core, then the real mass's two other
+# perturbations (§17) side by side, then the rest, one thread per case.
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
-	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json results/pusher_paper/cases/k0_ms4sdf0p5/summary.json
+	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json results/pusher_paper/cases/k0_ms4sdf0p5/summary.json \
+	    results/pusher_paper/cases/k0_ms1sf0p805sdf0p5/summary.json
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 \
 	    results/pusher_paper/cases/k0_ms1sf0p79sdf0p5/summary.json results/pusher_paper/cases/k0_ms1sf0p81sdf0p5/summary.json

@@ -14,7 +14,7 @@
 # the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
 # step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
 # in the default).  The two curvatures of each knob share one crimp.
-# Run: make pusher-paper-study (31 deployments, ~8.5 h on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (32 deployments, ~9.5 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -73,6 +73,9 @@ cases:
 # make pusher-paper-study also compares every case with the open run.
 - {name: k0_ms1sf0p79sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.79}}}}
 - {name: k0_ms1sf0p81sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}}}
+# A fourth real-mass sample (section 17.2), between the base and sf 0.81: 5.5 M steps, 1 h
+# on two threads.
+- {name: k0_ms1sf0p805sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.805}}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0
