@@ -133,8 +133,8 @@ pusher-paper-study: build
 	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json results/pusher_paper/cases/k0_ms4sdf0p5/summary.json \
 	    results/pusher_paper/cases/k0_ms1sf0p805sdf0p5/summary.json
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
-	    --set-threads sim=1 crimp=1 sdf=1 \
-	    results/pusher_paper/cases/k0_ms1sf0p79sdf0p5/summary.json results/pusher_paper/cases/k0_ms1sf0p81sdf0p5/summary.json
+	    results/pusher_paper/cases/k0_ms1sf0p79sdf0p5/summary.json results/pusher_paper/cases/k0_ms1sf0p81sdf0p5/summary.json \
+	    --set-threads sim=1 crimp=1 sdf=1
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms4sdf0p5 ms1sdf0p5 ms1sf0p79sdf0p5; do \
