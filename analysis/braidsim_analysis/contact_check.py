@@ -20,9 +20,8 @@ other.  For every frame of a braid-sim output this module reports
   than one wire diameter) with both elements within ``end_mm`` of arc length of the
   stent's proximal / distal end, and ``same_hand_*`` those of them whose two wires have
   the same hand (a wire touching itself counts too).  Wires of one hand run parallel in a
-  braid and meet only where its ends
-  are bunched: a count that stays high after the end left the catheter is a jammed end
-  (docs/performance.md section 17).  Proximal is the end at negative stent z, where
+  braid and meet only where its ends are bunched: a count that stays high after the end
+  left the catheter is a jammed end (docs/performance.md section 17).  Proximal is the end at negative stent z, where
   braid-sim places the stent's proximal end (docs/formats.md: s < 0 is proximal).  The
   columns need the stent file's wire hands and node positions; without them they are -1.
 
