@@ -6,7 +6,8 @@
 #  0. unit tests of the helper scripts (scene merge, manifest, summary checks, report).
 #  1. lint: `snakemake --lint json` of every config is clean except the advice to give
 #     each rule a conda environment or container (no conda here: docs/workflow.md).
-#  2. dry run of configs/paper.yaml: the seven curvature cases are all scheduled.
+#  2. dry run of configs/paper.yaml: the seven curvature cases are all scheduled; dry runs
+#     of the studies' configs, and of the Makefile's study targets as written.
 #  3. plumbing: the quick sweep end to end with stand-in stages (tests/workflow/mock),
 #     then reruns: nothing to do when nothing changed; a post setting reruns only post
 #     and what follows; an added curvature adds only that case.
@@ -154,6 +155,23 @@ study_dry pusher-paper-study configs/studies/pusher_paper.yaml summaries sim 32 
   'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' 'k0_ms1sdf0p5/sdf.h5 --cell-mm 0.5' 'k0p094_sf0p81sdf0p5/sdf.h5 --cell-mm 0.5' \
   'k0_ms1sf0p79sdf0p5/sdf.h5 --cell-mm 0.5' \
   'stents/paper_el02/stent.h5'
+
+# The Makefile's study targets as written: every snakemake command line of each one parses
+# and builds its DAG (dry, with the stand-in stages; PY=true skips the analysis commands).
+# A target whose words snakemake misreads (e.g. targets after --set-threads, which takes
+# every following word as RULE=THREADS) fails here, not after hours of the study.
+make_dry() {
+  local target=$1 out="$TMP/make-dry-$1.txt"
+  if (cd "$dir" && make -s -f "$ROOT/Makefile" -o build "$target" PY=true \
+        SNAKE="$PY -m snakemake -n -q --config ${MOCK_CONFIG[*]}" >"$out" 2>&1); then
+    ok "make $target: its snakemake commands dry-run"
+  else
+    tail -8 "$out"; fail "make $target: a snakemake command does not dry-run"
+  fi
+}
+for t in wp-free-study design flattening step-sensitivity pusher-study pusher-paper-study; do
+  make_dry "$t"
+done
 
 # ---- 3. plumbing with stand-in stages -------------------------------------------------------
 say "3. quick sweep end to end with stand-in stages, then reruns"
