@@ -122,11 +122,10 @@ pusher-study: build
 # The paper stent's work-precision with the pusher (docs/performance.md sections 13-17): 32
 # deployments (the knobs of section 14 on the 0.5 mm cell, the stability-factor
 # perturbations of section 15, mass scaling 4 at κ = 0 of section 16, the real mass's
-# perturbations of section 17), compared with the
-# default, with its 0.5 mm cell variant (the knobs' base), with mass scaling 25, 10 and 4 and
-# with the real mass (4 and 1: κ = 0 only; all on the 0.5 mm cell), and with the real-mass
-# run whose proximal end opened (ms1sf0p79, §17.2); the floor: the base's spread
-# under the perturbations.  Cost axis: steps (the cases run from shared crimps; wall times
+# perturbations of section 17), compared with the default, with its 0.5 mm cell variant
+# (the knobs' base), with mass scaling 25, 10 and 4 and with the real mass (4 and 1: κ = 0
+# only; all on the 0.5 mm cell), and with the real-mass run whose proximal end opened
+# (ms1sf0p79, §17.2); the floor: the base's spread under the perturbations.  Cost axis: steps (the cases run from shared crimps; wall times
 # leave those out).  The real-mass reference (~5.5 M steps), mass scaling 4 (~3 M) and one
 # real-mass perturbation run first with every core, then the real mass's two other
 # perturbations (§17) side by side, then the rest, one thread per case.
