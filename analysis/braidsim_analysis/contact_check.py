@@ -154,13 +154,13 @@ def end_contacts(I: np.ndarray, J: np.ndarray, d: np.ndarray, braid: Braid) -> d
     """contacts_* and same_hand_* of the module docstring from close_pair_indices."""
     row = {}
     touching = d < braid.diameter
+    same = None if braid.hand is None else braid.hand[braid.wire[I]] == braid.hand[braid.wire[J]]
     for name in ("proximal", "distal"):
         mask = getattr(braid, name)
-        if mask is None or braid.hand is None:
+        if mask is None or same is None:
             row[f"contacts_{name}"] = row[f"same_hand_{name}"] = -1
             continue
         at_end = touching & mask[I] & mask[J]
-        same = braid.hand[braid.wire[I]] == braid.hand[braid.wire[J]]
         row[f"contacts_{name}"] = int(np.sum(at_end))
         row[f"same_hand_{name}"] = int(np.sum(at_end & same))
     return row
