@@ -16,6 +16,12 @@ against its group's reference:
 and the cost: wall time (with and without the shared crimp a run started from) and steps
 of braid-sim.  The flatness errors are absolute (a
 straight vessel has phi ~ 0, where a relative error means nothing); the others relative.
+
+The tables also show, where summary.json has them (braid-post --stent), the final
+frame's wire-wire contacts between wires of one hand at each stent end
+(``final_end_contacts``, docs/postprocessing.md): where the vessel is straight a count
+above zero is an end that stayed bunched (jammed), so the table says which state each
+run ended in (docs/performance.md section 17).
 """
 from __future__ import annotations
 
@@ -24,7 +30,7 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -51,6 +57,9 @@ class Run:
     errors: Dict[str, float] = field(default_factory=dict)
     # the wall time of the shared crimp the run started from (0 when it crimped itself)
     crimp_wall_time_s: float = 0.0
+    # same-hand wire-wire contacts at the (proximal, distal) end in the final frame; None
+    # if summary.json has no end contacts (braid-post without --stent)
+    end_same_hand: Optional[Tuple[int, int]] = None
 
     @property
     def total_wall_s(self) -> float:
@@ -84,8 +93,13 @@ def run_from_summary(name: str, summary: dict) -> Run:
     phi = np.array([np.nan if v is None else v for v in summary.get("final_phi", [])], dtype=float)
     if s.shape != phi.shape:
         raise ValueError(f"case {name!r}: final_s_mm and final_phi differ in length")
+    ends = summary.get("final_end_contacts")
+    end_same_hand = None
+    if ends:
+        end_same_hand = (int(ends["proximal_same_hand"]), int(ends["distal_same_hand"]))
     return Run(group, variant, float(summary["wall_time_s"]), int(summary["steps"]), qoi, s, phi,
-               crimp_wall_time_s=float(summary.get("crimp_wall_time_s") or 0.0))
+               crimp_wall_time_s=float(summary.get("crimp_wall_time_s") or 0.0),
+               end_same_hand=end_same_hand)
 
 
 def _rel(a: float, b: float) -> float:
@@ -174,26 +188,32 @@ def write_table(runs: Sequence[Run], csv_path, md_path, floors: Optional[Dict[st
     group, variant "floor", whose cost columns are empty."""
     floors = floors or {}
     cols = (["group", "variant", "wall_time_s", "steps", "phi_max", "stent_center_mm"] + [f"err_{k}" for k in QOIS] +
-            ["crimp_wall_time_s"])
+            ["crimp_wall_time_s", "same_hand_proximal", "same_hand_distal"])
+
+    def ends(r: Run) -> List[str]:
+        return ["", ""] if r.end_same_hand is None else [str(v) for v in r.end_same_hand]
+
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(cols)
         for r in runs:
             w.writerow([r.group, r.variant, f"{r.wall_time_s:.1f}", r.steps, f"{r.qoi['phi_max']:.4f}",
                         f"{r.qoi['stent_center_mm']:.2f}"] +
-                       [f"{r.errors[k]:.4g}" for k in QOIS] + [f"{r.crimp_wall_time_s:.1f}"])
+                       [f"{r.errors[k]:.4g}" for k in QOIS] + [f"{r.crimp_wall_time_s:.1f}"] + ends(r))
         for g, fl in floors.items():
-            w.writerow([g, "floor", "", "", "", ""] + [f"{fl[k]:.4g}" for k in QOIS] + [""])
+            w.writerow([g, "floor", "", "", "", ""] + [f"{fl[k]:.4g}" for k in QOIS] + ["", "", ""])
     with open(md_path, "w") as f:
-        f.write("| case | wall [s] | steps | φ_max | stent centre s [mm] | " + " | ".join(f"err {k}" for k in QOIS) + " |\n")
-        f.write("|---" * (5 + len(QOIS)) + "|\n")
+        f.write("| case | wall [s] | steps | φ_max | stent centre s [mm] | same-hand end contacts prox. / dist. | "
+                + " | ".join(f"err {k}" for k in QOIS) + " |\n")
+        f.write("|---" * (6 + len(QOIS)) + "|\n")
         for r in runs:
             errs = " | ".join("–" if not math.isfinite(r.errors[k]) else f"{r.errors[k]:.3g}" for k in QOIS)
+            sh = "–" if r.end_same_hand is None else f"{r.end_same_hand[0]} / {r.end_same_hand[1]}"
             f.write(f"| {r.group}_{r.variant} | {r.wall_time_s:.0f} | {r.steps} | {r.qoi['phi_max']:.3f} | "
-                    f"{r.qoi['stent_center_mm']:.1f} | {errs} |\n")
+                    f"{r.qoi['stent_center_mm']:.1f} | {sh} | {errs} |\n")
         for g, fl in floors.items():
             vals = " | ".join("–" if not math.isfinite(fl[k]) else f"{fl[k]:.3g}" for k in QOIS)
-            f.write(f"| {g} floor ({', '.join(fl['members'])}) | | | | | {vals} |\n")
+            f.write(f"| {g} floor ({', '.join(fl['members'])}) | | | | | | {vals} |\n")
 
 
 COSTS = {

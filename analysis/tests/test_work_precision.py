@@ -102,7 +102,9 @@ def test_cost_axis_steps_or_wall(tmp_path, monkeypatch):
     assert seen[2] == ([1000.0], "time steps", 4000.0)
     write_table(runs, tmp_path / "t.csv", tmp_path / "t.md")
     rows = (tmp_path / "t.csv").read_text().splitlines()
-    assert rows[0].endswith(",crimp_wall_time_s") and rows[1].endswith(",3.0")  # k0_cheap sorts first
+    # k0_cheap sorts first; no end contacts in these summaries: empty columns
+    assert rows[0].endswith(",crimp_wall_time_s,same_hand_proximal,same_hand_distal")
+    assert rows[1].endswith(",3.0,,")
     with pytest.raises(ValueError, match="cost 'cpu'"):
         plot(runs, tmp_path / "wp", cost="cpu")
 
@@ -136,3 +138,24 @@ def test_perturbation_floor_is_the_members_largest_spread(tmp_path, monkeypatch)
         [p.get_xy()[:, 0].max() for p in fig.axes[0].patches]) or [])
     plot(runs, tmp_path / "wp", floors=floors)
     assert spans == [[pytest.approx(0.03)]]                 # one band, k0's, in the phi_max panel
+
+
+def test_tables_show_each_runs_same_hand_end_contacts(tmp_path):
+    # braid-post --stent writes final_end_contacts; the tables carry the same-hand counts
+    # (a jammed end in a straight vessel) of every run, and "–" / empty where absent
+    jammed = _summary(0.04, 0.5, 3.5, 1.0, 1.0, [0, 0, 0, 0, 0])
+    jammed["final_end_contacts"] = {"proximal": 48, "proximal_same_hand": 15, "distal": 3, "distal_same_hand": 0}
+    _write(tmp_path, "k0_ref", jammed)
+    _write(tmp_path, "k0_old", _summary(0.02, 3.2, 3.5, 1.0, 1.0, [0, 0, 0, 0, 0]))
+    runs = {f"{r.group}_{r.variant}": r for r in load_study(tmp_path)}
+    assert runs["k0_ref"].end_same_hand == (15, 0)
+    assert runs["k0_old"].end_same_hand is None
+    write_table(list(runs.values()), tmp_path / "t.csv", tmp_path / "t.md")
+    rows = {r[1]: r for r in (l.split(",") for l in (tmp_path / "t.csv").read_text().splitlines())}
+    assert rows["ref"][-2:] == ["15", "0"] and rows["old"][-2:] == ["", ""]
+    md = (tmp_path / "t.md").read_text().splitlines()
+    assert md[0].count("|") == md[1].count("|")              # header and separator agree
+    col = [c.strip() for c in md[0].split("|")].index("same-hand end contacts prox. / dist.")
+    cell = {l.split("|")[1].strip(): l.split("|")[col].strip() for l in md[2:]}
+    assert cell == {"k0_ref": "15 / 0", "k0_old": "–"}
+    assert all(l.count("|") == md[0].count("|") for l in md[2:])

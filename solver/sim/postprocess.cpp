@@ -115,12 +115,40 @@ void PostSettings::check() const {
   if (!(search_radius_factor > 0)) throw InputError("--search-radius-factor must be > 0");
   if (!(end_length > 0)) throw InputError("--end-length-mm must be > 0");
   if (!(mid_fraction > 0 && mid_fraction <= 1)) throw InputError("--mid-fraction must be in (0, 1]");
+  if (!(contact_end_length > 0)) throw InputError("--contact-end-mm must be > 0");
 }
 
-PostResult postprocess(const SimReader& sim, const ArteryData& artery, const PostSettings& ps) {
+EndContactSet end_contact_set(const StentData& stent, const SimTopology& topology, Real end_length,
+                              const std::string& stent_path, const std::string& sim_path) {
+  const BraidGeometry& g = stent.geometry;
+  const std::string mismatch = stent_path + ": the stent does not match the simulation " + sim_path + ": ";
+  if (g.element_nodes.size() != topology.element_count() || g.position.size() != topology.node_count())
+    throw InputError(mismatch + std::to_string(g.element_nodes.size()) + " elements and " +
+                     std::to_string(g.position.size()) + " nodes, the simulation has " +
+                     std::to_string(topology.element_count()) + " and " +
+                     std::to_string(topology.node_count()));
+  std::vector<Real> z(g.position.size());
+  for (size_t n = 0; n < z.size(); ++n) z[n] = g.position[n].z();
+  std::vector<int> hand(g.element_nodes.size());
+  for (size_t e = 0; e < hand.size(); ++e) {
+    if (g.element_nodes[e][0] != topology.elements[e][0] || g.element_nodes[e][1] != topology.elements[e][1] ||
+        g.element_wire[e] != topology.element_wire[e])
+      throw InputError(mismatch + "element " + std::to_string(e) + " has other nodes or another wire");
+    const int w = g.element_wire[e];
+    if (w < 0 || static_cast<size_t>(w) >= g.wire_hand.size())
+      throw InputError(stent_path + ": dataset /wires/hand has no entry for wire " + std::to_string(w));
+    hand[e] = g.wire_hand[w];
+  }
+  return end_contact_set(topology.elements, topology.element_wire, topology.rest_length, z, hand,
+                         stent.wire_diameter, end_length);
+}
+
+PostResult postprocess(const SimReader& sim, const ArteryData& artery, const PostSettings& ps,
+                       const EndContactSet* ends) {
   ps.check();
   PostResult r;
   r.settings = ps;
+  r.has_end_contacts = ends != nullptr;
   r.topology = sim.topology();
   r.curvature = artery.curvature;
   r.artery_kind = artery.kind;
@@ -231,6 +259,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     fp.bin_bend = binned_sum(fp.element_s, fr.energy_bend, s0, w, nbins);
     fp.bin_twist = binned_sum(fp.element_s, fr.energy_twist, s0, w, nbins);
     fp.fish_mouth = fish_mouth(r.station_s, fp.stations, fp.s_min, fp.s_max, ps);
+    if (ends) fp.end_contacts = count_end_contacts(fr.position, *ends);
     fp.phi_max = kNaN;
     fp.phi_max_s = kNaN;
     for (long k = 0; k < nk; ++k)
@@ -267,6 +296,7 @@ void write_post_h5(const std::string& path, const PostResult& r) {
 
   std::vector<std::string> names, labels;
   std::vector<double> time, dep, step, es, eb, et, phimax, pr, dr, md, pd, dd, smin, smax;
+  std::vector<int64_t> cp, cps, cd, cds;
   for (const auto& f : r.frames) {
     const std::string g = "/frames/" + f.info.name;
     w.write(g + "/node_s", f.node_s);
@@ -307,6 +337,15 @@ void write_post_h5(const std::string& path, const PostResult& r) {
     w.attr(g, "mid_diameter", f.fish_mouth.mid_diameter);
     w.attr(g, "proximal_ratio", f.fish_mouth.proximal_ratio);
     w.attr(g, "distal_ratio", f.fish_mouth.distal_ratio);
+    const EndContacts& ec = f.end_contacts;
+    w.attr(g, "contacts_proximal", ec.proximal);
+    w.attr(g, "same_hand_proximal", ec.proximal_same_hand);
+    w.attr(g, "contacts_distal", ec.distal);
+    w.attr(g, "same_hand_distal", ec.distal_same_hand);
+    cp.push_back(ec.proximal);
+    cps.push_back(ec.proximal_same_hand);
+    cd.push_back(ec.distal);
+    cds.push_back(ec.distal_same_hand);
     names.push_back(f.info.name);
     labels.push_back(f.info.label);
     time.push_back(f.info.time);
@@ -340,6 +379,10 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   w.write("/frame_table/distal_diameter", dd);
   w.write("/frame_table/s_min", smin);
   w.write("/frame_table/s_max", smax);
+  w.write("/frame_table/contacts_proximal", cp);
+  w.write("/frame_table/same_hand_proximal", cps);
+  w.write("/frame_table/contacts_distal", cd);
+  w.write("/frame_table/same_hand_distal", cds);
   (void)nf;
 
   const auto& ps = r.settings;
@@ -351,6 +394,9 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   w.attr("/", "search_radius_factor", ps.search_radius_factor);
   w.attr("/", "end_length", ps.end_length);
   w.attr("/", "mid_fraction", ps.mid_fraction);
+  w.attr("/", "contact_end_length", ps.contact_end_length);
+  w.attr("/", "stent_file", r.stent_path);
+  w.attr("/", "stent_sha256", r.stent_sha256);
   w.attr("/", "curvature", r.curvature);
   w.attr("/", "artery_kind", r.artery_kind);
   w.attr("/", "sim_file", r.sim_path);
@@ -379,7 +425,8 @@ void write_post_csv(const std::string& dir, const PostResult& r) {
   std::ostringstream fr;
   fr << "frame,label,time_s,deployment_pct,step,energy_stretch_J,energy_bend_J,energy_twist_J,"
         "s_min_mm,s_max_mm,phi_max,phi_max_s_mm,proximal_diameter_mm,distal_diameter_mm,"
-        "mid_diameter_mm,proximal_ratio,distal_ratio\n";
+        "mid_diameter_mm,proximal_ratio,distal_ratio,contacts_proximal,same_hand_proximal,"
+        "contacts_distal,same_hand_distal\n";
   for (const auto& f : r.frames) {
     const auto& m = f.fish_mouth;
     fr << f.info.name << ',' << f.info.label << ',' << N(f.info.time) << ',' << N(f.info.deployment)
@@ -387,7 +434,9 @@ void write_post_csv(const std::string& dir, const PostResult& r) {
        << N(f.total_twist) << ',' << N(1e3 * f.s_min) << ',' << N(1e3 * f.s_max) << ','
        << N(f.phi_max) << ',' << N(1e3 * f.phi_max_s) << ',' << N(1e3 * m.proximal_diameter) << ','
        << N(1e3 * m.distal_diameter) << ',' << N(1e3 * m.mid_diameter) << ',' << N(m.proximal_ratio)
-       << ',' << N(m.distal_ratio) << '\n';
+       << ',' << N(m.distal_ratio) << ',' << f.end_contacts.proximal << ','
+       << f.end_contacts.proximal_same_hand << ',' << f.end_contacts.distal << ','
+       << f.end_contacts.distal_same_hand << '\n';
   }
   write("frames.csv", fr.str());
   const Real w = r.settings.bin_width;
@@ -477,6 +526,14 @@ void write_summary_json(const std::string& path, const PostResult& r) {
       ", \"pusher_max\": " + column_or_null("pusher_force", [&](const std::vector<double>& v) { return deploy_rows(v, false); }) +
       ", \"pusher_mean_deploy\": " + column_or_null("pusher_force", [&](const std::vector<double>& v) { return deploy_rows(v, true); }) +
       "}";
+  // Wire-wire contacts at each end in the final frame (null without the stent file).
+  std::string end_contacts = "null";
+  if (r.has_end_contacts) {
+    const EndContacts& ec = fin.end_contacts;
+    end_contacts = "{\"proximal\": " + std::to_string(ec.proximal) + ", \"proximal_same_hand\": " +
+                   std::to_string(ec.proximal_same_hand) + ", \"distal\": " + std::to_string(ec.distal) +
+                   ", \"distal_same_hand\": " + std::to_string(ec.distal_same_hand) + "}";
+  }
   std::vector<double> s_mm, phi, dia;
   for (size_t k = 0; k < r.station_s.size(); ++k) {
     s_mm.push_back(1e3 * r.station_s[k]);
@@ -494,6 +551,8 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << "  \"artery_file\": " << json_escape(r.artery_path) << ",\n"
     << "  \"sim_sha256\": " << json_escape(r.sim_sha256) << ",\n"
     << "  \"artery_sha256\": " << json_escape(r.artery_sha256) << ",\n"
+    << "  \"stent_file\": " << (r.has_end_contacts ? json_escape(r.stent_path) : std::string("null")) << ",\n"
+    << "  \"stent_sha256\": " << (r.has_end_contacts ? json_escape(r.stent_sha256) : std::string("null")) << ",\n"
     << "  \"artery_kind\": " << json_escape(r.artery_kind) << ",\n"
     << "  \"curvature_per_mm\": " << J(1e-3 * r.curvature) << ",\n"
     << "  \"mesh\": {\"wires\": " << t.wire_count() << ", \"nodes\": " << t.node_count()
@@ -513,7 +572,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << ", \"min_wire_fraction\": " << J(ps.min_wire_fraction)
     << ", \"search_radius_factor\": " << J(ps.search_radius_factor)
     << ", \"end_length_mm\": " << J(1e3 * ps.end_length) << ", \"mid_fraction\": "
-    << J(ps.mid_fraction) << "},\n"
+    << J(ps.mid_fraction) << ", \"contact_end_mm\": " << J(1e3 * ps.contact_end_length) << "},\n"
     << "  \"frames\": [";
   for (size_t f = 0; f < r.frames.size(); ++f) {
     const auto& fi = r.frames[f].info;
@@ -535,6 +594,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << ", \"distal_diameter_mm\": " << J(1e3 * m.distal_diameter) << ", \"mid_diameter_mm\": "
     << J(1e3 * m.mid_diameter) << ", \"proximal_ratio\": " << J(m.proximal_ratio)
     << ", \"distal_ratio\": " << J(m.distal_ratio) << "},\n"
+    << "  \"final_end_contacts\": " << end_contacts << ",\n"
     << "  \"contact_forces_N\": " << forces << ",\n"
     << "  \"energy_source\": " << json_escape(hist ? "history" : "frames") << ",\n"
     << "  \"energy_initial_J\": " << energies(true) << ",\n"

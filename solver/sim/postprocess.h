@@ -24,6 +24,9 @@
 //    |s − s_c| ≤ mid_fraction·(s_max − s_min)/2, s_c = (s_min + s_max)/2.
 //    Fish-mouth ratio = mean end-section diameter / mean mid-section diameter
 //    (< 1: the end is under-expanded).  NaN if a section has no valid station.
+//  * End contacts (with the stent file, braid-post --stent): per frame, the wire-wire
+//    contacts within contact_end_length of arc length of each end and those between wires
+//    of the same hand (core/end_contacts.h); -1 without the stent file.
 //  * Final frame: the frame labelled "final", else the last frame.
 #pragma once
 
@@ -33,8 +36,10 @@
 #include <vector>
 
 #include "core/cross_section.h"
+#include "core/end_contacts.h"
 #include "io/artery_file.h"
 #include "io/sim_reader.h"
+#include "io/stent_file.h"
 
 namespace braid {
 
@@ -46,6 +51,7 @@ struct PostSettings {
   Real search_radius_factor = 1.5;   ///< crossing search radius / lumen radius [-]
   Real end_length = 1.0e-3;          ///< length of each end section [m]
   Real mid_fraction = 1.0 / 3.0;     ///< mid-section length / stent length [-]
+  Real contact_end_length = 1.0e-3;  ///< arc length from each wire end for the end contacts [m]
   /// InputError if a value is out of range.
   void check() const;
 };
@@ -69,6 +75,7 @@ struct FramePost {
   FishMouth fish_mouth{};
   Real phi_max = 0;                    ///< max φ over valid stations (NaN if none)
   Real phi_max_s = 0;                  ///< its s [m]
+  EndContacts end_contacts;            ///< -1 counts without the stent file
 };
 
 struct PostResult {
@@ -93,10 +100,20 @@ struct PostResult {
   /// run stopped at relax_max_s above it), relax_time [s], final_kinetic_strain_ratio.
   std::optional<double> relax_converged, relax_time, relax_kinetic_ratio, final_kinetic_strain_ratio;
   std::string sim_path, artery_path, sim_sha256, artery_sha256;
+  bool has_end_contacts = false;          ///< the end contacts were counted (stent file given)
+  std::string stent_path, stent_sha256;   ///< empty without the stent file
 };
 
-/// Run the postprocessing of every frame (no output written).
-PostResult postprocess(const SimReader& sim, const ArteryData& artery, const PostSettings& settings);
+/// The end-contact data of the stent file `stent_path` for the simulation `sim_path`:
+/// InputError naming both files if the stent's elements, their nodes or wires are not the
+/// simulation's.
+EndContactSet end_contact_set(const StentData& stent, const SimTopology& topology, Real end_length,
+                              const std::string& stent_path, const std::string& sim_path);
+
+/// Run the postprocessing of every frame (no output written); with `ends`, count the end
+/// contacts of every frame too.
+PostResult postprocess(const SimReader& sim, const ArteryData& artery, const PostSettings& settings,
+                       const EndContactSet* ends = nullptr);
 
 /// Post HDF5 (kind "post"), written atomically.
 void write_post_h5(const std::string& path, const PostResult& r);

@@ -13,8 +13,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "core/end_contacts.h"
 #include "io/artery_file.h"
 #include "io/h5.h"
+#include "io/stent_file.h"
+#include "sim/postprocess.h"
 
 using namespace braid;
 namespace fs = std::filesystem;
@@ -24,9 +27,27 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const std::string kBin = BRAID_BIN_DIR "/braid-post";
 
-/// 24 helical wires of radius r on z ∈ [−5, 5] mm, two frames; `skip` omits a dataset.
+constexpr int kWires = 24, kWireNodes = 81;
+
+/// Node positions of frame f (0, 1) of write_sim: 24 helical wires (12 of each hand) of
+/// radius 0.35 mm (frame 0) or 2 mm (frame 1) on z ∈ [−5, 5] mm, numbered from low z.
+std::vector<Vec3> sim_positions(int f) {
+  const double radius[2] = {0.35e-3, 2e-3};
+  std::vector<Vec3> x;
+  for (int wi = 0; wi < kWires; ++wi) {
+    const int hand = wi < kWires / 2 ? 1 : -1;
+    for (int i = 0; i < kWireNodes; ++i) {
+      const double z = 1e-3 * (-5.0 + 0.125 * i);
+      const double th = 2 * kPi * (wi % 12) / 12 + hand * z / 2e-3;
+      x.emplace_back(radius[f] * std::cos(th), radius[f] * std::sin(th), z);
+    }
+  }
+  return x;
+}
+
+/// Two frames of sim_positions; `skip` omits a dataset.
 void write_sim(const std::string& path, const std::string& skip = "") {
-  const int W = 24, n = 81;
+  const int W = kWires, n = kWireNodes;
   H5Writer w(path, "simulation");
   std::vector<int64_t> el, ew, nw;
   std::vector<double> rest;
@@ -44,19 +65,13 @@ void write_sim(const std::string& path, const std::string& skip = "") {
   w.write("/topology/element_wire", ew);
   w.write("/topology/node_wire", nw);
   w.write("/topology/rest_length", rest);
-  const double radius[2] = {0.35e-3, 2e-3};
   const char* labels[2] = {"deploy_000", "final"};
   for (int f = 0; f < 2; ++f) {
     const std::string g = std::string("/frames/00000") + char('0' + f);
     std::vector<double> pos, tri;
-    for (int wi = 0; wi < W; ++wi) {
-      const int hand = wi < W / 2 ? 1 : -1;
-      for (int i = 0; i < n; ++i) {
-        const double z = 1e-3 * (-5.0 + 0.125 * i);
-        const double th = 2 * kPi * (wi % 12) / 12 + hand * z / 2e-3;
-        pos.insert(pos.end(), {radius[f] * std::cos(th), radius[f] * std::sin(th), z});
-        for (int k = 0; k < 9; ++k) tri.push_back(k % 4 == 0 ? 1.0 : 0.0);
-      }
+    for (const Vec3& p : sim_positions(f)) {
+      pos.insert(pos.end(), {p.x(), p.y(), p.z()});
+      for (int k = 0; k < 9; ++k) tri.push_back(k % 4 == 0 ? 1.0 : 0.0);
     }
     w.write(g + "/position", pos, {N, 3});
     w.write(g + "/triad", tri, {N, 3, 3});
@@ -88,6 +103,48 @@ void write_sim(const std::string& path, const std::string& skip = "") {
   w.attr("/", "max_kinetic_strain_ratio", 0.002);
   w.attr("/", "crimp_wall_time", 0.75);
   w.finish();
+}
+
+/// The stent file of write_sim's braid (wire diameter `diameter`); `wires` < 24 writes a
+/// stent that does not match the simulation.
+StentData sim_stent(double diameter, int wires = kWires) {
+  StentData s;
+  BraidGeometry& g = s.geometry;
+  const std::vector<Vec3> x = sim_positions(0);
+  for (int wi = 0; wi < wires; ++wi) {
+    g.wire_first_node.push_back(static_cast<int>(g.position.size()));
+    g.wire_node_count.push_back(kWireNodes);
+    g.wire_first_element.push_back(static_cast<int>(g.element_nodes.size()));
+    g.wire_hand.push_back(wi < kWires / 2 ? 1 : -1);
+    for (int i = 0; i < kWireNodes; ++i) {
+      const int node = wi * kWireNodes + i;
+      g.position.push_back(x[node]);
+      g.ref_position.push_back(x[node]);
+      g.triad.push_back(Mat3::Identity());
+      g.ref_triad.push_back(Mat3::Identity());
+      g.node_wire.push_back(wi);
+      if (i) {
+        g.element_nodes.push_back({node - 1, node});
+        g.element_wire.push_back(wi);
+        g.rest_length.push_back(0.125e-3);
+        g.kappa0.push_back(Vec3::Zero());
+      }
+    }
+  }
+  BraidCrossing c;
+  c.element_b = kWireNodes - 1;  // any crossing: the post does not read them
+  c.wire_b = 1;
+  g.crossings.push_back(c);
+  s.n_wires = wires;
+  s.wire_diameter = diameter;
+  s.youngs_modulus = 1e11;
+  s.shear_modulus = 4e10;
+  s.density = 6450;
+  s.outer_diameter = 0.7e-3 + diameter;
+  s.length = 10e-3;
+  s.braid_angle = 0.5;
+  s.pattern = "1-over-1";
+  return s;
 }
 
 void write_art(const std::string& path) {
@@ -236,4 +293,65 @@ TEST(BraidPostCli, UsageErrorsExit2AndHelpShowsExamples) {
   std::remove(helpf.c_str());
   EXPECT_NE(help.find("--summary"), std::string::npos);
   EXPECT_NE(help.find("Examples:"), std::string::npos);
+}
+
+TEST(BraidPostCli, WithTheStentFileCountsTheEndContactsOfEveryFrame) {
+  TmpDir d;
+  write_sim(d / "sim.h5");
+  write_art(d / "artery.h5");
+  // 0.2 mm wires: in frame 0 (radius 0.35 mm) neighbours of one hand are 0.18 mm apart,
+  // so they touch; in frame 1 (2 mm) only the crossing wires of the two hands touch.
+  const StentData stent = sim_stent(0.2e-3);
+  write_stent(d / "stent.h5", stent);
+  std::string err;
+  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post.h5" + " --summary " +
+                d / "summary.json" + " --csv-dir " + d / "tables" + " --stent " + d / "stent.h5" +
+                " --contact-end-mm 0.5 -q", &err), 0) << err;
+  // The counts are the kernel's (core/end_contacts, tested on its own) for the same
+  // positions, stent data and end length.
+  const SimTopology topo = SimReader(d / "sim.h5").topology();
+  const EndContactSet set = end_contact_set(stent, topo, 0.5e-3, d / "stent.h5", d / "sim.h5");
+  const EndContacts c0 = count_end_contacts(sim_positions(0), set);
+  const EndContacts c1 = count_end_contacts(sim_positions(1), set);
+  EXPECT_GT(c0.proximal_same_hand, 0);
+  EXPECT_GT(c1.proximal, 0);
+  EXPECT_EQ(c1.proximal_same_hand, 0);
+  EXPECT_EQ(c1.distal_same_hand, 0);
+  H5Reader r(d / "post.h5");
+  EXPECT_EQ(r.ints("/frame_table/same_hand_proximal"), (std::vector<int64_t>{c0.proximal_same_hand, 0}));
+  EXPECT_EQ(r.ints("/frame_table/contacts_distal"), (std::vector<int64_t>{c0.distal, c1.distal}));
+  EXPECT_EQ(r.attr_int("/frames/000000", "contacts_proximal"), c0.proximal);
+  EXPECT_EQ(r.attr_double("/", "contact_end_length"), 0.5e-3);
+  const std::string js = slurp(d / "summary.json");
+  const std::string want = "\"final_end_contacts\": {\"proximal\": " + std::to_string(c1.proximal) +
+                           ", \"proximal_same_hand\": 0, \"distal\": " + std::to_string(c1.distal) +
+                           ", \"distal_same_hand\": 0}";
+  EXPECT_NE(js.find(want), std::string::npos) << want << "\n" << js;
+  EXPECT_NE(js.find("\"contact_end_mm\": 0.5"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"stent_file\": \"" + d / "stent.h5" + "\""), std::string::npos) << js;
+  const std::string fr = slurp(d / "tables/frames.csv");
+  EXPECT_NE(fr.find(",contacts_proximal,same_hand_proximal,contacts_distal,same_hand_distal\n"), std::string::npos) << fr;
+  EXPECT_NE(fr.find("," + std::to_string(c0.proximal) + "," + std::to_string(c0.proximal_same_hand) + "," +
+                    std::to_string(c0.distal) + "," + std::to_string(c0.distal_same_hand) + "\n"),
+            std::string::npos) << fr;
+  // Without the stent file: -1 in the tables, null in the summary.
+  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post_ns.h5" + " --summary " +
+                d / "summary_ns.json -q", &err), 0) << err;
+  EXPECT_EQ(H5Reader(d / "post_ns.h5").ints("/frame_table/contacts_proximal"), (std::vector<int64_t>{-1, -1}));
+  const std::string ns = slurp(d / "summary_ns.json");
+  EXPECT_NE(ns.find("\"final_end_contacts\": null"), std::string::npos) << ns;
+  EXPECT_NE(ns.find("\"stent_file\": null"), std::string::npos) << ns;
+  // A stent that is not the simulation's, or a bad end length: exit 2, no output.
+  write_stent(d / "other.h5", sim_stent(0.2e-3, 12));
+  EXPECT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post_bad.h5" + " --summary " +
+                d / "summary_bad.json --stent " + d / "other.h5", &err), 2);
+  EXPECT_NE(err.find("other.h5"), std::string::npos) << err;
+  EXPECT_NE(err.find("does not match the simulation"), std::string::npos) << err;
+  EXPECT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post_bad.h5" + " --stent " +
+                d / "stent.h5 --contact-end-mm 0", &err), 2);
+  EXPECT_NE(err.find("--contact-end-mm"), std::string::npos) << err;
+  EXPECT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post_bad.h5" + " --stent " +
+                d / "sim.h5", &err), 2);
+  EXPECT_NE(err.find("expected a stent file"), std::string::npos) << err;
+  for (const char* f : {"post_bad.h5", "post_bad.h5.part", "summary_bad.json"}) EXPECT_FALSE(fs::exists(d / f)) << f;
 }

@@ -80,6 +80,13 @@ def check_summary(s, curvature_per_mm=None):
         if finite(r) and finite(d) and finite(mid) and mid > 0:
             need(abs(r - d / mid) <= 1e-6 * abs(r), f"fish_mouth.{key} = {r} is not {end} / mid_diameter_mm = {d / mid}")
 
+    ec = s.get("final_end_contacts")  # braid-post --stent: counts; null without the stent file
+    if ec is not None:
+        for end in ("proximal", "distal"):
+            n, same = ec.get(end), ec.get(f"{end}_same_hand")
+            need(isinstance(n, int) and isinstance(same, int) and 0 <= same <= n,
+                 f"final_end_contacts.{end} = {n!r}, {end}_same_hand = {same!r}")
+
     for which in ("energy_initial_J", "energy_final_J"):
         e = s.get(which, {})
         need(isinstance(e, dict) and e, f"{which} missing")

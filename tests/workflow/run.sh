@@ -272,8 +272,10 @@ else
   ln -sf "$MOCK/synthetic/braid-sim" "$TMP/bin-synthetic/braid-sim"
   dir=$(sandbox synthetic-quick placeholders)
   start=$(now)
-  if (cd "$dir" && snake --configfile configs/quick.yaml --config bin_dir="$TMP/bin-synthetic" \
-        analysis_dir="$ROOT/analysis" -q >"$TMP/syn.txt" 2>&1); then
+  # the synthetic braid is not the stent file's braid: no end contacts (braid-post --stent)
+  printf 'post:\n  end_contacts: false\n' > "$TMP/no_end_contacts.yaml"
+  if (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/no_end_contacts.yaml" \
+        --config bin_dir="$TMP/bin-synthetic" analysis_dir="$ROOT/analysis" -q >"$TMP/syn.txt" 2>&1); then
     ok "quick sweep with synthetic frames ($(since "$start")): $(ls "$dir/results/quick/figures" | grep -c png) PNG figures"
     (cd "$dir" && "$PY" "$HERE/check_summary.py" results/quick/manifest.json) || fail "synthetic quick: summary.json values"
     for c in k0 k0.05 k0.094; do
@@ -320,6 +322,22 @@ for k in ("chronic_outward_force_N", "radial_resistive_force_N", "flexural_rigid
 assert row["radial_resistive_force_N"] >= row["chronic_outward_force_N"], "friction hysteresis reversed"
 print(f"ok: bench table: COF {row['chronic_outward_force_N']:.4g} N, RRF {row['radial_resistive_force_N']:.4g} N,"
       f" EI {row['flexural_rigidity_Nmm2']:.4g} N mm^2")
+PYEOF
+    # braid-post's end contacts (C++) against contact_check's (Python), every frame
+    (cd "$dir" && PYTHONPATH="$ROOT/analysis" "$PY" - <<'PYEOF') || fail "real quick: end contacts of braid-post and contact_check differ"
+import h5py, json
+from braidsim_analysis.contact_check import check
+KEYS = ("contacts_proximal", "same_hand_proximal", "contacts_distal", "same_hand_distal")
+for c in ("k0", "k0.05", "k0.094"):
+    case = f"results/quick/cases/{c}"
+    rows = check(f"{case}/sim.h5", "results/quick/stents/quick/stent.h5")
+    with h5py.File(f"{case}/post.h5", "r") as f:
+        post = [[int(v) for v in f[f"frame_table/{k}"][()]] for k in KEYS]
+    py = [[r[k] for r in rows] for k in KEYS]
+    assert post == py, f"{c}: braid-post {post} != contact_check {py}"
+    fin = json.load(open(f"{case}/summary.json"))["final_end_contacts"]
+    assert fin["proximal_same_hand"] == py[1][-1], (c, fin)
+    print(f"ok: {c}: end contacts of {len(rows)} frames agree; final {[col[-1] for col in py]}")
 PYEOF
   else
     tail -30 "$TMP/real.txt"

@@ -3,10 +3,18 @@
 # and a .pvd series; the artery wall is the case's artery.stl, which ParaView opens).
 
 
+def post_end_contacts(wildcards, input):
+    """braid-post's end-contact options: the stent file the case ran (config post.end_contacts)."""
+    if not config["post"]["end_contacts"]:
+        return ""
+    return f"--stent {input.stent} --contact-end-mm {config['post']['end_contact_mm']}"
+
+
 rule post:
     input:
         sim=f"{OUT}/cases/{{case}}/sim.h5",
         artery=f"{OUT}/cases/{{case}}/artery.h5",
+        stent=case_stent_h5,
         exe=exe("braid-post"),
     output:
         h5=f"{OUT}/cases/{{case}}/post.h5",
@@ -15,12 +23,13 @@ rule post:
     params:
         spacing=config["post"]["station_spacing_mm"],
         bin=config["post"]["bin_mm"],
+        ends=post_end_contacts,
     log:
         f"{LOGS}/post/{{case}}.log",
     shell:
         "{input.exe} {input.sim} {input.artery} -o {output.h5} --summary {output.summary}"
         " --csv-dir {output.tables} --station-spacing-mm {params.spacing}"
-        " --bin-mm {params.bin} > {log} 2>&1"
+        " --bin-mm {params.bin} {params.ends} > {log} 2>&1"
 
 
 rule paraview:
