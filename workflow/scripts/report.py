@@ -85,6 +85,8 @@ KEY_QUANTITIES = (
     ("fish_mouth.mid_diameter_mm", "mid-section diameter [mm]"),
     ("fish_mouth.proximal_ratio", "fish-mouth ratio, proximal end"),
     ("fish_mouth.distal_ratio", "fish-mouth ratio, distal end"),
+    ("final_end_contacts.proximal_same_hand", "same-hand wire contacts at the proximal end (bunched end)"),
+    ("final_end_contacts.distal_same_hand", "same-hand wire contacts at the distal end"),
     ("mesh.wires", "wires"),
     ("mesh.elements", "elements"),
     ("steps", "steps"),
