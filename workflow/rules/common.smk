@@ -273,3 +273,10 @@ def bench_figure_args(wildcards, input):
     for c, case in CASES.items():
         args.append(f"--deployment {c}:{stent_name(case['stent'])}={case_dir(c)}/summary.json")
     return " ".join(args)
+
+
+def post_end_contacts(wildcards, input):
+    """braid-post's end-contact options: the stent file the case ran (config post.end_contacts)."""
+    if not config["post"]["end_contacts"]:
+        return ""
+    return f"--stent {input.stent} --contact-end-mm {config['post']['end_contact_mm']}"

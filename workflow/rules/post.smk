@@ -3,13 +3,6 @@
 # and a .pvd series; the artery wall is the case's artery.stl, which ParaView opens).
 
 
-def post_end_contacts(wildcards, input):
-    """braid-post's end-contact options: the stent file the case ran (config post.end_contacts)."""
-    if not config["post"]["end_contacts"]:
-        return ""
-    return f"--stent {input.stent} --contact-end-mm {config['post']['end_contact_mm']}"
-
-
 rule post:
     input:
         sim=f"{OUT}/cases/{{case}}/sim.h5",
