@@ -76,9 +76,10 @@ cases:
 # A fourth real-mass sample (section 17.2), between the base and sf 0.81: 5.5 M steps, 1 h
 # on two threads.
 - {name: k0_ms1sf0p805sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.805}}}}
-# Does wire-wire friction hold the jam (section 17.4)?  Two real-mass samples with the
+# Does wire-wire friction hold the jam (section 18.3)?  Two real-mass samples with the
 # wire-wire friction halved (paper: 0.8), at the stability factors of two jammed runs
-# (0.8, 0.81).  A sensitivity test, not a change of the paper's parameter.
+# (0.8, 0.81).  A sensitivity test, not a change of the paper's parameter.  Both keep a
+# bunched proximal end, opened part way (1.37-1.38 mm); 5.3-5.4 M steps, 80 min each side by side.
 - {name: k0_ms1mu0p4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}, contact: {wire_wire: {mu_stick: 0.4}}}}
 - {name: k0_ms1sf0p81mu0p4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}, contact: {wire_wire: {mu_stick: 0.4}}}}
 sdf:
