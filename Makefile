@@ -7,7 +7,7 @@
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
-#   make pusher-paper-study  the same for the paper stent, 34 deployments (results/pusher_paper/)
+#   make pusher-paper-study  the same for the paper stent, 36 deployments (results/pusher_paper/)
 #   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)

@@ -14,7 +14,7 @@
 # the crimp/bend/deploy durations x0.5, the step tolerance (kappa = 0.094 only; the default
 # step sits at the stability cap), and the element length (0.2 mm, sphere radius l/2 as
 # in the default).  The two curvatures of each knob share one crimp.
-# Run: make pusher-paper-study (34 deployments, ~11 h on 2 cores; results/pusher_paper/).
+# Run: make pusher-paper-study (36 deployments, ~11.5 h on 2 cores; results/pusher_paper/).
 sweep: pusher_paper
 bin_dir: build/bin
 analysis_dir: analysis
@@ -82,6 +82,10 @@ cases:
 # bunched proximal end, opened part way (1.37-1.38 mm); 5.3-5.4 M steps, 80 min each side by side.
 - {name: k0_ms1mu0p4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1}, contact: {wire_wire: {mu_stick: 0.4}}}}
 - {name: k0_ms1sf0p81mu0p4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}, contact: {wire_wire: {mu_stick: 0.4}}}}
+# The same friction at the default mass scaling (100) and at 25: does the mass-scaled
+# deployment reproduce the real mass's partly opened end at mu = 0.4 (section 18.3)?
+- {name: k0_mu0p4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {contact: {wire_wire: {mu_stick: 0.4}}}}
+- {name: k0_ms25mu0p4sdf0p5, curvature_per_mm: 0.0, sdf_cell_mm: 0.5, scene_overrides: {solver: {mass_scaling: 25}, contact: {wire_wire: {mu_stick: 0.4}}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0
