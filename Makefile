@@ -119,16 +119,19 @@ pusher-study: build
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick
 	$(PY) analysis/scripts/work_precision.py results/pusher_quick --out results/pusher_quick --reference ref_ms1
 
-# The paper stent's work-precision with the pusher (docs/performance.md sections 13-17): 32
+# The paper stent's work-precision with the pusher (docs/performance.md sections 13-18): 36
 # deployments (the knobs of section 14 on the 0.5 mm cell, the stability-factor
 # perturbations of section 15, mass scaling 4 at κ = 0 of section 16, the real mass's
-# perturbations of section 17), compared with the default, with its 0.5 mm cell variant
-# (the knobs' base), with mass scaling 25, 10 and 4 and with the real mass (4 and 1: κ = 0
-# only; all on the 0.5 mm cell), and with the real-mass run whose proximal end opened
-# (ms1sf0p79, §17.2); the floor: the base's spread under the perturbations.  Cost axis: steps (the cases run from shared crimps; wall times
-# leave those out).  The real-mass reference (~5.5 M steps), mass scaling 4 (~3 M) and one
-# real-mass perturbation run first with every core, then the real mass's two other
-# perturbations (§17) side by side, then the rest, one thread per case.
+# perturbations of section 17, the halved wire-wire friction of section 18.3), compared
+# with the default, with its 0.5 mm cell variant (the knobs' base), with mass scaling 25,
+# 10 and 4 and with the real mass (4 and 1: κ = 0 only; all on the 0.5 mm cell), with the
+# real-mass run whose proximal end opened (ms1sf0p79, §17.2) and with the real mass at the
+# halved friction (ms1mu0p4, §18.3); the floor: the base's spread under the perturbations.
+# Cost axis: steps (the cases run from shared crimps; wall times leave those out).  The
+# real-mass reference (~5.5 M steps), mass scaling 4 (~3 M) and one real-mass perturbation
+# run first with every core, then the real mass's two other perturbations (§17) side by
+# side, then the two halved-friction real-mass runs side by side, then the rest, one
+# thread per case.
 pusher-paper-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    results/pusher_paper/cases/k0_ms1sdf0p5/summary.json results/pusher_paper/cases/k0_ms4sdf0p5/summary.json \
@@ -141,7 +144,7 @@ pusher-paper-study: build
 	    --set-threads sim=1 crimp=1 sdf=1
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/pusher_paper.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms4sdf0p5 ms1sdf0p5 ms1sf0p79sdf0p5; do \
+	for ref in default sdf0p5 ms25sdf0p5 ms10sdf0p5 ms4sdf0p5 ms1sdf0p5 ms1sf0p79sdf0p5 ms1mu0p4sdf0p5; do \
 	    $(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper \
 	        --reference $$ref --cost steps --floor sdf0p5,sf0p79sdf0p5,sf0p81sdf0p5,tol1e-4sdf0p5 \
 	        || exit 1; done
