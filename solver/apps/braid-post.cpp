@@ -7,7 +7,7 @@
 // docs/postprocessing.md.
 //
 //   braid-post results/x/sim.h5 results/x/artery.h5 -o results/x/post.h5
-//     --summary results/x/summary.json --csv-dir results/x/tables --stent results/stents/s/stent.h5
+//     --summary results/x/summary.json --csv-dir results/x/tables --stent results/paper/stents/paper/stent.h5
 //   braid-post sim.h5 artery.h5 -o post.h5 --station-spacing-mm 0.25 --bin-mm 1.0
 //
 // Exit codes: 0 success, 1 runtime/I/O error, 2 usage or input error (the message names
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   Cli cli("braid-post", "Postprocess a braidsim simulation: stations, flatness, fish-mouth, energy along s",
           "  braid-post results/x/sim.h5 results/x/artery.h5 -o results/x/post.h5 \\\n"
           "      --summary results/x/summary.json --csv-dir results/x/tables \\\n"
-          "      --stent results/stents/paper/stent.h5\n"
+          "      --stent results/paper/stents/paper/stent.h5\n"
           "  braid-post sim.h5 artery.h5 -o post.h5 --station-spacing-mm 0.25 --bin-mm 1.0\n");
   cli.add_io("SIM.h5 ARTERY.h5: the simulation file and the artery file", "post HDF5 file to write");
   cli.add_threads();

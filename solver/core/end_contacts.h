@@ -6,8 +6,8 @@
 // wire is the one at lower axial coordinate (the stent file's z: braid-sim places the
 // proximal end at s < 0), the distal end the other.  A contact is a pair of elements,
 // both near the same end, whose centre lines come closer than one wire diameter; pairs on
-// one wire that are two or fewer elements apart are not candidates (they always are
-// that close).  Same-hand contacts are those whose two wires have the same hand (a wire
+// one wire that are two or fewer elements apart are not candidates (neighbours share a
+// node; contact_check.py leaves out the same pairs).  Same-hand contacts are those whose two wires have the same hand (a wire
 // touching itself counts).  Wires of one hand run parallel in a braid and touch only where
 // the braid is bunched or flattened, so same-hand contacts that stay after an end left the
 // catheter mark a jammed end.
