@@ -74,7 +74,7 @@ test-workflow: build
 
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the work-precision studies of the quick and the
-# paper stent with the pusher (≈ 9.5 h on 2 cores; their tables and plots are copied to
+# paper stent with the pusher (≈ 12.5 h on 2 cores; their tables and plots are copied to
 # results/bench/).
 bench: build
 	@mkdir -p results/bench

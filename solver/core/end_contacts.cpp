@@ -1,6 +1,7 @@
 #include "core/end_contacts.h"
 
-#include <cmath>
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <string>
 
