@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "core/errors.h"
@@ -151,7 +152,12 @@ void Integrator::set_settings(const IntegratorSettings& s) {
   dt_ = std::min(dt_, s.dt_max);
 }
 
-void Integrator::add_term(ForceTerm* term) { terms_.push_back(term); }
+void Integrator::add_term(ForceTerm* term, std::string label) {
+  terms_.push_back(term);
+  labels_.push_back(label.empty() ? term->name() : std::move(label));
+  audit_start_.clear();  // a new term: the audit restarts
+  audit_fresh_ = false;
+}
 
 void Integrator::set_kinematics(const Kinematics* k) {
   kinematics_ = k;
@@ -170,11 +176,107 @@ Real Integrator::cap() const {
   return std::min(settings_.dt_max, settings_.stability_factor * dt_stable_);
 }
 
-void Integrator::evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check) {
+void Integrator::evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check,
+                          std::vector<NodalForces>* per_term) {
   if (kinematics_) kinematics_->apply(s.time, s);
   internal_forces(model_, s, out, &energies, &workspace_);
-  for (ForceTerm* t : terms_) t->accumulate(model_, s, dt, out);
+  if (!per_term) {
+    for (ForceTerm* t : terms_) t->accumulate(model_, s, dt, out);
+  } else {
+    // Each term still adds to `out` itself (the run stays bitwise the same with the audit
+    // on); its own forces are the difference, exact to the rounding of the sum.
+    const int n = model_.num_nodes();
+    per_term->resize(terms_.size());
+    for (size_t k = 0; k < terms_.size(); ++k) {
+      NodalForces& tf = (*per_term)[k];
+      tf.f = out.f;
+      tf.m = out.m;
+      terms_[k]->accumulate(model_, s, dt, out);
+      for (int i = 0; i < n; ++i) {
+        tf.f[i] = out.f[i] - tf.f[i];
+        tf.m[i] = out.m[i] - tf.m[i];
+      }
+    }
+  }
   if (check) check_forces(out, s.time);
+}
+
+Real EnergyAudit::total() const {
+  Real r = internal_residual + dynamics_residual;
+  for (const EnergyAuditTerm& t : terms) r += t.residual;
+  return r;
+}
+
+void Integrator::set_energy_audit(bool on) {
+  audit_on_ = on;
+  audit_fresh_ = false;  // the committed state's per-term forces are not known yet
+  audit_start_.clear();
+  if (!on) {
+    term_force_.clear();
+    trial_term_force_.clear();
+  }
+}
+
+void Integrator::audit_ledgers(std::vector<Real>& out) const {
+  out.clear();
+  for (const ForceTerm* t : terms_) {
+    EnergyTally e;
+    t->add_energies(e);
+    out.push_back(e.strain() + e.kinetic + e.contact);
+    out.push_back(e.friction_dissipated + e.contact_damping_dissipated + e.damping_dissipated);
+    out.push_back(e.external_work);
+  }
+  const EnergyTally e = energies();
+  out.push_back(e.strain());
+  out.push_back(e.kinetic);
+  out.push_back(e.damping_dissipated);
+}
+
+void Integrator::audit_step(Real h) {
+  if (!audit_fresh_) return;  // restarted after the swap (step())
+  const int n = model_.num_nodes();
+  const size_t T = terms_.size();
+  const Real h2 = Real(0.5) * h * h;
+  audit_work_.resize(T + 2, 0);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 dx = trial_.x[i] - state_.x[i];
+    const Vec3 dth = fixed_r_[i] ? Vec3(quat_log(trial_.q[i] * state_.q[i].conjugate()))
+                                 : Vec3(h * state_.w[i] + h2 * alpha_[i]);
+    auto work = [&](const NodalForces& f0, const NodalForces& f1, bool tr, bool rot) {
+      Real w = 0;
+      if (tr) w += Real(0.5) * (f0.f[i] + f1.f[i]).dot(dx);
+      if (rot) w += Real(0.5) * (f0.m[i] + f1.m[i]).dot(dth);
+      return w;
+    };
+    for (size_t k = 0; k < T; ++k) audit_work_[k] += work(term_force_[k], trial_term_force_[k], true, true);
+    audit_work_[T] += work(force_, trial_force_, true, true);
+    audit_work_[T + 1] += work(force_, trial_force_, !fixed_x_[i], !fixed_r_[i]);
+  }
+  ++audit_steps_;
+}
+
+EnergyAudit Integrator::energy_audit() const {
+  if (!audit_on_) throw std::logic_error("integrator: energy_audit() needs set_energy_audit(true)");
+  EnergyAudit a;
+  const size_t T = terms_.size();
+  for (size_t k = 0; k < T; ++k) a.terms.push_back(EnergyAuditTerm{labels_[k], 0, 0});
+  if (audit_start_.empty()) return a;  // not started yet (no state with known per-term forces)
+  std::vector<Real> now;
+  audit_ledgers(now);
+  auto d = [&](size_t j) { return now[j] - audit_start_[j]; };
+  Real w_terms = 0;
+  for (size_t k = 0; k < T; ++k) {
+    const Real w = audit_work_.empty() ? 0 : audit_work_[k];
+    a.terms[k].work = w;
+    a.terms[k].residual = d(3 * k) + d(3 * k + 1) - d(3 * k + 2) + w;
+    w_terms += w;
+  }
+  const Real w_tot = audit_work_.empty() ? 0 : audit_work_[T], w_free = audit_work_.empty() ? 0 : audit_work_[T + 1];
+  a.internal_work = w_tot - w_terms;
+  a.internal_residual = d(3 * T) + a.internal_work;
+  a.dynamics_residual = d(3 * T + 1) + d(3 * T + 2) - w_free;
+  a.steps = audit_steps_;
+  return a;
 }
 
 void Integrator::check_forces(const NodalForces& out, Real time) const {
@@ -248,7 +350,7 @@ void Integrator::initialize() {
     throw InputError(os.str());
   }
 
-  evaluate(state_, 0, force_, element_energies_);
+  evaluate(state_, 0, force_, element_energies_, true, audit_on_ ? &term_force_ : nullptr);
   for (ForceTerm* t : terms_) t->commit();
   const Real psi = settings_.psi;
   if (stretch_) solve_stretch_inertia(state_, force_.f, stretch_fm_);
@@ -259,6 +361,14 @@ void Integrator::initialize() {
                             : Vec3(force_.m[i] / model_.node_inertia[i] - psi * state_.w[i]);
   }
   initialized_ = true;
+  if (audit_on_) {
+    audit_fresh_ = true;
+    if (audit_start_.empty()) {  // the audit starts here
+      audit_ledgers(audit_start_);
+      audit_work_.assign(terms_.size() + 2, 0);
+      audit_steps_ = 0;
+    }
+  }
 }
 
 Real Integrator::step(Real dt_limit) {
@@ -304,7 +414,7 @@ Real Integrator::step(Real dt_limit) {
         trial_.w[i] = state_.w[i];
       }
     }
-    evaluate(trial_, h, trial_force_, trial_energies_, false);
+    evaluate(trial_, h, trial_force_, trial_energies_, false, audit_on_ ? &trial_term_force_ : nullptr);
     // One pass over the nodes, in fixed blocks of kReduceBlock: the corrector, the error
     // estimate (squared: one square root, for the largest), the finiteness checks of the
     // forces and of the new state, and each node's damping work or the support work of its
@@ -407,6 +517,7 @@ Real Integrator::step(Real dt_limit) {
     damping_dissipated_ += dissipated;
     support_work_ += support;
     for (ForceTerm* t : terms_) t->commit();
+    if (audit_on_) audit_step(h);
     std::swap(state_.x, trial_.x);
     std::swap(state_.q, trial_.q);
     std::swap(state_.v, trial_.v);
@@ -417,6 +528,15 @@ Real Integrator::step(Real dt_limit) {
     std::swap(a_, a1);
     std::swap(alpha_, al1);
     ++steps_;
+    if (audit_on_) {
+      term_force_.swap(trial_term_force_);
+      if (!audit_fresh_) {  // (re)start at this state, whose per-term forces are now known
+        audit_ledgers(audit_start_);
+        audit_work_.assign(terms_.size() + 2, 0);
+        audit_steps_ = 0;
+        audit_fresh_ = true;
+      }
+    }
     if (adaptive && !clipped) {
       const Real grow = eta > 0 ? settings_.safety * std::pow(eta, Real(-1) / 3) : settings_.growth_max;
       dt_ = std::min(h * std::min(settings_.growth_max, grow), cap());
@@ -546,6 +666,8 @@ void Integrator::load_state(const std::vector<Real>& in) {
     p += m;
   }
   initialized_ = init;
+  audit_fresh_ = false;  // the audit restarts at the first accepted step
+  audit_start_.clear();
 }
 
 }  // namespace braid

@@ -36,6 +36,7 @@
 
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/energy.h"
@@ -86,6 +87,36 @@ struct RelaxSettings {
   long max_steps = 10000000;   ///< give up after this many steps
 };
 
+/// Where the energy balance of a run goes wrong (set_energy_audit): the residual of the
+/// balance  d(stored) + dissipated - external work = 0  split by who keeps the books.
+/// Every force source's work on the rods is summed with the trapezoidal rule
+///   W = sum_i 1/2 (F_i,n + F_i,n+1) . dx_i  (+ moments . dtheta_i),  dx = x_n+1 - x_n,
+/// and each source's residual compares its own energy ledger with that work:
+///   force term k   R_k   = d(stored_k) + d(dissipated_k) - d(external_k) + W_k
+///                        (its add_energies(): contact springs, dashpots, friction,
+///                        moving-wall or load work);
+///   elastic forces R_int = d(strain energy) + W_int;
+///   dynamics       R_dyn = d(kinetic) + d(Rayleigh dissipation) - W_free
+///                        (the work of all forces on the free DOFs against the kinetic
+///                        energy they produced: the integrator's own discretisation).
+/// The parts add up to the global residual of energies() (up to rounding), and the
+/// prescribed DOFs' work is the support work by construction.  For a conservative,
+/// smooth force each part is a quadrature error, O(h^2) over a fixed time; a part that
+/// does not shrink with h is a ledger that does not match its forces.
+struct EnergyAuditTerm {
+  std::string name;   ///< the term's name() (or the label it was added with)
+  Real work = 0;      ///< W_k since the audit started [J]
+  Real residual = 0;  ///< R_k [J]
+};
+struct EnergyAudit {
+  std::vector<EnergyAuditTerm> terms;  ///< in the order the terms were added
+  Real internal_work = 0;              ///< W_int [J]
+  Real internal_residual = 0;          ///< R_int [J]
+  Real dynamics_residual = 0;          ///< R_dyn [J]
+  long steps = 0;                      ///< accepted steps since the audit started
+  Real total() const;                  ///< the sum of every part's residual [J]
+};
+
 struct RelaxResult {
   bool converged = false;
   long steps = 0;
@@ -99,8 +130,9 @@ class Integrator {
   /// are swapped with internal buffers on every accepted step: do not cache .data()).
   Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings = {});
 
-  /// Force terms (not owned) and the prescribed motion (not owned, may be null).
-  void add_term(ForceTerm* term);
+  /// Force terms (not owned) and the prescribed motion (not owned, may be null); the
+  /// label names the term in energy_audit() ("" = its name()).
+  void add_term(ForceTerm* term, std::string label = "");
   void set_kinematics(const Kinematics* kinematics);
 
   /// Evaluate the forces at the current state, the stability bound and the initial
@@ -117,6 +149,14 @@ class Integrator {
   /// Energies at the current state: strain split, kinetic, damping dissipation, support
   /// work, plus every term's add_energies().
   EnergyTally energies() const;
+  /// Keep the energy audit (EnergyAudit) from the current state on: each force term's
+  /// forces are then kept apart (one more nodal force array per term and state, and a
+  /// pass over the nodes per accepted step); off by default, and then free.  Turning it
+  /// on again restarts it; after load_state() it restarts at the first accepted step.
+  void set_energy_audit(bool on);
+  bool energy_audit_on() const { return audit_on_; }
+  /// The audit since it started (std::logic_error when it is off).
+  EnergyAudit energy_audit() const;
   /// Per-element energies and total nodal forces (internal + terms) at the current state.
   const ElementEnergies& element_energies() const { return element_energies_; }
   const NodalForces& forces() const { return force_; }
@@ -137,7 +177,14 @@ class Integrator {
  private:
   /// Forces at state s; with `check`, a non-finite force or moment throws (the step
   /// checks them in its corrector pass instead, one parallel region fewer).
-  void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check = true);
+  /// With `per_term` (the audit), each term's forces also go to its own array.
+  void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check = true,
+                std::vector<NodalForces>* per_term = nullptr);
+  /// The audit's work sums of an accepted step from state_ to trial_ of size h (before
+  /// the swap), or its restart when the committed per-term forces are not known.
+  void audit_step(Real h);
+  /// The audit's ledgers at the current state: per term, then strain, kinetic, Rayleigh.
+  void audit_ledgers(std::vector<Real>& out) const;
   void check_forces(const NodalForces& out, Real time) const;
   [[noreturn]] void throw_force_error(const NodalForces& out, int node, Real time) const;
   Real cap() const;
@@ -152,6 +199,7 @@ class Integrator {
   RodState& state_;
   IntegratorSettings settings_;
   std::vector<ForceTerm*> terms_;
+  std::vector<std::string> labels_;  ///< per term, for the audit
   const Kinematics* kinematics_ = nullptr;
   std::vector<char> fixed_x_, fixed_r_;
   std::vector<Real> length_scale_;
@@ -180,6 +228,14 @@ class Integrator {
   Real damping_dissipated_ = 0, support_work_ = 0;
   long steps_ = 0, rejected_ = 0;
   bool initialized_ = false;
+  // Energy audit: per-term forces at the committed and trial states, the work sums and
+  // the ledgers where the audit started (audit_ledgers() layout).
+  bool audit_on_ = false;
+  bool audit_fresh_ = false;  ///< term_force_ holds the committed state's per-term forces
+  std::vector<NodalForces> term_force_, trial_term_force_;
+  std::vector<Real> audit_work_;   ///< per term, then the total and the free DOFs' work
+  std::vector<Real> audit_start_;  ///< audit_ledgers() where it started
+  long audit_steps_ = 0;
 };
 
 }  // namespace braid

@@ -150,6 +150,7 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
     s.frame_every_steps = o.get_or<int>("frame_every_steps", 0);
     s.history_every_steps = o.get_or<int>("history_every_steps", 200);
     s.checkpoint_every_wall_s = o.positive_or("checkpoint_every_wall_s", 300.0);
+    s.energy_audit = o.get_or<bool>("energy_audit", false);
     if (s.frame_every_steps < 0) o.fail("frame_every_steps", "must be >= 0");
     if (s.history_every_steps < 1) o.fail("history_every_steps", "must be >= 1");
   }
@@ -187,7 +188,7 @@ std::string describe(const DeploySettings& s) {
      << "  output: frames at deployment %";
   for (Real p : s.frame_percent) os << " " << p;
   os << ", history every " << s.history_every_steps << " steps, checkpoint every " << s.checkpoint_every_wall_s
-     << " s wall\n";
+     << " s wall" << (s.energy_audit ? ", energy audit" : "") << "\n";
   return os.str();
 }
 
@@ -224,6 +225,8 @@ class Deployment {
     return CatheterPath(artery_.centerline(), 0.0, artery_.tangent_at(0.0));
   }
   void set_phase(int phase);
+  /// The energy audit since the run (or its restart) started, at the end of `phase`.
+  void log_audit(int phase) const;
   /// The relaxation's end criterion: kinetic (scaled masses) < relax_real_kinetic_ratio x
   /// mass_scaling x strain energy, i.e. the real masses' kinetic energy below
   /// relax_real_kinetic_ratio x strain.
@@ -343,27 +346,28 @@ void Deployment::build() {
   integ_ = std::make_unique<Integrator>(model_, state_, s_.integrator);
   if (s_.wire_wire) {
     wire_ = std::make_unique<WireContact>(model_, s_.wire_contact);
-    integ_->add_term(wire_.get());
+    integ_->add_term(wire_.get(), "wire-wire");
   }
   auto cat = std::make_unique<WallContact>(model_);
   std::shared_ptr<const Wall> cat_wall(catheter_.get(), [](const Wall*) {});
   cat->add_wall(cat_wall, s_.catheter_contact, "catheter");
   catheter_contact_ = cat.get();
   catheter_term_ = std::make_unique<PhaseTerm>(std::move(cat), catheter_.get());
-  integ_->add_term(catheter_term_.get());
+  integ_->add_term(catheter_term_.get(), "catheter");
   auto art = std::make_unique<WallContact>(model_);
   art->add_wall(std::make_shared<SdfWall>(grid), s_.artery_contact, "artery");
   artery_term_ = std::make_unique<PhaseTerm>(std::move(art), nullptr);
-  integ_->add_term(artery_term_.get());
+  integ_->add_term(artery_term_.get(), "artery");
   if (s_.pusher) {
     pusher_ = std::make_unique<PusherWall>();
     auto push = std::make_unique<WallContact>(model_);
     push->add_wall(std::shared_ptr<const Wall>(pusher_.get(), [](const Wall*) {}), s_.pusher_contact, "pusher");
     pusher_contact_ = push.get();
     pusher_term_ = std::make_unique<PhaseTerm>(std::move(push), nullptr);
-    integ_->add_term(pusher_term_.get());
+    integ_->add_term(pusher_term_.get(), "pusher");
   }
   set_phase(0);
+  integ_->set_energy_audit(s_.energy_audit);
   integ_->initialize();
   // what the run read, by content: a restart refuses a checkpoint of other inputs
   inputs_ = RunInputs();
@@ -374,6 +378,7 @@ void Deployment::build() {
 }
 
 void Deployment::set_phase(int phase) {
+  if (phase > 0 && integ_ && integ_->energy_audit_on()) log_audit(phase - 1);
   phase_ = phase;
   // Catheter while any wire is inside it; artery once wires are released (inside the
   // crimped catheter the wires are > 1.5 mm from the artery wall and cannot reach it).
@@ -382,6 +387,18 @@ void Deployment::set_phase(int phase) {
   if (pusher_term_) pusher_term_->enabled = phase == 2;
   max_ratio_phase_ = 0;
   warned_ = false;
+}
+
+void Deployment::log_audit(int phase) const {
+  if (o_.quiet) return;
+  const EnergyAudit a = integ_->energy_audit();
+  std::ostringstream os;
+  os << "braid-sim: energy audit at the end of the " << kPhaseNames[phase] << " (" << a.steps
+     << " steps since it started), residual by source [J]:";
+  for (const EnergyAuditTerm& t : a.terms) os << " " << t.name << " " << t.residual << " (work " << t.work << ");";
+  os << " elastic " << a.internal_residual << " (work " << a.internal_work << "); dynamics " << a.dynamics_residual
+     << "; total " << a.total() << "\n";
+  std::cerr << os.str();
 }
 
 void Deployment::place_pusher() {
@@ -790,7 +807,7 @@ int Deployment::run() {
   const Real final_ratio = e_final.strain() > 0 ? e_final.kinetic / e_final.strain()
                                                 : std::numeric_limits<Real>::quiet_NaN();
   const bool relaxed_at_end = relaxed(e_final);  // the relax loop's test, not final_ratio < criterion
-  writer_->finish({{"wall_time", wall},
+  std::map<std::string, double> numbers{{"wall_time", wall},
                    {"stable_dt", integ_->stable_dt()},
                    {"rejected_steps", double(integ_->rejected_steps())},
                    {"final_force_residual", fres},
@@ -808,7 +825,18 @@ int Deployment::run() {
                    {"relax_real_kinetic_ratio", s_.relax_real_kinetic_ratio},
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
-                   {"crimp_wall_time", crimp_wall_}},
+                   {"crimp_wall_time", crimp_wall_}};
+  if (integ_->energy_audit_on()) {  // the audit since the run (or its restart) started
+    const EnergyAudit a = integ_->energy_audit();
+    for (const EnergyAuditTerm& t : a.terms) {
+      numbers["energy_audit_" + t.name + "_residual"] = t.residual;
+      numbers["energy_audit_" + t.name + "_work"] = t.work;
+    }
+    numbers["energy_audit_elastic_residual"] = a.internal_residual;
+    numbers["energy_audit_dynamics_residual"] = a.dynamics_residual;
+    numbers["energy_audit_steps"] = double(a.steps);
+  }
+  writer_->finish(numbers,
                   {{"scene", s_.scene_text},
                    {"scene_kind", "deployment"},
                    {"stent_file", s_.stent_file},

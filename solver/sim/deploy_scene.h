@@ -66,6 +66,9 @@ struct DeploySettings {
   long frame_every_steps = 0;        ///< 0: only the deployment frames
   long history_every_steps = 200;
   Real checkpoint_every_wall_s = 300;///< wall-clock interval between checkpoints [s]
+  /// Split the energy balance by force source (Integrator::set_energy_audit) and log it at
+  /// every phase end; the totals go to the output's attributes (energy_audit_*).
+  bool energy_audit = false;
   std::string scene_text;            ///< the scene file as read (provenance)
 };
 
