@@ -103,6 +103,14 @@ Real CatheterWall::radius_at(Real s) const {
   return r_ + (std::max(sched_.r_open, r_) - r_) * smoothstep(u);
 }
 
+// d/dt of radius_at(s) at a fixed s: r' (1 - S(u)) + (R - r) S'(u) du/dt with du/dt =
+// -tip'/flare, R = max(r_open, r) (R = r: the flare is flat, r' everywhere).
+Real CatheterWall::radius_rate_at(Real s) const {
+  const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
+  if (u <= 0 || !(sched_.r_open > r_)) return r_rate_;
+  return r_rate_ * (1 - smoothstep(u)) - (sched_.r_open - r_) * smoothstep_rate(u) * tip_rate_ / sched_.flare;
+}
+
 bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
   return sample_at(x, current_.project_near(x), std::numeric_limits<Real>::infinity(), out);
 }
@@ -138,9 +146,12 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   const Vec3 tangent = current_.tangent_on(p.s, p.segment);
   const Vec3 radial = p.distance > 0 ? Vec3((x - p.point) / p.distance) : Vec3(tangent.unitOrthogonal());
   out.normal = -radial;
-  // Wall material velocity: radial shrink (only where the radius is r(t)), axial slide.
-  const bool in_flare = p.s > tip_ - sched_.flare;
-  out.velocity = (in_flare ? 0 : r_rate_) * radial + tip_rate_ * tangent;
+  // Wall velocity: its normal part is the rate of the radius at this s (the shrink r'(t),
+  // and in the flare the cone's passing as the tip slides), so that v_wall . n = -d(distance)
+  // /dt at a fixed point: the dashpot sees the true approach rate, and the external work
+  // F . v_wall dt is the work the moving wall does (docs/performance.md §21); plus the
+  // axial slide, tangential.
+  out.velocity = radius_rate_at(p.s) * radial + tip_rate_ * tangent;
   if (moving_path_) out.velocity += (current_.point_on(p.s, p.segment) - previous_.point_on(p.s, p.segment)) / path_dt_;
   return true;
 }

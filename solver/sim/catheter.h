@@ -85,6 +85,7 @@ class CatheterWall : public Wall {
 
  private:
   Real radius_at(Real s) const;   ///< at the current time, flare included
+  Real radius_rate_at(Real s) const;  ///< d/dt radius_at(s) at a fixed s [m/s]
   bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
   mutable std::vector<int> hint_; ///< per node: segment of its last projection (-1: none)
   struct ReleaseBound {

@@ -245,3 +245,33 @@ TEST(Pusher, FaceActsWithinTheLumenAndDepthOnly) {
   EXPECT_FALSE(p.sample(c + 1e-5 * a + 0.36e-3 * side, 0, out));  // beside the pusher, in the catheter wall
   EXPECT_FALSE(p.sample(c - 1.01e-3 * a, 0, out));                // past its depth
 }
+
+// The wall's normal velocity is the rate at which it approaches a fixed point:
+// v_wall . n = -d(distance)/dt (central difference in time, 1e-6 of the phase), in the
+// crimp and during the withdrawal, on the straight part and across the flare, where the
+// passing cone moves the wall radially although the radius r(t) is constant.  A wall
+// velocity without that part (before session 19: none in the flare) gives the dashpot the
+// wrong approach rate and the moving wall's work a hole.
+TEST(Catheter, WallVelocityIsTheRateOfItsDistance) {
+  CatheterWall w(CatheterPath(arc_line(0), 0), schedule());
+  auto distance = [&](const Vec3& x, Real t) {
+    w.update(t);
+    WallSample ws;
+    EXPECT_TRUE(w.sample(x, t, ws));
+    return ws.distance;
+  };
+  int in_flare = 0;
+  for (const Real t : {0.5, 2.5}) {
+    for (Real z = -1.95e-3; z < -1e-5; z += 0.1e-3) {  // off the flare's start (a kink in time)
+      const Vec3 x(0.3e-3, 0, z);
+      const Real eps = 1e-6;
+      const Real rate = (distance(x, t + eps) - distance(x, t - eps)) / (2 * eps);
+      w.update(t);
+      WallSample ws;
+      ASSERT_TRUE(w.sample(x, t, ws));
+      EXPECT_NEAR(ws.velocity.dot(ws.normal), -rate, 1e-6 * (1 + std::abs(rate))) << "t " << t << " z " << z;
+      in_flare += t > 2 && z > -1e-3 && std::abs(rate) > 1e-4;
+    }
+  }
+  EXPECT_GT(in_flare, 5);  // the flare's points were tested
+}
