@@ -6,8 +6,9 @@
 // Newmark beta = 0, gamma = 1/2, with the damping term treated implicitly):
 //
 //   predictor   x' = x + h v + h^2/2 a          q' = exp(h w + h^2/2 alpha) q
-//               v* = v + h a                    w* = w + h alpha    (seen by force terms;
-//               v + h/2 a, w + h/2 alpha with term_velocity = kMidpoint)
+//               v* = v + h/2 a                  w* = w + h/2 alpha  (seen by force terms:
+//               the central difference's half-step velocity, v* h = x' - x; v + h a,
+//               w + h alpha with term_velocity = kPredictor, the default before session 19)
 //   forces      F' = F_int(x', q') + sum_terms F(x', q', v*, w*)     (kinematics applied)
 //   corrector   v' = (v + h/2 (a + F'/m)) / (1 + psi h / 2),   a' = F'/m - psi v'
 //               (same for w', alpha' with J and the moments)
@@ -58,12 +59,15 @@ struct IntegratorSettings {
   Real stability_factor = 0.8;  ///< cap dt <= factor * element stability bound
   Real psi = 100.0;          ///< Rayleigh mass damping C = psi M [1/s]
   bool allow_unstable = false;  ///< fixed mode: do not cap at the stability bound
-  /// The velocity the force terms see at the trial state: v + theta h a with theta = 1
-  /// (kPredictor, the default: v*, the first-order estimate of the new velocity) or 1/2
-  /// (kMidpoint: the half-step velocity of the central difference, whose damping limit is
-  /// h^2 omega^2 / 4 + h d / 2 <= 1 against h^2 omega^2 / 4 + h d <= 1; docs/model_rods.md §5).
+  /// The velocity the force terms see at the trial state: v + theta h a with theta = 1/2
+  /// (kMidpoint, the default: the half-step velocity of the central difference, whose
+  /// damping limit is h^2 omega^2 / 4 + h d / 2 <= 1, and with which a friction spring's
+  /// increment v_t h is the tangential displacement of the step) or 1 (kPredictor: the
+  /// first-order estimate of the new velocity, limit h^2 omega^2 / 4 + h d <= 1; the
+  /// default before session 19, whose stacked contact dashpots in the squeezed braid
+  /// broke that limit: docs/model_rods.md §5, docs/performance.md §21).
   enum class TermVelocity { kPredictor, kMidpoint };
-  TermVelocity term_velocity = TermVelocity::kPredictor;
+  TermVelocity term_velocity = TermVelocity::kMidpoint;
 };
 
 /// Prescribed motion of some nodes (clamps, drivers).  After every step the integrator

@@ -122,7 +122,8 @@ void read_integrator_settings(const Config& c, IntegratorSettings& s) {
   s.stability_factor = c.in_range_or("stability_factor", 0.01, 10.0, s.stability_factor);
   s.psi = c.non_negative_or("psi_per_s", s.psi);
   s.allow_unstable = c.get_or<bool>("allow_unstable", false);
-  s.term_velocity = c.choice_or("term_velocity", {"predictor", "midpoint"}, "predictor") == "midpoint"
+  s.term_velocity = c.choice_or("term_velocity", {"predictor", "midpoint"}, term_velocity_name(s.term_velocity)) ==
+                            "midpoint"
                         ? IntegratorSettings::TermVelocity::kMidpoint
                         : IntegratorSettings::TermVelocity::kPredictor;
   if (s.dt_min > s.dt_max) c.fail("dt_min_s", "must not exceed dt_max_s");
