@@ -179,3 +179,39 @@ TEST(EnergyAudit, OffByDefault) {
   EXPECT_FALSE(integ.energy_audit_on());
   EXPECT_THROW(integ.energy_audit(), std::logic_error);
 }
+
+// After load_state() the audit restarts at the first accepted step (the committed state's
+// per-term forces are not in a checkpoint) and then balances from there.
+TEST(EnergyAudit, RestartsAfterLoadState) {
+  std::vector<Real> saved;
+  ContactParams p = default_artery_contact();
+  p.mu_stick = 0.3;
+  {
+    Bouncer b = bouncer();
+    Integrator integ(b.model, b.state);
+    WallContact wall(b.model);
+    wall.add_wall(std::make_shared<PlaneWall>(Vec3::Zero(), Vec3::UnitZ()), p, "floor");
+    integ.add_term(&wall);
+    integ.advance_to(10e-6);
+    integ.save_state(saved);
+  }
+  Bouncer b = bouncer();
+  Integrator integ(b.model, b.state);
+  WallContact wall(b.model);
+  wall.add_wall(std::make_shared<PlaneWall>(Vec3::Zero(), Vec3::UnitZ()), p, "floor");
+  integ.add_term(&wall);
+  integ.set_energy_audit(true);
+  integ.load_state(saved);
+  EXPECT_EQ(integ.energy_audit().steps, 0);
+  EXPECT_EQ(integ.energy_audit().terms.at(0).name, "wall contact");  // no label: the term's name()
+  integ.step();  // the restart
+  const EnergyTally e0 = integ.energies();
+  const long s0 = integ.steps();
+  integ.advance_to(40e-6);
+  const EnergyAudit a = integ.energy_audit();
+  const EnergyTally e1 = integ.energies();
+  EXPECT_EQ(a.steps, integ.steps() - s0);
+  EXPECT_GT(a.steps, 100);
+  EXPECT_LT(a.terms.at(0).work, 0);  // the rod landed in this interval
+  EXPECT_NEAR(a.total(), balance(e0, e1), 1e-9 * e0.kinetic);
+}
