@@ -92,11 +92,11 @@ ContactCoefficients contact_coefficients(const ContactParams& p, Real k_n, Real 
 }
 
 void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
-                   const Vec3& xi_in, bool friction, Real dt, ContactResult& out) {
+                   const Vec3& xi_in, bool friction, Real dt, ContactResult& out, Real elastic_scale) {
   const Vec3 xi_old = xi_in;  // may alias out.xi
   const Real vn = v_rel.dot(n);
   const Real delta_dot = -vn;
-  const Real f_el = c.k_n * delta;
+  const Real f_el = c.k_n * delta * elastic_scale;
   const Real f_n = std::max(Real(0), f_el + c.eta_n * delta_dot);
   out.f_n = f_n;
   out.force = f_n * n;

@@ -100,7 +100,10 @@ struct ContactResult {
 /// a step dt [s].  Energy accounting over the step:
 ///   damping_work  = (f_n - k_n delta) delta_dot dt          (>= 0 for the clamped law)
 ///   friction_work = -f_t . v_t dt - (1/2 k_t |xi|^2 - 1/2 k_t |xi_old|^2)
+/// `elastic_scale` multiplies the elastic force k_n delta but not its energy 1/2 k_n
+/// delta^2: a wall whose distance has a gradient of length g != 1 (an interpolated SDF)
+/// pushes with k_n delta g along the unit normal, the exact gradient of that energy.
 void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
-                   const Vec3& xi_old, bool friction, Real dt, ContactResult& out);
+                   const Vec3& xi_old, bool friction, Real dt, ContactResult& out, Real elastic_scale = 1);
 
 }  // namespace braid

@@ -65,7 +65,7 @@ Real SdfGrid::value(const Vec3& x) const {
   return v - (x - xc).norm();
 }
 
-Real SdfGrid::value_and_normal(const Vec3& x, Vec3& normal) const {
+Real SdfGrid::value_and_normal(const Vec3& x, Vec3& normal, Normal mode, Real* gradient_norm) const {
   const Vec3 xc = x.cwiseMax(origin).cwiseMin(upper());
   const Vec3 u = (xc - origin) / spacing;
   int i, j, k;
@@ -78,15 +78,21 @@ Real SdfGrid::value_and_normal(const Vec3& x, Vec3& normal) const {
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
       for (int c = 0; c < 2; ++c) {
-        const Real w = (a ? tx : 1 - tx) * (b ? ty : 1 - ty) * (c ? tz : 1 - tz);
-        v += w * values[index(i + a, j + b, k + c)];
-        g += w * nodal_gradient(i + a, j + b, k + c);
+        const Real wx = a ? tx : 1 - tx, wy = b ? ty : 1 - ty, wz = c ? tz : 1 - tz;
+        const Real val = values[index(i + a, j + b, k + c)];
+        v += wx * wy * wz * val;
+        if (mode == Normal::kInterpolated) {
+          g += wx * wy * wz * nodal_gradient(i + a, j + b, k + c);
+        } else {  // d/dx of the trilinear weights (times the spacing)
+          g += val * Vec3((a ? 1 : -1) * wy * wz, wx * (b ? 1 : -1) * wz, wx * wy * (c ? 1 : -1));
+        }
       }
   const Vec3 out = x - xc;
   const Real dout = out.norm();
   if (dout > 0) g = -out / dout;  // outside the box the field decreases away from it
   const Real gn = g.norm();
   normal = gn > 0 ? Vec3(g / gn) : Vec3::UnitZ();
+  if (gradient_norm) *gradient_norm = mode == Normal::kGradient && dout == 0 ? gn / spacing : Real(1);
   return v - dout;
 }
 

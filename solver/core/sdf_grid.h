@@ -36,8 +36,15 @@ struct SdfGrid {
 
   /// Trilinear signed distance at x [m] (outside rule above).
   Real value(const Vec3& x) const;
-  /// Value and unit normal (interpolated nodal gradients, normalised) at x.
-  Real value_and_normal(const Vec3& x, Vec3& normal) const;
+  /// Which direction value_and_normal() gives: kInterpolated, the trilinear interpolation
+  /// of the nodal (central-difference) gradients, normalised (paper section 2.1.2, the
+  /// default); kGradient, the gradient g of the trilinear value itself, normalised, with
+  /// |g| in *gradient_norm: a wall force k delta |g| n is then the exact gradient of
+  /// 1/2 k delta^2, a conservative wall (docs/model_contact.md, docs/performance.md §21).
+  enum class Normal { kInterpolated, kGradient };
+  /// Value and unit normal at x; *gradient_norm (if given) = |g| with kGradient, else 1.
+  Real value_and_normal(const Vec3& x, Vec3& normal, Normal mode = Normal::kInterpolated,
+                        Real* gradient_norm = nullptr) const;
 
   /// Throws InputError unless dims >= 2, spacing > 0 and #values matches.
   void validate() const;

@@ -15,6 +15,9 @@ struct WallSample {
   Real distance = 0;           ///< signed distance [m]
   Vec3 normal = Vec3::UnitZ(); ///< unit normal into the free side
   Vec3 velocity = Vec3::Zero();///< wall velocity at the closest point [m/s]
+  /// |grad distance| where the wall's force is the gradient of 1/2 k delta^2 (the SDF with
+  /// the gradient normal): the elastic force k delta is scaled by it; 1 otherwise.
+  Real gradient_norm = 1;
 };
 
 class Wall {

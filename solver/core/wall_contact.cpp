@@ -70,7 +70,7 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       }
       const ContactCoefficients c = contact_coefficients(w.params, w.k_n[i], mass_[i], w.zeta);
       ContactResult r;
-      contact_force(c, ws.normal, delta, s.v[i] - ws.velocity, fric ? w.xi[i] : zero, fric, dt, r);
+      contact_force(c, ws.normal, delta, s.v[i] - ws.velocity, fric ? w.xi[i] : zero, fric, dt, r, ws.gradient_norm);
       out.f[i] += r.force;
       if (fric) w.xi_staged[i] = r.xi;
       w.fn_staged[i] = r.f_n;

@@ -49,7 +49,7 @@ bool CylinderWall::sample(const Vec3& x, Real, WallSample& out) const {
   return true;
 }
 
-SdfWall::SdfWall(std::shared_ptr<const SdfGrid> grid) : grid_(std::move(grid)) {
+SdfWall::SdfWall(std::shared_ptr<const SdfGrid> grid, SdfGrid::Normal normal) : grid_(std::move(grid)), normal_(normal) {
   if (!grid_) throw InputError("SDF wall: no grid");
   grid_->validate();
   const SdfGrid& g = *grid_;
@@ -69,7 +69,7 @@ SdfWall::SdfWall(std::shared_ptr<const SdfGrid> grid) : grid_(std::move(grid)) {
 void SdfWall::bind_nodes(int num_nodes) const { bound_.assign(num_nodes, NodeBound()); }
 
 bool SdfWall::sample(const Vec3& x, Real, WallSample& out) const {
-  out.distance = grid_->value_and_normal(x, out.normal);
+  out.distance = grid_->value_and_normal(x, out.normal, normal_, &out.gradient_norm);
   out.velocity.setZero();
   return true;
 }

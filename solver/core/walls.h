@@ -44,7 +44,7 @@ class CylinderWall : public Wall {
 /// Static wall: velocity 0.
 class SdfWall : public Wall {
  public:
-  explicit SdfWall(std::shared_ptr<const SdfGrid> grid);
+  explicit SdfWall(std::shared_ptr<const SdfGrid> grid, SdfGrid::Normal normal = SdfGrid::Normal::kInterpolated);
   bool sample(const Vec3& x, Real t, WallSample& out) const override;
   /// Farther than `reach` from the wall: no gradient, and for a bound node (bind_nodes)
   /// often not even the value.  Each bound node keeps the point and value of its last
@@ -62,6 +62,7 @@ class SdfWall : public Wall {
   /// grid has L_a <= 1).  Trilinear interpolation bounds each partial derivative by L_a;
   /// the outside rule subtracts the distance to the box, which adds at most 1.
   Real lipschitz() const { return lipschitz_; }
+  SdfGrid::Normal normal_mode() const { return normal_; }
 
  private:
   struct NodeBound {
@@ -69,6 +70,7 @@ class SdfWall : public Wall {
     Real value = -std::numeric_limits<Real>::infinity();  // -inf: none yet
   };
   std::shared_ptr<const SdfGrid> grid_;
+  SdfGrid::Normal normal_;
   Real lipschitz_ = 0;
   mutable std::vector<NodeBound> bound_;  ///< per bound node: last interpolated point and value
 };

@@ -120,7 +120,13 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
       s.wire_wire = w.get_or<bool>("enabled", true);
       read_wire_contact_params(w, s.wire_contact);
     }
-    if (c.has("artery")) read_contact_params(c.child("artery"), s.artery_contact);
+    if (c.has("artery")) {
+      const Config a = c.child("artery");
+      read_contact_params(a, s.artery_contact);
+      s.artery_normal = a.choice_or("normal", {"interpolated", "gradient"}, "interpolated") == "gradient"
+                            ? SdfGrid::Normal::kGradient
+                            : SdfGrid::Normal::kInterpolated;
+    }
     if (c.has("catheter")) read_contact_params(c.child("catheter"), s.catheter_contact);
     s.pusher_contact = s.catheter_contact;
     if (c.has("pusher")) {
@@ -174,6 +180,7 @@ std::string describe(const DeploySettings& s) {
      << (s.wire_contact.contact.k_n > 0 ? std::to_string(s.wire_contact.contact.k_n) + " N/m"
                                         : std::to_string(s.wire_contact.contact.stiffness_fraction) + " EA/l_e")
      << "\n  artery contact: mu_stick " << s.artery_contact.mu_stick << ", e " << s.artery_contact.restitution
+     << ", normal " << (s.artery_normal == SdfGrid::Normal::kGradient ? "gradient" : "interpolated")
      << "\n  catheter contact: mu_stick " << s.catheter_contact.mu_stick << ", e " << s.catheter_contact.restitution
      << (s.pusher ? "\n  pusher contact: mu_stick " + std::to_string(s.pusher_contact.mu_stick) + ", e " +
                         std::to_string(s.pusher_contact.restitution)
@@ -355,7 +362,7 @@ void Deployment::build() {
   catheter_term_ = std::make_unique<PhaseTerm>(std::move(cat), catheter_.get());
   integ_->add_term(catheter_term_.get(), "catheter");
   auto art = std::make_unique<WallContact>(model_);
-  art->add_wall(std::make_shared<SdfWall>(grid), s_.artery_contact, "artery");
+  art->add_wall(std::make_shared<SdfWall>(grid, s_.artery_normal), s_.artery_contact, "artery");
   artery_term_ = std::make_unique<PhaseTerm>(std::move(art), nullptr);
   integ_->add_term(artery_term_.get(), "artery");
   if (s_.pusher) {

@@ -18,6 +18,7 @@
 
 #include "core/contact_law.h"
 #include "core/integrator.h"
+#include "core/sdf_grid.h"
 #include "core/wire_contact.h"
 #include "sim/checkpoint.h"
 
@@ -46,6 +47,9 @@ struct DeploySettings {
   bool wire_wire = true;
   WireContactParams wire_contact;
   ContactParams artery_contact = default_artery_contact();
+  /// contact.artery.normal: the SDF's normal, interpolated nodal derivatives (the paper's)
+  /// or the gradient of the interpolated distance (conservative; docs/model_contact.md)
+  SdfGrid::Normal artery_normal = SdfGrid::Normal::kInterpolated;
   ContactParams catheter_contact = default_catheter_contact();
   ContactParams pusher_contact = default_catheter_contact();  ///< default: the catheter's
   // mechanics and solver
