@@ -155,6 +155,11 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   r.steps = sim.root_number("steps");
   r.wall_time = sim.root_number("wall_time");
   r.crimp_wall_time = sim.root_number("crimp_wall_time");
+  // the deployment's audit sources (deploy_scene.cpp's term labels, then the integrator's)
+  static const char* kAuditSources[] = {"wire-wire", "catheter", "artery", "pusher", "elastic", "dynamics"};
+  for (const char* src : kAuditSources)
+    if (const auto v = sim.root_number(std::string("energy_audit_") + src + "_residual")) r.energy_audit.emplace_back(src, *v);
+  r.energy_audit_steps = sim.root_number("energy_audit_steps");
   r.max_kinetic_strain_ratio = sim.root_number("max_kinetic_strain_ratio");
   r.relax_converged = sim.root_number("relax_converged");
   r.relax_time = sim.root_number("relax_time");
@@ -507,6 +512,14 @@ void write_summary_json(const std::string& path, const PostResult& r) {
   // (friction, contact dashpots, Rayleigh damping).  Zero for an exact integration; the
   // relative value is against the energy that came in (the initial energy plus the
   // external work).  null unless the history has every column.
+  // The energy audit of the run (braid-sim output.energy_audit): residual by source.
+  std::string audit = "null";
+  if (!r.energy_audit.empty()) {
+    audit = "{\"steps\": " + O(r.energy_audit_steps) + ", \"residual_J\": {";
+    for (size_t k = 0; k < r.energy_audit.size(); ++k)
+      audit += (k ? ", " : "") + json_escape(r.energy_audit[k].first) + ": " + J(r.energy_audit[k].second);
+    audit += "}}";
+  }
   std::string balance = "null";
   if (hist) {
     static const char* kStored[] = {"stretch", "bend", "twist", "kinetic", "contact"};
@@ -587,6 +600,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << "  \"steps\": " << O(r.steps) << ",\n"
     << "  \"wall_time_s\": " << O(r.wall_time) << ",\n"
     << "  \"crimp_wall_time_s\": " << O(r.crimp_wall_time) << ",\n"
+    << "  \"energy_audit\": " << audit << ",\n"
     << "  \"max_kinetic_strain_ratio\": " << O(r.max_kinetic_strain_ratio) << ",\n"
     << "  \"relaxation\": {\"converged\": "
     << (r.relax_converged ? std::string(*r.relax_converged != 0 ? "true" : "false") : std::string("null"))

@@ -95,6 +95,11 @@ struct PostResult {
   /// Root attribute crimp_wall_time: the wall time of the shared crimp a run started from
   /// (--from-crimp; 0 when the run crimped itself, its wall_time then includes the crimp).
   std::optional<double> crimp_wall_time;
+  /// The deployment's energy audit (output.energy_audit; root attributes energy_audit_*):
+  /// residual [J] by source, in the order of kAuditSources (postprocess.cpp), present
+  /// ones only; empty when the run had no audit.
+  std::vector<std::pair<std::string, double>> energy_audit;
+  std::optional<double> energy_audit_steps;
   /// Root attributes of a deployment's relaxation (null in files older than them):
   /// relax_converged (1: the final kinetic/strain is below relax_kinetic_ratio; 0: the
   /// run stopped at relax_max_s above it), relax_time [s], final_kinetic_strain_ratio.

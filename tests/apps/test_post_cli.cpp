@@ -95,6 +95,12 @@ void write_sim(const std::string& path, const std::string& skip = "") {
     w.write("/history/contact_damping_dissipated", std::vector<double>{0, 0.5, 1});
     w.write("/history/damping_dissipated", std::vector<double>{0, 0.25, 0.5});
     w.write("/history/external_work", std::vector<double>{0, 5, 10});
+    // braid-sim's energy audit (output.energy_audit): some sources, in another order
+    w.attr("/", "energy_audit_elastic_residual", -0.25);
+    w.attr("/", "energy_audit_wire-wire_residual", -1.5);
+    w.attr("/", "energy_audit_dynamics_residual", -0.25);
+    w.attr("/", "energy_audit_wire-wire_work", 3.0);
+    w.attr("/", "energy_audit_steps", 20.0);
   }
   if (skip != "forces") {  // a deployment's contact forces; the pusher's first row is outside phase 2
     w.write("/history/phase", std::vector<double>{0, 2, 2});
@@ -246,6 +252,11 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
                 d / "summary_eb.json" + " -q", &err), 0) << err;
   const std::string eb = slurp(d / "summary_eb.json");
   EXPECT_NE(eb.find("\"energy_balance\": {\"residual_J\": -2, \"relative\": -0.08333"), std::string::npos) << eb;
+  // the audit's residuals by source, in braid-sim's order; null without them
+  EXPECT_NE(eb.find("\"energy_audit\": {\"steps\": 20, \"residual_J\": {\"wire-wire\": -1.5, \"elastic\": -0.25, "
+                    "\"dynamics\": -0.25}}"),
+            std::string::npos) << eb;
+  EXPECT_NE(js.find("\"energy_audit\": null"), std::string::npos) << js;
   EXPECT_TRUE(fs::exists(d / "tables/frames.csv"));
   const std::string st = slurp(d / "tables/000001_final_stations.csv");
   EXPECT_EQ(st.substr(0, st.find('\n')), "s_mm,a_mm,b_mm,phi,diameter_mm,n_points");
