@@ -231,6 +231,26 @@ void read_bench_output(const Config& cfg, S& s) {
   if (!cfg.has("output")) return;
   const Config o = cfg.child("output");
   s.checkpoint_every_wall_s = o.positive_or("checkpoint_every_wall_s", s.checkpoint_every_wall_s);
+  s.energy_audit = o.get_or<bool>("energy_audit", false);
+}
+
+/// The energy audit at the end of a bench run (output.energy_audit): a log line and the
+/// root attributes energy_audit_<source>_residual / _work, as the deployment writes them.
+void report_audit(const Integrator& integ, H5Writer& h5, bool quiet) {
+  if (!integ.energy_audit_on()) return;
+  const EnergyAudit a = integ.energy_audit();
+  std::ostringstream os;
+  os << "braid-sim: energy audit (" << a.steps << " steps), residual by source [J]:";
+  for (const EnergyAuditTerm& t : a.terms) {
+    os << " " << t.name << " " << t.residual << " (work " << t.work << ");";
+    h5.attr("/", "energy_audit_" + t.name + "_residual", t.residual);
+    h5.attr("/", "energy_audit_" + t.name + "_work", t.work);
+  }
+  os << " elastic " << a.internal_residual << "; dynamics " << a.dynamics_residual << "; total " << a.total() << "\n";
+  h5.attr("/", "energy_audit_elastic_residual", a.internal_residual);
+  h5.attr("/", "energy_audit_dynamics_residual", a.dynamics_residual);
+  h5.attr("/", "energy_audit_steps", double(a.steps));
+  if (!quiet) std::cerr << os.str();
 }
 
 /// The march both bench scenes share, with checkpoints: through a list of sample times,
@@ -453,11 +473,12 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   std::unique_ptr<WireContact> wire;
   if (s.wire_wire) {
     wire = std::make_unique<WireContact>(model, s.wire_contact);
-    integ.add_term(wire.get());
+    integ.add_term(wire.get(), "wire-wire");
   }
   WallContact walls(model);
   walls.add_wall(std::make_shared<TestCylinder>(sched), s.wall_contact, "cylinder");
-  integ.add_term(&walls);
+  integ.add_term(&walls, "cylinder");
+  integ.set_energy_audit(s.energy_audit);
   integ.initialize();
   if (!quiet)
     std::cerr << describe(s) << "  model: " << model.wires.size() << " wires, " << n << " nodes; cylinder "
@@ -637,6 +658,7 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   h5.attr("/", "max_kinetic_strain_ratio", max_ratio);
   write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text, "radial-force",
                      s.stent_file);
+  report_audit(integ, h5, quiet);
 
   const std::string csv = s.csv_file.empty() ? csv_path_for(opt.output) : s.csv_file;
   {
@@ -778,9 +800,10 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   std::unique_ptr<WireContact> wire;
   if (s.wire_wire) {
     wire = std::make_unique<WireContact>(model, s.wire_contact);
-    integ.add_term(wire.get());
+    integ.add_term(wire.get(), "wire-wire");
   }
   integ.set_kinematics(&clamps);
+  integ.set_energy_audit(s.energy_audit);
   integ.initialize();
   if (!quiet)
     std::cerr << "flexural-rigidity scene (SI units)\n  stent " << s.stent_file << "\n  end angle " << s.end_angle
@@ -890,6 +913,7 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   h5.attr("/", "clamp_distance", L0);
   write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text,
                      "flexural-rigidity", s.stent_file);
+  report_audit(integ, h5, quiet);
   h5.finish();
   run.finish();
   char buf[200];

@@ -62,6 +62,7 @@ struct RadialForceSettings {
   Real stretch_inertia_factor = 0;   ///< stretch-only mass scaling, MassOptions [-]; 0 = off
   IntegratorSettings integrator;
   Real checkpoint_every_wall_s = 300;///< wall-clock interval between checkpoints [s]
+  bool energy_audit = false;         ///< output.energy_audit (Integrator::set_energy_audit)
   std::string csv_file;              ///< "" = the output with extension .csv
   std::string scene_text;
 };
@@ -100,6 +101,7 @@ struct FlexuralSettings {
   Real stretch_inertia_factor = 0;   ///< stretch-only mass scaling, MassOptions [-]; 0 = off
   IntegratorSettings integrator;
   Real checkpoint_every_wall_s = 300;///< [s]
+  bool energy_audit = false;         ///< output.energy_audit
   std::string scene_text;
 };
 
