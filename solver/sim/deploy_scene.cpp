@@ -231,7 +231,9 @@ class Deployment {
   CatheterPath catheter_path() const {
     return CatheterPath(artery_.centerline(), 0.0, artery_.tangent_at(0.0));
   }
-  void set_phase(int phase);
+  /// Enter `phase`; `ended` = the previous phase just ended (its energy audit is logged),
+  /// false when a checkpoint or crimp file sets the phase.
+  void set_phase(int phase, bool ended = true);
   /// The energy audit since the run (or its restart) started, at the end of `phase`.
   void log_audit(int phase) const;
   /// The relaxation's end criterion: kinetic (scaled masses) < relax_real_kinetic_ratio x
@@ -384,8 +386,8 @@ void Deployment::build() {
   inputs_.add_file("sdf", s_.sdf_file);
 }
 
-void Deployment::set_phase(int phase) {
-  if (phase > 0 && integ_ && integ_->energy_audit_on()) log_audit(phase - 1);
+void Deployment::set_phase(int phase, bool ended) {
+  if (ended && phase > 0 && integ_ && integ_->energy_audit_on()) log_audit(phase - 1);
   phase_ = phase;
   // Catheter while any wire is inside it; artery once wires are released (inside the
   // crimped catheter the wires are > 1.5 mm from the artery wall and cannot reach it).
@@ -600,7 +602,7 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
     expect_checkpoint_inputs(r, inputs_);
   }
   integ_->load_state(r.doubles("/integrator"));
-  set_phase(static_cast<int>(sc[0]));
+  set_phase(static_cast<int>(sc[0]), false);
   s_distal_ = sc[1];
   s_proximal_ = sc[2];
   next_frame_ = static_cast<size_t>(sc[3]);
