@@ -507,11 +507,6 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     }
     return o + "}";
   };
-  // Energy balance over the run, from the first and last history rows: what the stored,
-  // kinetic and contact energies gained minus the external work plus what was dissipated
-  // (friction, contact dashpots, Rayleigh damping).  Zero for an exact integration; the
-  // relative value is against the energy that came in (the initial energy plus the
-  // external work).  null unless the history has every column.
   // The energy audit of the run (braid-sim output.energy_audit): residual by source.
   std::string audit = "null";
   if (!r.energy_audit.empty()) {
@@ -520,6 +515,11 @@ void write_summary_json(const std::string& path, const PostResult& r) {
       audit += (k ? ", " : "") + json_escape(r.energy_audit[k].first) + ": " + J(r.energy_audit[k].second);
     audit += "}}";
   }
+  // Energy balance over the run, from the first and last history rows: what the stored,
+  // kinetic and contact energies gained minus the external work plus what was dissipated
+  // (friction, contact dashpots, Rayleigh damping).  Zero for an exact integration; the
+  // relative value is against the energy that came in (the initial energy plus the
+  // external work).  null unless the history has every column.
   std::string balance = "null";
   if (hist) {
     static const char* kStored[] = {"stretch", "bend", "twist", "kinetic", "contact"};
