@@ -207,6 +207,27 @@ Real EnergyAudit::total() const {
   return r;
 }
 
+std::string EnergyAudit::describe() const {
+  std::ostringstream os;
+  os << "residual by source [J]:";
+  for (const EnergyAuditTerm& t : terms) os << " " << t.name << " " << t.residual << " (work " << t.work << ");";
+  os << " elastic " << internal_residual << " (work " << internal_work << "); dynamics " << dynamics_residual
+     << "; total " << total();
+  return os.str();
+}
+
+std::map<std::string, double> EnergyAudit::attributes() const {
+  std::map<std::string, double> a;
+  for (const EnergyAuditTerm& t : terms) {
+    a["energy_audit_" + t.name + "_residual"] = t.residual;
+    a["energy_audit_" + t.name + "_work"] = t.work;
+  }
+  a["energy_audit_elastic_residual"] = internal_residual;
+  a["energy_audit_dynamics_residual"] = dynamics_residual;
+  a["energy_audit_steps"] = double(steps);
+  return a;
+}
+
 void Integrator::set_energy_audit(bool on) {
   audit_on_ = on;
   audit_fresh_ = false;  // the committed state's per-term forces are not known yet
@@ -232,25 +253,28 @@ void Integrator::audit_ledgers(std::vector<Real>& out) const {
   out.push_back(e.damping_dissipated);
 }
 
+void Integrator::audit_restart() {
+  audit_ledgers(audit_start_);
+  audit_work_.assign(terms_.size() + 2, 0);
+  audit_steps_ = 0;
+}
+
 void Integrator::audit_step(Real h) {
   if (!audit_fresh_) return;  // restarted after the swap (step())
   const int n = model_.num_nodes();
   const size_t T = terms_.size();
   const Real h2 = Real(0.5) * h * h;
-  audit_work_.resize(T + 2, 0);
   for (int i = 0; i < n; ++i) {
     const Vec3 dx = trial_.x[i] - state_.x[i];
     const Vec3 dth = fixed_r_[i] ? Vec3(quat_log(trial_.q[i] * state_.q[i].conjugate()))
                                  : Vec3(h * state_.w[i] + h2 * alpha_[i]);
-    auto work = [&](const NodalForces& f0, const NodalForces& f1, bool tr, bool rot) {
-      Real w = 0;
-      if (tr) w += Real(0.5) * (f0.f[i] + f1.f[i]).dot(dx);
-      if (rot) w += Real(0.5) * (f0.m[i] + f1.m[i]).dot(dth);
-      return w;
-    };
-    for (size_t k = 0; k < T; ++k) audit_work_[k] += work(term_force_[k], trial_term_force_[k], true, true);
-    audit_work_[T] += work(force_, trial_force_, true, true);
-    audit_work_[T + 1] += work(force_, trial_force_, !fixed_x_[i], !fixed_r_[i]);
+    for (size_t k = 0; k < T; ++k)
+      audit_work_[k] += Real(0.5) * ((term_force_[k].f[i] + trial_term_force_[k].f[i]).dot(dx) +
+                                     (term_force_[k].m[i] + trial_term_force_[k].m[i]).dot(dth));
+    const Real wf = Real(0.5) * (force_.f[i] + trial_force_.f[i]).dot(dx);
+    const Real wm = Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
+    audit_work_[T] += wf + wm;
+    audit_work_[T + 1] += (fixed_x_[i] ? 0 : wf) + (fixed_r_[i] ? 0 : wm);
   }
   ++audit_steps_;
 }
@@ -264,15 +288,15 @@ EnergyAudit Integrator::energy_audit() const {
   std::vector<Real> now;
   audit_ledgers(now);
   auto d = [&](size_t j) { return now[j] - audit_start_[j]; };
-  Real w_terms = 0;
+  Real w_terms = 0;  // audit_work_ is sized wherever audit_start_ is set (audit_restart)
   for (size_t k = 0; k < T; ++k) {
-    const Real w = audit_work_.empty() ? 0 : audit_work_[k];
+    const Real w = audit_work_[k];
     a.terms[k].work = w;
     a.terms[k].residual = d(3 * k) + d(3 * k + 1) - d(3 * k + 2) + w;
     w_terms += w;
   }
-  const Real w_tot = audit_work_.empty() ? 0 : audit_work_[T], w_free = audit_work_.empty() ? 0 : audit_work_[T + 1];
-  a.internal_work = w_tot - w_terms;
+  const Real w_free = audit_work_[T + 1];
+  a.internal_work = audit_work_[T] - w_terms;
   a.internal_residual = d(3 * T) + a.internal_work;
   a.dynamics_residual = d(3 * T + 1) + d(3 * T + 2) - w_free;
   a.steps = audit_steps_;
@@ -363,11 +387,7 @@ void Integrator::initialize() {
   initialized_ = true;
   if (audit_on_) {
     audit_fresh_ = true;
-    if (audit_start_.empty()) {  // the audit starts here
-      audit_ledgers(audit_start_);
-      audit_work_.assign(terms_.size() + 2, 0);
-      audit_steps_ = 0;
-    }
+    if (audit_start_.empty()) audit_restart();  // the audit starts here
   }
 }
 
@@ -531,9 +551,7 @@ Real Integrator::step(Real dt_limit) {
     if (audit_on_) {
       term_force_.swap(trial_term_force_);
       if (!audit_fresh_) {  // (re)start at this state, whose per-term forces are now known
-        audit_ledgers(audit_start_);
-        audit_work_.assign(terms_.size() + 2, 0);
-        audit_steps_ = 0;
+        audit_restart();
         audit_fresh_ = true;
       }
     }

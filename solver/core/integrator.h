@@ -36,6 +36,7 @@
 #pragma once
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -119,6 +120,13 @@ struct EnergyAudit {
   Real dynamics_residual = 0;          ///< R_dyn [J]
   long steps = 0;                      ///< accepted steps since the audit started
   Real total() const;                  ///< the sum of every part's residual [J]
+  /// "residual by source [J]: <term> R (work W); ...; elastic R (work W); dynamics R;
+  /// total R", for the logs.
+  std::string describe() const;
+  /// The output attributes: energy_audit_<term>_residual / _work per term,
+  /// energy_audit_elastic_residual, energy_audit_dynamics_residual, energy_audit_steps
+  /// (braid-post reads them into summary.json).
+  std::map<std::string, double> attributes() const;
 };
 
 struct RelaxResult {
@@ -185,8 +193,10 @@ class Integrator {
   void evaluate(RodState& s, Real dt, NodalForces& out, ElementEnergies& energies, bool check = true,
                 std::vector<NodalForces>* per_term = nullptr);
   /// The audit's work sums of an accepted step from state_ to trial_ of size h (before
-  /// the swap), or its restart when the committed per-term forces are not known.
+  /// the swap); nothing while the committed per-term forces are not known.
   void audit_step(Real h);
+  /// (Re)start the audit at the current state: its ledgers, zero work, zero steps.
+  void audit_restart();
   /// The audit's ledgers at the current state: per term, then strain, kinetic, Rayleigh.
   void audit_ledgers(std::vector<Real>& out) const;
   void check_forces(const NodalForces& out, Real time) const;

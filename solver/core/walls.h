@@ -62,7 +62,6 @@ class SdfWall : public Wall {
   /// grid has L_a <= 1).  Trilinear interpolation bounds each partial derivative by L_a;
   /// the outside rule subtracts the distance to the box, which adds at most 1.
   Real lipschitz() const { return lipschitz_; }
-  SdfGrid::Normal normal_mode() const { return normal_; }
 
  private:
   struct NodeBound {

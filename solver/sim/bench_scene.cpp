@@ -239,18 +239,8 @@ void read_bench_output(const Config& cfg, S& s) {
 void report_audit(const Integrator& integ, H5Writer& h5, bool quiet) {
   if (!integ.energy_audit_on()) return;
   const EnergyAudit a = integ.energy_audit();
-  std::ostringstream os;
-  os << "braid-sim: energy audit (" << a.steps << " steps), residual by source [J]:";
-  for (const EnergyAuditTerm& t : a.terms) {
-    os << " " << t.name << " " << t.residual << " (work " << t.work << ");";
-    h5.attr("/", "energy_audit_" + t.name + "_residual", t.residual);
-    h5.attr("/", "energy_audit_" + t.name + "_work", t.work);
-  }
-  os << " elastic " << a.internal_residual << "; dynamics " << a.dynamics_residual << "; total " << a.total() << "\n";
-  h5.attr("/", "energy_audit_elastic_residual", a.internal_residual);
-  h5.attr("/", "energy_audit_dynamics_residual", a.dynamics_residual);
-  h5.attr("/", "energy_audit_steps", double(a.steps));
-  if (!quiet) std::cerr << os.str();
+  for (const auto& [name, value] : a.attributes()) h5.attr("/", name, value);
+  if (!quiet) std::cerr << "braid-sim: energy audit (" << a.steps << " steps), " << a.describe() << "\n";
 }
 
 /// The march both bench scenes share, with checkpoints: through a list of sample times,

@@ -403,10 +403,7 @@ void Deployment::log_audit(int phase) const {
   const EnergyAudit a = integ_->energy_audit();
   std::ostringstream os;
   os << "braid-sim: energy audit at the end of the " << kPhaseNames[phase] << " (" << a.steps
-     << " steps since it started), residual by source [J]:";
-  for (const EnergyAuditTerm& t : a.terms) os << " " << t.name << " " << t.residual << " (work " << t.work << ");";
-  os << " elastic " << a.internal_residual << " (work " << a.internal_work << "); dynamics " << a.dynamics_residual
-     << "; total " << a.total() << "\n";
+     << " steps since it started), " << a.describe() << "\n";
   std::cerr << os.str();
 }
 
@@ -835,16 +832,8 @@ int Deployment::run() {
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
                    {"crimp_wall_time", crimp_wall_}};
-  if (integ_->energy_audit_on()) {  // the audit since the run (or its restart) started
-    const EnergyAudit a = integ_->energy_audit();
-    for (const EnergyAuditTerm& t : a.terms) {
-      numbers["energy_audit_" + t.name + "_residual"] = t.residual;
-      numbers["energy_audit_" + t.name + "_work"] = t.work;
-    }
-    numbers["energy_audit_elastic_residual"] = a.internal_residual;
-    numbers["energy_audit_dynamics_residual"] = a.dynamics_residual;
-    numbers["energy_audit_steps"] = double(a.steps);
-  }
+  if (integ_->energy_audit_on())  // the audit since the run (or its restart) started
+    for (const auto& [name, value] : integ_->energy_audit().attributes()) numbers[name] = value;
   writer_->finish(numbers,
                   {{"scene", s_.scene_text},
                    {"scene_kind", "deployment"},
