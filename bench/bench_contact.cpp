@@ -8,15 +8,24 @@
 //   build/bench/bench_contact                       # all
 //   build/bench/bench_contact --benchmark_filter=Step
 //
+// BM_IntegratorStepAudit: the cost of the energy audit (Integrator::set_energy_audit) on
+// full integrator steps of the same braid built as a rod model, with the wire-wire
+// contacts and optionally a catheter-like cylinder around it (1 or 2 force terms), audit
+// off (the baseline) and on, in one run.
+//
 // Counters: ns_per_element = cost per element and per step (or per build); pairs =
 // candidates; contacts = active contacts; rebuild_every = steps between broad-phase
 // rebuilds for the moving variant.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cmath>
 
 #include "core/broad_phase.h"
+#include "core/integrator.h"
+#include "core/rod_builder.h"
 #include "core/segment_distance.h"
+#include "core/wall_contact.h"
 #include "core/walls.h"
 #include "core/wire_contact.h"
 
@@ -210,6 +219,54 @@ void BM_TubeWallSample(benchmark::State& st) {
       benchmark::Counter(double(st.iterations()) * b.state.x.size(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_TubeWallSample)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// Full integrator steps (fixed 1e-8 s, one thread) on the crimped braid as a rod model
+// (the paper wire, rod_model masses): wire-wire contacts, plus with st.range(1) == 2 an
+// inside cylinder 1.9 wire radii outside the mid-surface that the outer hand presses
+// into.  st.range(0) = 1 turns the energy audit on.  A fixed number of steps, so both
+// variants follow the same trajectory (the audit changes no force: bitwise the same run).
+void BM_IntegratorStepAudit(benchmark::State& st) {
+  omp_set_num_threads(1);
+  const bool audit = st.range(0) == 1;
+  const int terms = int(st.range(1));
+  const Real R = 0.35e-3, r = 0.02e-3, l = 0.15e-3;
+  std::vector<WireInput> wires;
+  for (int hand : {+1, -1}) {
+    const Real Rh = R + hand * 0.95 * r, pitch = 2 * M_PI * Rh;  // 45 deg
+    const Real turns = 200 * l / (std::sqrt(2.0) * pitch);
+    for (int k = 0; k < 12; ++k) {
+      WireInput w;
+      w.reference = helix_wire(Vec3::Zero(), Rh, hand * pitch, turns, 200, 2 * M_PI * k / 12);
+      w.current = w.reference;
+      w.hand = hand;
+      wires.push_back(w);
+    }
+  }
+  RodState state;
+  const RodModel model = rod_model({circular_section(2 * r, 225e9, 98e9, 9130)}, wires, {}, state);
+  WireContact ww(model, WireContactParams());
+  WallContact wall(model);
+  wall.add_wall(std::make_shared<CylinderWall>(Vec3::Zero(), Vec3::UnitZ(), R + 1.9 * r, CylinderWall::Side::kInside),
+                default_catheter_contact(), "cylinder");
+  IntegratorSettings set;
+  set.mode = IntegratorSettings::Mode::kFixed;
+  set.dt = 1e-8;
+  Integrator integ(model, state, set);
+  integ.add_term(&ww);
+  if (terms == 2) integ.add_term(&wall);
+  integ.set_energy_audit(audit);
+  integ.initialize();
+  for (auto _ : st) integ.step();
+  if (audit) st.counters["audit_total_J"] = integ.energy_audit().total();
+  st.SetLabel(audit ? "audit on" : "audit off");
+  st.counters["ns_per_element"] =
+      benchmark::Counter(double(st.iterations()) * model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_IntegratorStepAudit)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"audit", "terms"})
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(3000);
 
 }  // namespace
 

@@ -210,7 +210,11 @@ Real EnergyAudit::total() const {
 std::string EnergyAudit::describe() const {
   std::ostringstream os;
   os << "residual by source [J]:";
-  for (const EnergyAuditTerm& t : terms) os << " " << t.name << " " << t.residual << " (work " << t.work << ");";
+  for (const EnergyAuditTerm& t : terms) {
+    os << " " << t.name << " " << t.residual << " (work " << t.work;
+    if (t.weight_work != 0) os << ", pair weights " << t.weight_work;
+    os << ");";
+  }
   os << " elastic " << internal_residual << " (work " << internal_work << "); dynamics " << dynamics_residual
      << "; total " << total();
   return os.str();
@@ -221,6 +225,7 @@ std::map<std::string, double> EnergyAudit::attributes() const {
   for (const EnergyAuditTerm& t : terms) {
     a["energy_audit_" + t.name + "_residual"] = t.residual;
     a["energy_audit_" + t.name + "_work"] = t.work;
+    a["energy_audit_" + t.name + "_weight_work"] = t.weight_work;
   }
   a["energy_audit_elastic_residual"] = internal_residual;
   a["energy_audit_dynamics_residual"] = dynamics_residual;
@@ -246,6 +251,7 @@ void Integrator::audit_ledgers(std::vector<Real>& out) const {
     out.push_back(e.strain() + e.kinetic + e.contact);
     out.push_back(e.friction_dissipated + e.contact_damping_dissipated + e.damping_dissipated);
     out.push_back(e.external_work);
+    out.push_back(e.weight_work);
   }
   const EnergyTally e = energies();
   out.push_back(e.strain());
@@ -292,13 +298,14 @@ EnergyAudit Integrator::energy_audit() const {
   for (size_t k = 0; k < T; ++k) {
     const Real w = audit_work_[k];
     a.terms[k].work = w;
-    a.terms[k].residual = d(3 * k) + d(3 * k + 1) - d(3 * k + 2) + w;
+    a.terms[k].residual = d(4 * k) + d(4 * k + 1) - d(4 * k + 2) + w;
+    a.terms[k].weight_work = d(4 * k + 3);
     w_terms += w;
   }
   const Real w_free = audit_work_[T + 1];
   a.internal_work = audit_work_[T] - w_terms;
-  a.internal_residual = d(3 * T) + a.internal_work;
-  a.dynamics_residual = d(3 * T + 1) + d(3 * T + 2) - w_free;
+  a.internal_residual = d(4 * T) + a.internal_work;
+  a.dynamics_residual = d(4 * T + 1) + d(4 * T + 2) - w_free;
   a.steps = audit_steps_;
   return a;
 }

@@ -132,7 +132,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   const int P = static_cast<int>(pairs.size());
   const ContactParams& cp = p_.contact;
   const bool fric = cp.has_friction();
-  if (fric && (rebuilt || remap_ || hist_of_.size() != pairs.size())) remap(pairs);
+  if (rebuilt || remap_ || hist_of_.size() != pairs.size()) remap(pairs);
   slots_.resize(P);
   if (record_) points_.resize(P);
   recorded_ = record_;
@@ -181,7 +181,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     }
     const Real ma = (1 - sc.s) * m.node_mass[a0] + sc.s * m.node_mass[a1];
     const Real mb = (1 - sc.t) * m.node_mass[b0] + sc.t * m.node_mass[b1];
-    const Real k_n = cp.k_n > 0 ? cp.k_n : cp.stiffness_fraction * 0.5 * (elem_k_[a] + elem_k_[b]);
+    const Real k_n = pair_k_n(a, b);
     ContactCoefficients c = contact_coefficients(cp, k_n, ma * mb / (ma + mb), zeta_);
     c.k_n *= w;
     c.eta_n *= w;
@@ -189,10 +189,18 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     c.eta_t *= w;
     const Vec3 va = (1 - sc.s) * s.v[a0] + sc.s * s.v[a1];
     const Vec3 vb = (1 - sc.t) * s.v[b0] + sc.t * s.v[b1];
+    const Hist* h = hist_of_[k] >= 0 ? &hist_[hist_of_[k]] : nullptr;
     Vec3 xi_old = Vec3::Zero();
-    if (fric && hist_of_[k] >= 0) xi_old = hist_[hist_of_[k]].xi;
+    if (fric && h) xi_old = h->xi;
     ContactResult r;
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
+    Real weight_work = 0;  // wire_contact.h: the weights' change under load since the last commit
+    if (!h) {  // a new pair: from weight 0 at its penetration
+      weight_work = Real(0.5) * k_n * delta * delta * w;
+    } else if (h->w >= 0) {
+      weight_work = Real(0.25) * k_n * (h->delta * h->delta + delta * delta) * (w - h->w);
+      if (fric) weight_work += Real(0.5) * c.k_t * xi_old.squaredNorm() - h->energy;
+    }
     active_[k] = 1;
     Slot& sl = slots_[k];
     sl.force = r.force;
@@ -207,6 +215,9 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.elastic = r.elastic_energy;
     sl.damping = r.damping_work;
     sl.friction = r.friction_work;
+    sl.w = w;
+    sl.delta = delta;
+    sl.weight_work = weight_work;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
   // The pairs in contact, in increasing k, listed without a branch (whether a candidate
@@ -219,7 +230,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   }
   in_contact_.resize(n_in);
   // Ordered gather.
-  Real el = 0, dd = 0, df = 0;
+  Real el = 0, dd = 0, df = 0, dw = 0;
   for (const int k : in_contact_) {
     const Slot& sl = slots_[k];
     const Vec3& F = sl.force;
@@ -230,10 +241,12 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     el += sl.elastic;
     dd += sl.damping;
     df += sl.friction;
+    dw += sl.weight_work;
   }
   elastic_staged_ = el;
   d_damping_ = dd;
   d_friction_ = df;
+  d_weight_work_ = dw;
   staged_ = true;
 }
 
@@ -241,7 +254,7 @@ void WireContact::commit() {
   if (!staged_) return;  // nothing evaluated since the last commit or restart
   staged_ = false;
   Real released = 0;
-  if (p_.contact.has_friction()) {
+  {
     // The pairs of the last accumulate(): the list only changes inside accumulate().
     const std::vector<ElementPair>& pairs = bp_.pairs();
     if (pairs.size() != active_.size()) throw std::logic_error("wire contact: commit without a matching accumulate");
@@ -249,27 +262,34 @@ void WireContact::commit() {
     next.clear();
     std::fill(hist_of_.begin(), hist_of_.end(), -1);
     for (const int k : in_contact_) {
+      const Slot& sl = slots_[k];
       hist_of_[k] = static_cast<int>(next.size());
-      next.push_back(Hist{key(pairs[k].first, pairs[k].second), slots_[k].xi, slots_[k].e_t});
+      next.push_back(Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta});
     }
-    // Springs of pairs that separated: their energy is dissipated.
+    // Pairs that left: their friction spring's energy is dissipated (0 without friction),
+    // and their weight goes to 0 at their last penetration (wire_contact.h).
     size_t j = 0;
     for (const Hist& h : hist_) {
       while (j < next.size() && next[j].key < h.key) ++j;
-      if (j == next.size() || next[j].key != h.key) released += h.energy;
+      if (j == next.size() || next[j].key != h.key) {
+        released += h.energy;
+        if (h.w > 0) d_weight_work_ -= Real(0.5) * pair_k_n(h.key) * h.delta * h.delta * h.w;
+      }
     }
     hist_.swap(next);
   }
   damping_ += d_damping_;
   friction_ += d_friction_ + released;
+  weight_work_ += d_weight_work_;
   elastic_ = elastic_staged_;
-  d_damping_ = d_friction_ = 0;
+  d_damping_ = d_friction_ = d_weight_work_ = 0;
 }
 
 void WireContact::add_energies(EnergyTally& t) const {
   t.contact += elastic_;
   t.contact_damping_dissipated += damping_;
   t.friction_dissipated += friction_;
+  t.weight_work += weight_work_;
 }
 
 std::vector<WireContactPoint> WireContact::contacts() const {
@@ -281,25 +301,33 @@ std::vector<WireContactPoint> WireContact::contacts() const {
   return out;
 }
 
-// Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy)].
-// Keys are < 2^53 for any model below ~9e7 elements, so they are exact as doubles.
+// Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy, w,
+// delta), then weight_work].  Keys are < 2^53 for any model below ~9e7 elements, so they
+// are exact as doubles.  The layout before the weights (H x 5 values, no weight_work) still
+// loads: its pairs' weights are unknown and book no weight work at the next step.
 void WireContact::save_state(std::vector<Real>& out) const {
   out.insert(out.end(), {damping_, friction_, elastic_, static_cast<Real>(hist_.size())});
-  for (const Hist& h : hist_) out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy});
+  for (const Hist& h : hist_)
+    out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy, h.w, h.delta});
+  out.push_back(weight_work_);
 }
 
 void WireContact::load_state(const std::vector<Real>& in) {
   if (in.size() < 4) throw InputError("wire contact: checkpoint state too short");
   const size_t H = static_cast<size_t>(in[3]);
-  if (in.size() != 4 + 5 * H) throw InputError("wire contact: checkpoint state has the wrong size");
+  const bool weights = in.size() == 4 + 7 * H + 1;
+  if (!weights && in.size() != 4 + 5 * H) throw InputError("wire contact: checkpoint state has the wrong size");
+  const size_t stride = weights ? 7 : 5;
   damping_ = in[0];
   friction_ = in[1];
   elastic_ = in[2];
-  d_damping_ = d_friction_ = 0;
+  weight_work_ = weights ? in.back() : 0;
+  d_damping_ = d_friction_ = d_weight_work_ = 0;
   hist_.resize(H);
   for (size_t i = 0; i < H; ++i) {
-    const Real* p = &in[4 + 5 * i];
-    hist_[i] = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4]};
+    const Real* p = &in[4 + stride * i];
+    hist_[i] = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4], weights ? p[5] : Real(-1),
+                    weights ? p[6] : Real(0)};
   }
   slots_.clear();
   points_.clear();

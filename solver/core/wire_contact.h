@@ -36,6 +36,15 @@
 //
 // Friction history: one tangential spring per element pair in contact, keyed by (a, b),
 // staged in accumulate(), made permanent in commit(), dropped when the pair separates.
+// The same record keeps the pair's weight and penetration (with or without friction):
+// a weight that changes while the pair is loaded changes the stored energy 1/2 w k delta^2
+// (+ 1/2 w k_t |xi|^2) without a force doing that work (the force is k w delta n, not the
+// gradient of the energy), which EnergyTally::weight_work books per step over the pairs
+// in contact: 1/4 k (delta_n^2 + delta_n+1^2)(w_n+1 - w_n) (trapezoid) + 1/2 (w_n+1 -
+// w_n) k_t |xi_n|^2 (exact: the spring's ledger is evaluated at xi_n), with w = 0 for a
+// pair out of contact and delta held across the step it enters or leaves: a pair that
+// enters or leaves through its weight (a share that goes to 0 at delta > 0) is booked like
+// any weight change; one that does through delta = 0 books ~1/2 w k (v h)^2, negligible.
 // Threads: OpenMP over candidate pairs writing per-pair slots; the nodal gather and the
 // energy sums run in pair order, so results are bitwise identical for any thread count
 // and do not depend on when the candidate list was rebuilt.
@@ -100,7 +109,7 @@ class WireContact : public ForceTerm {
   /// Active contacts of the last accumulate() (staged), in pair order; needs
   /// record_contacts(true) before that accumulate() (std::logic_error otherwise).
   std::vector<WireContactPoint> contacts() const;
-  /// Committed friction springs (sorted by pair).
+  /// Committed pair records (friction spring, weight, penetration; sorted by pair).
   size_t history_size() const { return hist_.size(); }
 
  private:
@@ -108,6 +117,8 @@ class WireContact : public ForceTerm {
     uint64_t key = 0;
     Vec3 xi = Vec3::Zero();
     Real energy = 0;  // 1/2 k_t |xi|^2 [J]
+    Real w = -1;      // pair weight (-1: unknown, a checkpoint of the layout before it)
+    Real delta = 0;   // penetration [m]
   };
   // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
   // (force, parameters, nodes and elastic energy fill the first 64 bytes); the
@@ -119,8 +130,17 @@ class WireContact : public ForceTerm {
     Real elastic = 0, damping = 0, friction = 0;
     Vec3 xi = Vec3::Zero();
     Real e_t = 0;
+    Real w = 0, delta = 0, weight_work = 0;
   };
   uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
+  /// The pair's k_n before its weight [N/m].
+  Real pair_k_n(int a, int b) const {
+    return p_.contact.k_n > 0 ? p_.contact.k_n : p_.contact.stiffness_fraction * Real(0.5) * (elem_k_[a] + elem_k_[b]);
+  }
+  Real pair_k_n(uint64_t key) const {
+    const uint64_t E = uint64_t(num_elements_);
+    return pair_k_n(int(key / E), int(key % E));
+  }
   /// Weight of element e's side of the pair (e, o) near e's end nodes (wire_contact.cpp).
   Real near_node_weight(const RodModel& m, const RodState& s, int e, int o, Real u, Real delta, const Vec3& q,
                         bool e_first) const;
@@ -143,8 +163,8 @@ class WireContact : public ForceTerm {
   bool remap_ = true;                  // hist_of_ must be rebuilt before use
   std::vector<Hist> hist_;  // committed, sorted by key
   std::vector<Hist> next_;  // commit() scratch
-  Real damping_ = 0, friction_ = 0, elastic_ = 0;
-  Real d_damping_ = 0, d_friction_ = 0, elastic_staged_ = 0;
+  Real damping_ = 0, friction_ = 0, elastic_ = 0, weight_work_ = 0;
+  Real d_damping_ = 0, d_friction_ = 0, d_weight_work_ = 0, elastic_staged_ = 0;
   bool staged_ = false;  // an accumulate() since the last commit()/load_state()
 };
 

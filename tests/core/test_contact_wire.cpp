@@ -2,7 +2,8 @@
 // also when the crossing sits on a shared node of one or both rods: no double counting),
 // parallel rods along their length (constant total force whatever the node offset,
 // continuous nodal forces, steady friction while sliding), history staging and release,
-// checkpoint round trip, bitwise independence of thread count and candidate list.
+// checkpoint round trip, bitwise independence of thread count and candidate list, the
+// pair weights' energy.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -10,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/errors.h"
 #include "core/wire_contact.h"
 #include "test_contact_util.h"
 
@@ -369,6 +371,89 @@ TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
   EXPECT_LT(c.back().x(), b.back().x());  // the filtered list is shorter
 }
 
+// The pair weights' energy (EnergyTally::weight_work): rod B has a valley at its node 5
+// (h = 10 um deep, a 3.8 degree kink: near the node two of its elements share the
+// contact by the weight rule, and their penetrations differ).  Rod A, across B, is driven
+// along B over the node, following the valley at a gap that widens, in N steps; B is
+// held.  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work of
+// the contact forces on the rods) is then the weights' work plus a quadrature error:
+// R - weight_work falls with the step, R does not.  Without dashpots (restitution 1),
+// frictionless (measured: R - weight_work 1e-4 of R at N = 1000, 17x smaller than at 250)
+// and with friction.
+struct WeightLedger {
+  Real residual = 0, weight_work = 0, stored_max = 0;
+};
+WeightLedger slide_over_kink(int N, Real mu) {
+  const Real d0 = 5e-7, h = 1e-5, dt = 1e-6, half = 1e-5;  // A's path: y in [-half, half]
+  WireContactParams wp;
+  wp.contact.restitution = 1;
+  wp.contact.mu_stick = mu;
+  auto a_shift = [&](Real q) {  // A's offset at path parameter q in [0, 1]
+    const Real y = half * (2 * q - 1);
+    return Vec3(0, y, -h * (1 - std::abs(y) / kL) + 2e-7 * q);
+  };
+  Scene sc;
+  const Vec3 a0(-4.5 * kL, 0, 2 * kR - d0), a1(5.5 * kL, 0, 2 * kR - d0);
+  braid::testing::add_straight(sc, a0 + a_shift(0), a1 + a_shift(0), 10);
+  std::vector<Vec3> pb;
+  for (int i = 0; i <= 10; ++i) pb.push_back(Vec3(0, (i - 5) * kL, i == 5 ? -h : 0));
+  braid::testing::add_wire(sc, pb);
+  const int nA = sc.model.wires[0].node_count, n = sc.model.num_nodes();
+  std::vector<Vec3> rest(sc.state.x.begin(), sc.state.x.begin() + nA);
+  for (Vec3& x : rest) x -= a_shift(0);
+  WireContact wc(sc.model, wp);
+  NodalForces f0, f1;
+  f0.reset(n);
+  wc.accumulate(sc.model, sc.state, dt, f0);
+  wc.commit();
+  EnergyTally e0;
+  wc.add_energies(e0);
+  WeightLedger out;
+  Real work = 0;
+  for (int step = 1; step <= N; ++step) {
+    std::vector<Vec3> dx(n, Vec3::Zero());
+    for (int i = 0; i < nA; ++i) {
+      const Vec3 x = rest[i] + a_shift(Real(step) / N);
+      dx[i] = x - sc.state.x[i];
+      sc.state.v[i] = dx[i] / dt;
+      sc.state.x[i] = x;
+    }
+    f1.reset(n);
+    wc.accumulate(sc.model, sc.state, dt, f1);
+    wc.commit();
+    for (int i = 0; i < n; ++i) work += 0.5 * (f0.f[i] + f1.f[i]).dot(dx[i]);
+    std::swap(f0, f1);
+    EnergyTally e;
+    wc.add_energies(e);
+    out.stored_max = std::max(out.stored_max, e.contact);
+  }
+  EnergyTally e1;
+  wc.add_energies(e1);
+  out.residual = (e1.contact - e0.contact) + (e1.friction_dissipated - e0.friction_dissipated) +
+                 (e1.contact_damping_dissipated - e0.contact_damping_dissipated) + work;
+  out.weight_work = e1.weight_work - e0.weight_work;
+  return out;
+}
+
+TEST(WireContact, PairWeightWorkIsTheLedgersResidual) {
+  for (Real mu : {0.0, 0.8}) {
+    const WeightLedger c = slide_over_kink(250, mu), f = slide_over_kink(1000, mu);
+    const Real rc = c.residual - c.weight_work, rf = f.residual - f.weight_work;
+    std::printf("[measured] mu %.1f: residual %.4g / %.4g J, weight work %.4g / %.4g J, rest %.3g / %.3g J "
+                "(N 250 / 1000; max stored %.3g J)\n",
+                mu, c.residual, f.residual, c.weight_work, f.weight_work, rc, rf, f.stored_max);
+    EXPECT_GT(std::abs(f.weight_work), 5e-3 * f.stored_max) << "mu " << mu;  // the weights do change under load
+    if (mu == 0) {  // the residual is the weights' work, up to the trapezoid's O(h^2)
+      EXPECT_NEAR(f.weight_work, c.weight_work, 2e-3 * std::abs(f.weight_work));
+      EXPECT_LT(std::abs(rf), 1e-3 * std::abs(f.residual));
+      EXPECT_GT(std::abs(rc), 10 * std::abs(rf));
+    } else {  // the slip's one-point booking leaves an O(h) rest
+      EXPECT_NEAR(f.weight_work, c.weight_work, 0.15 * std::abs(f.weight_work));
+      EXPECT_GT(std::abs(rc), 3 * std::abs(rf));
+    }
+  }
+}
+
 TEST(WireContact, CheckpointRoundTripIsBitwise) {
   Scene sc = jumble(9);
   WireContact a(sc.model, WireContactParams());
@@ -397,6 +482,42 @@ TEST(WireContact, CheckpointRoundTripIsBitwise) {
   a.save_state(sa);
   b.save_state(sb);
   EXPECT_EQ(sa, sb);
+}
+
+// A checkpoint written before the pair records kept the weights (H x 5 values, no
+// weight work at the end) still loads: same springs, same forces; its pairs book no
+// weight work at the first step (their previous weight is unknown).
+TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
+  Scene sc = jumble(9);
+  WireContact a(sc.model, WireContactParams());
+  NodalForces f;
+  for (int s = 0; s < 5; ++s) {
+    f.reset(sc.model.num_nodes());
+    a.accumulate(sc.model, sc.state, 1e-8, f);
+    a.commit();
+  }
+  std::vector<Real> st;
+  a.save_state(st);
+  const size_t H = a.history_size();
+  ASSERT_GT(H, 0u);
+  ASSERT_EQ(st.size(), 4 + 7 * H + 1);
+  std::vector<Real> old(st.begin(), st.begin() + 4);
+  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 7 * i, st.begin() + 4 + 7 * i + 5);
+  WireContact b(sc.model, WireContactParams());
+  b.load_state(old);
+  EXPECT_EQ(b.history_size(), H);
+  NodalForces fa, fb;
+  fa.reset(sc.model.num_nodes());
+  fb.reset(sc.model.num_nodes());
+  a.accumulate(sc.model, sc.state, 1e-8, fa);
+  b.accumulate(sc.model, sc.state, 1e-8, fb);
+  EXPECT_EQ(fa.f, fb.f);
+  b.commit();
+  EnergyTally e;
+  b.add_energies(e);
+  EXPECT_EQ(e.weight_work, 0);
+  old.pop_back();  // neither layout
+  EXPECT_THROW(b.load_state(old), InputError);
 }
 
 TEST(WireContact, NeighboursOfTheSameWireNeverTouch) {
