@@ -101,6 +101,8 @@ void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, cons
   out.f_n = f_n;
   out.force = f_n * n;
   out.damping_work = (f_n - f_el) * delta_dot * dt;
+  out.f_damp = f_n - f_el;
+  out.f_t.setZero();
   out.elastic_energy = 0.5 * c.k_n * delta * delta;
   out.slipping = false;
   out.friction_work = 0;
@@ -126,11 +128,19 @@ void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, cons
     }
     const Real e_new = 0.5 * c.k_t * xi_new.squaredNorm();
     out.xi = xi_new;
+    out.f_t = ft;
     out.force += ft;
     out.elastic_energy += e_new;
     out.friction_work = -ft.dot(vt) * dt - (e_new - e_old);
   }
   out.work_on_pair = out.force.dot(v_rel) * dt;
+}
+
+void trapezoid_dissipation(const Vec3& n, const Vec3& v_rel, Real dt, Real f_damp_prev, const Vec3& f_t_prev,
+                           ContactResult& out) {
+  const Real vn = v_rel.dot(n);
+  out.damping_work += Real(0.5) * (f_damp_prev - out.f_damp) * (-vn) * dt;
+  out.friction_work += Real(0.5) * (out.f_t - f_t_prev).dot(v_rel - vn * n) * dt;
 }
 
 }  // namespace braid

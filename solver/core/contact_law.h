@@ -93,6 +93,8 @@ struct ContactResult {
   Real damping_work = 0;       ///< energy dissipated by the normal dashpot over dt [J] (>= 0)
   Real friction_work = 0;      ///< energy dissipated by friction over dt [J]
   Real work_on_pair = 0;       ///< force . v_rel dt: work of the contact force on the relative motion [J]
+  Real f_damp = 0;             ///< the normal dashpot's part of f_n, f_n - k_n delta (after the release clamp) [N]
+  Vec3 f_t = Vec3::Zero();     ///< tangential force on A [N]
 };
 
 /// Evaluate the law for penetration delta > 0 [m], unit normal n, relative velocity v_rel
@@ -105,5 +107,16 @@ struct ContactResult {
 /// pushes with k_n delta g along the unit normal, the exact gradient of that energy.
 void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
                    const Vec3& xi_old, bool friction, Real dt, ContactResult& out, Real elastic_scale = 1);
+
+/// Rebook `out`'s dissipations (from contact_force with the same n, v_rel, dt) by the
+/// trapezoidal rule over the step, from the pair's dashpot force and tangential force at
+/// its start (0 for a pair that was not in contact):
+///   damping_work  = 1/2 (f_damp_prev + f_damp) delta_dot dt
+///   friction_work = -1/2 (f_t_prev + f_t) . v_t dt - (1/2 k_t |xi|^2 - 1/2 k_t |xi_old|^2)
+/// The one-point rule of contact_force books F_n+1 . v dt, an O(h) error over a run
+/// against the trapezoidal work of the same forces (the energy audit's); this one is
+/// O(h^2), and a stick spring's ledger is then exact (no 1/2 k_t |dxi|^2 per step).
+void trapezoid_dissipation(const Vec3& n, const Vec3& v_rel, Real dt, Real f_damp_prev, const Vec3& f_t_prev,
+                           ContactResult& out);
 
 }  // namespace braid

@@ -43,6 +43,14 @@ int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams&
     e.xi_staged.assign(n_, Vec3::Zero());
   }
   e.fn_staged.assign(n_, 0);
+  e.fd.assign(n_, 0);
+  e.fd_staged.assign(n_, 0);
+  e.f.assign(n_, Vec3::Zero());
+  e.f_staged.assign(n_, Vec3::Zero());
+  if (p.has_friction()) {
+    e.ft.assign(n_, Vec3::Zero());
+    e.ft_staged.assign(n_, Vec3::Zero());
+  }
   walls_.push_back(std::move(e));
   return static_cast<int>(walls_.size()) - 1;
 }
@@ -57,6 +65,9 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       Real* sc = &scratch_[4 * size_t(i)];
       sc[0] = sc[1] = sc[2] = sc[3] = 0;
       w.fn_staged[i] = 0;
+      w.fd_staged[i] = 0;
+      w.f_staged[i].setZero();
+      if (fric) w.ft_staged[i].setZero();
       WallSample ws;
       const bool acts = w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws);
       const Real delta = acts ? radius_[i] - ws.distance : -1;
@@ -70,14 +81,21 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       }
       const ContactCoefficients c = contact_coefficients(w.params, w.k_n[i], mass_[i], w.zeta);
       ContactResult r;
-      contact_force(c, ws.normal, delta, s.v[i] - ws.velocity, fric ? w.xi[i] : zero, fric, dt, r, ws.gradient_norm);
+      const Vec3 v_rel = s.v[i] - ws.velocity;
+      contact_force(c, ws.normal, delta, v_rel, fric ? w.xi[i] : zero, fric, dt, r, ws.gradient_norm);
+      trapezoid_dissipation(ws.normal, v_rel, dt, w.fd[i], fric ? w.ft[i] : zero, r);
       out.f[i] += r.force;
-      if (fric) w.xi_staged[i] = r.xi;
+      if (fric) {
+        w.xi_staged[i] = r.xi;
+        w.ft_staged[i] = r.f_t;
+      }
       w.fn_staged[i] = r.f_n;
+      w.fd_staged[i] = r.f_damp;
+      w.f_staged[i] = r.force;
       sc[0] = r.elastic_energy;
       sc[1] = r.damping_work;
       sc[2] = r.friction_work;
-      sc[3] = r.force.dot(ws.velocity) * dt;
+      sc[3] = Real(0.5) * (w.f[i] + r.force).dot(ws.velocity) * dt;
     }
     Real el = 0, dd = 0, df = 0, de = 0, fn = 0;
     for (int i = 0; i < n_; ++i) {
@@ -104,7 +122,14 @@ void WallContact::commit() {
     w.external += w.d_external;
     w.elastic = w.elastic_staged;
     w.d_damping = w.d_friction = w.d_external = 0;
-    if (w.params.has_friction() && w.staged) w.xi.swap(w.xi_staged);
+    if (w.staged) {
+      w.fd.swap(w.fd_staged);
+      w.f.swap(w.f_staged);
+      if (w.params.has_friction()) {
+        w.xi.swap(w.xi_staged);
+        w.ft.swap(w.ft_staged);
+      }
+    }
     w.staged = false;
   }
 }
@@ -128,19 +153,32 @@ const std::vector<Vec3>& WallContact::tangential_spring(int wall) const { return
 
 Real WallContact::node_stiffness(int node, int wall) const { return walls_.at(wall).k_n.at(node); }
 
-// Layout: per wall [damping, friction, external, elastic, (xi x 3N if friction)].
+// Layout: per wall [damping, friction, external, elastic, (xi x 3N if friction), fd x N,
+// f x 3N, (ft x 3N if friction)].  The layout before the trapezoidal booking (without
+// fd, f, ft) still loads, with those forces 0: one step of one-point booking.
 void WallContact::save_state(std::vector<Real>& out) const {
   for (const Entry& w : walls_) {
     out.insert(out.end(), {w.damping, w.friction, w.external, w.elastic});
     for (const Vec3& x : w.xi) out.insert(out.end(), {x.x(), x.y(), x.z()});
+    out.insert(out.end(), w.fd.begin(), w.fd.end());
+    for (const Vec3& x : w.f) out.insert(out.end(), {x.x(), x.y(), x.z()});
+    for (const Vec3& x : w.ft) out.insert(out.end(), {x.x(), x.y(), x.z()});
   }
 }
 
 void WallContact::load_state(const std::vector<Real>& in) {
-  size_t need = 0;
-  for (const Entry& w : walls_) need += 4 + 3 * w.xi.size();
-  if (in.size() != need) throw InputError("wall contact: checkpoint state has the wrong size");
+  size_t old_size = 0, need = 0;
+  for (const Entry& w : walls_) {
+    old_size += 4 + 3 * w.xi.size();
+    need += 4 + 3 * w.xi.size() + 4 * w.fd.size() + 3 * w.ft.size();
+  }
+  const bool forces = in.size() == need;
+  if (!forces && in.size() != old_size) throw InputError("wall contact: checkpoint state has the wrong size");
   size_t k = 0;
+  auto vec = [&](Vec3& x) {
+    x = Vec3(in[k], in[k + 1], in[k + 2]);
+    k += 3;
+  };
   for (Entry& w : walls_) {
     w.damping = in[k++];
     w.friction = in[k++];
@@ -148,11 +186,17 @@ void WallContact::load_state(const std::vector<Real>& in) {
     w.elastic = in[k++];
     w.elastic_staged = w.elastic;
     w.d_damping = w.d_friction = w.d_external = 0;
-    for (Vec3& x : w.xi) {
-      x = Vec3(in[k], in[k + 1], in[k + 2]);
-      k += 3;
-    }
+    for (Vec3& x : w.xi) vec(x);
     w.xi_staged = w.xi;
+    if (forces) {
+      for (Real& x : w.fd) x = in[k++];
+      for (Vec3& x : w.f) vec(x);
+      for (Vec3& x : w.ft) vec(x);
+    } else {
+      std::fill(w.fd.begin(), w.fd.end(), Real(0));
+      std::fill(w.f.begin(), w.f.end(), Vec3(Vec3::Zero()));
+      std::fill(w.ft.begin(), w.ft.end(), Vec3(Vec3::Zero()));
+    }
     w.staged = false;
   }
 }

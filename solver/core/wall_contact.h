@@ -12,7 +12,9 @@
 // made permanent by commit(); it is reset when the node leaves the wall (its stored
 // energy is booked as friction dissipation).
 // Energies: contact = sum 1/2 k_n delta^2 + 1/2 k_t |xi|^2; damping and friction
-// dissipation as in contact_law.h; external_work += force . v_wall dt (moving walls).
+// dissipation by the trapezoidal rule over each step (trapezoid_dissipation in
+// contact_law.h, from the node's committed dashpot and tangential forces); external_work
+// += 1/2 (F_n + F_n+1) . v_wall dt (moving walls), likewise.
 // Threads: OpenMP over nodes, each node owns its slot; sums are gathered in node order,
 // so results do not depend on the thread count.
 #pragma once
@@ -60,6 +62,11 @@ class WallContact : public ForceTerm {
     std::vector<Real> k_n;                 // per node [N/m]
     std::vector<Vec3> xi, xi_staged;       // per node, friction only
     std::vector<Real> fn_staged;           // per node [N]
+    // Per node, committed and staged: the dashpot's part of f_n, the tangential force and
+    // the total force at the end of the step, for the trapezoidal dissipation and wall work.
+    std::vector<Real> fd, fd_staged;       // [N]
+    std::vector<Vec3> ft, ft_staged;       // [N] (friction only)
+    std::vector<Vec3> f, f_staged;         // [N]
     Real fn_sum_staged = 0;                // their sum, in node order [N]
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;

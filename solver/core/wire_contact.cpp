@@ -194,6 +194,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     if (fric && h) xi_old = h->xi;
     ContactResult r;
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
+    trapezoid_dissipation(n, va - vb, dt, h ? h->f_damp : Real(0), h ? h->f_t : Vec3(Vec3::Zero()), r);
     Real weight_work = 0;  // wire_contact.h: the weights' change under load since the last commit
     if (!h) {  // a new pair: from weight 0 at its penetration
       weight_work = Real(0.5) * k_n * delta * delta * w;
@@ -218,6 +219,8 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.w = w;
     sl.delta = delta;
     sl.weight_work = weight_work;
+    sl.f_damp = r.f_damp;
+    sl.f_t = r.f_t;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
   // The pairs in contact, in increasing k, listed without a branch (whether a candidate
@@ -264,7 +267,7 @@ void WireContact::commit() {
     for (const int k : in_contact_) {
       const Slot& sl = slots_[k];
       hist_of_[k] = static_cast<int>(next.size());
-      next.push_back(Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta});
+      next.push_back(Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t});
     }
     // Pairs that left: their friction spring's energy is dissipated (0 without friction),
     // and their weight goes to 0 at their last penetration (wire_contact.h).
@@ -302,32 +305,45 @@ std::vector<WireContactPoint> WireContact::contacts() const {
 }
 
 // Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy, w,
-// delta), then weight_work].  Keys are < 2^53 for any model below ~9e7 elements, so they
-// are exact as doubles.  The layout before the weights (H x 5 values, no weight_work) still
-// loads: its pairs' weights are unknown and book no weight work at the next step.
+// delta, f_damp, f_t.x, f_t.y, f_t.z), then weight_work].  Keys are < 2^53 for any model
+// below ~9e7 elements, so they are exact as doubles.  The layout before the pair records
+// kept weights and forces (H x 5 values, no weight_work) still loads: its pairs' weights
+// are unknown (no weight work at the next step) and their forces 0 (one-point
+// dissipation for that step).
+namespace {
+constexpr size_t kHistValues = 11, kHistValuesV1 = 5;
+}
+
 void WireContact::save_state(std::vector<Real>& out) const {
   out.insert(out.end(), {damping_, friction_, elastic_, static_cast<Real>(hist_.size())});
   for (const Hist& h : hist_)
-    out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy, h.w, h.delta});
+    out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy, h.w, h.delta, h.f_damp,
+                           h.f_t.x(), h.f_t.y(), h.f_t.z()});
   out.push_back(weight_work_);
 }
 
 void WireContact::load_state(const std::vector<Real>& in) {
   if (in.size() < 4) throw InputError("wire contact: checkpoint state too short");
   const size_t H = static_cast<size_t>(in[3]);
-  const bool weights = in.size() == 4 + 7 * H + 1;
-  if (!weights && in.size() != 4 + 5 * H) throw InputError("wire contact: checkpoint state has the wrong size");
-  const size_t stride = weights ? 7 : 5;
+  const bool current = in.size() == 4 + kHistValues * H + 1;
+  if (!current && in.size() != 4 + kHistValuesV1 * H) throw InputError("wire contact: checkpoint state has the wrong size");
+  const size_t stride = current ? kHistValues : kHistValuesV1;
   damping_ = in[0];
   friction_ = in[1];
   elastic_ = in[2];
-  weight_work_ = weights ? in.back() : 0;
+  weight_work_ = current ? in.back() : 0;
   d_damping_ = d_friction_ = d_weight_work_ = 0;
   hist_.resize(H);
   for (size_t i = 0; i < H; ++i) {
     const Real* p = &in[4 + stride * i];
-    hist_[i] = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4], weights ? p[5] : Real(-1),
-                    weights ? p[6] : Real(0)};
+    Hist& h = hist_[i];
+    h = Hist{static_cast<uint64_t>(p[0]), Vec3(p[1], p[2], p[3]), p[4]};
+    if (current) {
+      h.w = p[5];
+      h.delta = p[6];
+      h.f_damp = p[7];
+      h.f_t = Vec3(p[8], p[9], p[10]);
+    }
   }
   slots_.clear();
   points_.clear();

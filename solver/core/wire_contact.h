@@ -45,6 +45,9 @@
 // pair out of contact and delta held across the step it enters or leaves: a pair that
 // enters or leaves through its weight (a share that goes to 0 at delta > 0) is booked like
 // any weight change; one that does through delta = 0 books ~1/2 w k (v h)^2, negligible.
+// The record also keeps the pair's dashpot and tangential forces, so that the dashpots'
+// and the friction's dissipation is booked by the trapezoidal rule over each step
+// (trapezoid_dissipation in contact_law.h; from 0 for a pair entering contact).
 // Threads: OpenMP over candidate pairs writing per-pair slots; the nodal gather and the
 // energy sums run in pair order, so results are bitwise identical for any thread count
 // and do not depend on when the candidate list was rebuilt.
@@ -119,6 +122,8 @@ class WireContact : public ForceTerm {
     Real energy = 0;  // 1/2 k_t |xi|^2 [J]
     Real w = -1;      // pair weight (-1: unknown, a checkpoint of the layout before it)
     Real delta = 0;   // penetration [m]
+    Real f_damp = 0;  // normal dashpot force [N] (for the trapezoidal dissipation)
+    Vec3 f_t = Vec3::Zero();  // tangential force on a [N] (likewise)
   };
   // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
   // (force, parameters, nodes and elastic energy fill the first 64 bytes); the
@@ -130,7 +135,8 @@ class WireContact : public ForceTerm {
     Real elastic = 0, damping = 0, friction = 0;
     Vec3 xi = Vec3::Zero();
     Real e_t = 0;
-    Real w = 0, delta = 0, weight_work = 0;
+    Real w = 0, delta = 0, weight_work = 0, f_damp = 0;
+    Vec3 f_t = Vec3::Zero();
   };
   uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
   /// The pair's k_n before its weight [N/m].

@@ -168,13 +168,20 @@ TEST(WallContact, MovingWallUsesRelativeVelocityAndDoesWork) {
     EXPECT_NEAR(x.x(), 0, 1e-20);
   }
   wc.commit();
+  // The wall work is booked by the trapezoidal rule: the first step from no force (half),
+  // a second at the same force whole.
+  f.reset(sc.model.num_nodes());
+  wc.accumulate(sc.model, sc.state, dt, f);
+  wc.commit();
   EnergyTally t;
   wc.add_energies(t);
-  EXPECT_NEAR(t.external_work, 11 * k * 1e-7 * vw.z() * dt, 1e-9 * std::abs(t.external_work));
+  EXPECT_NEAR(t.external_work, 1.5 * 11 * k * 1e-7 * vw.z() * dt, 1e-9 * std::abs(t.external_work));
   EXPECT_NEAR(t.contact_damping_dissipated, 0, 1e-30);
 }
 
-TEST(WallContact, FrictionlessWallKeepsNoState) {
+// Without friction: no springs; the checkpoint keeps the tallies and, per node, the
+// dashpot force and the total force of the trapezoidal booking (1 + 3 values).
+TEST(WallContact, FrictionlessWallKeepsNoSpring) {
   Scene sc = rod_on_plane(-1e-7);
   WallContact wc(sc.model);
   ContactParams p = default_artery_contact();
@@ -183,7 +190,7 @@ TEST(WallContact, FrictionlessWallKeepsNoState) {
   EXPECT_TRUE(wc.tangential_spring(0).empty());
   std::vector<Real> st;
   wc.save_state(st);
-  EXPECT_EQ(st.size(), 4u);
+  EXPECT_EQ(st.size(), 4u + 4u * sc.model.num_nodes());
 }
 
 TEST(WallContact, CheckpointRoundTripIsBitwise) {
@@ -212,8 +219,28 @@ TEST(WallContact, CheckpointRoundTripIsBitwise) {
   a->accumulate(sc.model, sc.state, 1e-8, fa);
   b->accumulate(sc.model, sc.state, 1e-8, fb);
   for (int i = 0; i < sc.model.num_nodes(); ++i) EXPECT_EQ(fa.f[i], fb.f[i]);
+  // the trapezoidal booking's forces came back too: the same tallies after the step
+  a->commit();
+  b->commit();
+  EnergyTally ta, tb;
+  a->add_energies(ta);
+  b->add_energies(tb);
+  EXPECT_EQ(ta.contact_damping_dissipated, tb.contact_damping_dissipated);
+  EXPECT_EQ(ta.friction_dissipated, tb.friction_dissipated);
+  EXPECT_EQ(ta.external_work, tb.external_work);
   std::vector<Real> bad(st.begin(), st.end() - 1);
   EXPECT_THROW(b->load_state(bad), InputError);
+  // The layout before the trapezoidal booking (per wall: tallies and springs only) loads.
+  const size_t n = sc.model.num_nodes(), per_wall = 4 + 3 * n + n + 3 * n + 3 * n;
+  ASSERT_EQ(st.size(), 2 * per_wall);
+  std::vector<Real> old;
+  for (size_t w = 0; w < 2; ++w) old.insert(old.end(), st.begin() + w * per_wall, st.begin() + w * per_wall + 4 + 3 * n);
+  auto c = make();
+  c->load_state(old);
+  NodalForces fc;
+  fc.reset(sc.model.num_nodes());
+  c->accumulate(sc.model, sc.state, 1e-8, fc);
+  for (int i = 0; i < sc.model.num_nodes(); ++i) EXPECT_EQ(fa.f[i], fc.f[i]);
 }
 
 TEST(WallContact, ThreadCountDoesNotChangeResults) {

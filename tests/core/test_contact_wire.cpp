@@ -377,16 +377,18 @@ TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
 // along B over the node, following the valley at a gap that widens, in N steps; B is
 // held.  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work of
 // the contact forces on the rods) is then the weights' work plus a quadrature error:
-// R - weight_work falls with the step, R does not.  Without dashpots (restitution 1),
-// frictionless (measured: R - weight_work 1e-4 of R at N = 1000, 17x smaller than at 250)
-// and with friction.
+// R - weight_work falls with the step, R does not.  Frictionless without dashpots, with
+// friction, with friction and dashpots (restitution 0.1).  Measured: R - weight_work is
+// 1e-4 of R at N = 1000 in all three, 17x / 9.4x / 10x smaller than at N = 250 (with the
+// one-point dissipation booking before trapezoid_dissipation, friction left an O(h) rest
+// larger than the weights' work).
 struct WeightLedger {
   Real residual = 0, weight_work = 0, stored_max = 0;
 };
-WeightLedger slide_over_kink(int N, Real mu) {
+WeightLedger slide_over_kink(int N, Real mu, Real restitution = 1) {
   const Real d0 = 5e-7, h = 1e-5, dt = 1e-6, half = 1e-5;  // A's path: y in [-half, half]
   WireContactParams wp;
-  wp.contact.restitution = 1;
+  wp.contact.restitution = restitution;
   wp.contact.mu_stick = mu;
   auto a_shift = [&](Real q) {  // A's offset at path parameter q in [0, 1]
     const Real y = half * (2 * q - 1);
@@ -436,21 +438,17 @@ WeightLedger slide_over_kink(int N, Real mu) {
 }
 
 TEST(WireContact, PairWeightWorkIsTheLedgersResidual) {
-  for (Real mu : {0.0, 0.8}) {
-    const WeightLedger c = slide_over_kink(250, mu), f = slide_over_kink(1000, mu);
+  for (const auto& [mu, e] : {std::pair<Real, Real>{0.0, 1.0}, {0.8, 1.0}, {0.8, 0.1}}) {
+    const WeightLedger c = slide_over_kink(250, mu, e), f = slide_over_kink(1000, mu, e);
     const Real rc = c.residual - c.weight_work, rf = f.residual - f.weight_work;
-    std::printf("[measured] mu %.1f: residual %.4g / %.4g J, weight work %.4g / %.4g J, rest %.3g / %.3g J "
+    std::printf("[measured] mu %.1f e %.1f: residual %.4g / %.4g J, weight work %.4g / %.4g J, rest %.3g / %.3g J "
                 "(N 250 / 1000; max stored %.3g J)\n",
-                mu, c.residual, f.residual, c.weight_work, f.weight_work, rc, rf, f.stored_max);
-    EXPECT_GT(std::abs(f.weight_work), 5e-3 * f.stored_max) << "mu " << mu;  // the weights do change under load
-    if (mu == 0) {  // the residual is the weights' work, up to the trapezoid's O(h^2)
-      EXPECT_NEAR(f.weight_work, c.weight_work, 2e-3 * std::abs(f.weight_work));
-      EXPECT_LT(std::abs(rf), 1e-3 * std::abs(f.residual));
-      EXPECT_GT(std::abs(rc), 10 * std::abs(rf));
-    } else {  // the slip's one-point booking leaves an O(h) rest
-      EXPECT_NEAR(f.weight_work, c.weight_work, 0.15 * std::abs(f.weight_work));
-      EXPECT_GT(std::abs(rc), 3 * std::abs(rf));
-    }
+                mu, e, c.residual, f.residual, c.weight_work, f.weight_work, rc, rf, f.stored_max);
+    EXPECT_GT(std::abs(f.weight_work), 5e-3 * f.stored_max) << "mu " << mu << " e " << e;  // the weights change under load
+    // a path integral; with friction the stick-slip history it follows depends on the step
+    EXPECT_NEAR(f.weight_work, c.weight_work, (mu > 0 ? 0.15 : 2e-3) * std::abs(f.weight_work)) << "mu " << mu;
+    EXPECT_LT(std::abs(rf), 1e-3 * std::abs(f.residual)) << "mu " << mu << " e " << e;  // the rest is small
+    EXPECT_GT(std::abs(rc), 6 * std::abs(rf)) << "mu " << mu << " e " << e;  // and falls as h^2 (16x ideal)
   }
 }
 
@@ -484,7 +482,7 @@ TEST(WireContact, CheckpointRoundTripIsBitwise) {
   EXPECT_EQ(sa, sb);
 }
 
-// A checkpoint written before the pair records kept the weights (H x 5 values, no
+// A checkpoint written before the pair records kept weights and forces (H x 5 values, no
 // weight work at the end) still loads: same springs, same forces; its pairs book no
 // weight work at the first step (their previous weight is unknown).
 TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
@@ -500,9 +498,9 @@ TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
   a.save_state(st);
   const size_t H = a.history_size();
   ASSERT_GT(H, 0u);
-  ASSERT_EQ(st.size(), 4 + 7 * H + 1);
+  ASSERT_EQ(st.size(), 4 + 11 * H + 1);
   std::vector<Real> old(st.begin(), st.begin() + 4);
-  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 7 * i, st.begin() + 4 + 7 * i + 5);
+  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 11 * i, st.begin() + 4 + 11 * i + 5);
   WireContact b(sc.model, WireContactParams());
   b.load_state(old);
   EXPECT_EQ(b.history_size(), H);

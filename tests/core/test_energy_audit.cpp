@@ -148,9 +148,11 @@ TEST(EnergyAudit, PartsAddUpToTheBalanceAndChangeNothing) {
 // A frictionless elastic wall (restitution 1): its ledger (1/2 k delta^2) is the
 // potential of its force, so its residual is the trapezoidal rule's error at the nodes'
 // landing and lift-off and falls as h^2 (a rate of 1.6 or more between h and h/4).
-// With a dashpot and friction (restitution 0.3, mu 0.3) the booked dissipation is a
-// one-point rule: the residual falls at first order (rate 0.8 or more), under either term
-// velocity.
+// With a dashpot and friction (restitution 0.3, mu 0.3) the dissipation is booked by the
+// trapezoidal rule over the step (trapezoid_dissipation) at the term velocity: with the
+// midpoint velocity, which is the step's displacement / h, the residual falls as h^2
+// (measured rate 1.94; 1.02 with the one-point booking before); with the predictor
+// velocity v + h a it does not match the displacement, first order (measured 0.99).
 TEST(EnergyAudit, WallResidualIsAQuadratureErrorThatFallsWithTheStep) {
   ContactParams elastic = default_artery_contact();
   elastic.mu_stick = 0;
@@ -168,7 +170,7 @@ TEST(EnergyAudit, WallResidualIsAQuadratureErrorThatFallsWithTheStep) {
   };
   using TV = IntegratorSettings::TermVelocity;
   EXPECT_GT(rate(elastic, TV::kMidpoint, "elastic wall"), 1.6);
-  EXPECT_GT(rate(lossy, TV::kMidpoint, "dashpot + friction, midpoint"), 0.8);
+  EXPECT_GT(rate(lossy, TV::kMidpoint, "dashpot + friction, midpoint"), 1.6);
   EXPECT_GT(rate(lossy, TV::kPredictor, "dashpot + friction, predictor"), 0.8);
 }
 
