@@ -16,12 +16,14 @@ struct EnergyTally {
   Real contact_damping_dissipated = 0;  ///< cumulative work dissipated by normal contact dashpots
   Real damping_dissipated = 0;   ///< cumulative work dissipated by Rayleigh damping C = psi M
   Real external_work = 0;        ///< cumulative work done on the rods by loads and moving walls
-  /// Cumulative energy the wire-wire pair weights put into loaded contact springs as they
-  /// change, sum of 1/2 k delta^2 dw + 1/2 k_t |xi|^2 dw (wire_contact.h).  Not a ledger of
-  /// the balance: the counting rule's force k w delta n lacks the -1/2 k delta^2 grad w that
-  /// a potential would have, so this is the part of the wire-wire audit residual
-  /// (Integrator::energy_audit) that is the model's, not the time step's.
-  Real weight_work = 0;
+  /// Cumulative energy the wire-wire contact rules put into loaded contact springs that no
+  /// force paid for (wire_contact.h): pair weights that change, 1/2 k delta^2 dw + 1/2 k_t
+  /// |xi|^2 dw, and contact points that are not the closest pair, f_el (n.d_b Dt - n.d_a
+  /// Ds), Ds and Dt the changes of the contact parameters.  Not a ledger of the balance:
+  /// the force k w delta n lacks the -1/2 k delta^2 grad w that a potential would have, so
+  /// this is the part of the wire-wire audit residual (Integrator::energy_audit) that is the
+  /// model's, not the time step's.
+  Real nonconservative_work = 0;
 
   Real strain() const { return stretch + bend + twist; }
 };

@@ -212,7 +212,7 @@ std::string EnergyAudit::describe() const {
   os << "residual by source [J]:";
   for (const EnergyAuditTerm& t : terms) {
     os << " " << t.name << " " << t.residual << " (work " << t.work;
-    if (t.weight_work != 0) os << ", pair weights " << t.weight_work;
+    if (t.nonconservative_work != 0) os << ", non-conservative " << t.nonconservative_work;
     os << ");";
   }
   os << " elastic " << internal_residual << " (work " << internal_work << "); dynamics " << dynamics_residual
@@ -225,7 +225,7 @@ std::map<std::string, double> EnergyAudit::attributes() const {
   for (const EnergyAuditTerm& t : terms) {
     a["energy_audit_" + t.name + "_residual"] = t.residual;
     a["energy_audit_" + t.name + "_work"] = t.work;
-    a["energy_audit_" + t.name + "_weight_work"] = t.weight_work;
+    a["energy_audit_" + t.name + "_nonconservative_work"] = t.nonconservative_work;
   }
   a["energy_audit_elastic_residual"] = internal_residual;
   a["energy_audit_dynamics_residual"] = dynamics_residual;
@@ -251,7 +251,7 @@ void Integrator::audit_ledgers(std::vector<Real>& out) const {
     out.push_back(e.strain() + e.kinetic + e.contact);
     out.push_back(e.friction_dissipated + e.contact_damping_dissipated + e.damping_dissipated);
     out.push_back(e.external_work);
-    out.push_back(e.weight_work);
+    out.push_back(e.nonconservative_work);
   }
   const EnergyTally e = energies();
   out.push_back(e.strain());
@@ -299,7 +299,7 @@ EnergyAudit Integrator::energy_audit() const {
     const Real w = audit_work_[k];
     a.terms[k].work = w;
     a.terms[k].residual = d(4 * k) + d(4 * k + 1) - d(4 * k + 2) + w;
-    a.terms[k].weight_work = d(4 * k + 3);
+    a.terms[k].nonconservative_work = d(4 * k + 3);
     w_terms += w;
   }
   const Real w_free = audit_work_[T + 1];

@@ -113,9 +113,9 @@ struct EnergyAuditTerm {
   Real work = 0;      ///< W_k since the audit started [J]
   Real residual = 0;  ///< R_k [J]
   /// Of R_k, what the term says its own non-conservative forces put in (EnergyTally::
-  /// weight_work: the wire-wire pair weights; 0 for the other terms) [J].  R_k - this is
-  /// the part a smaller step should shrink.
-  Real weight_work = 0;
+  /// nonconservative_work: the wire-wire contact rules; 0 for the other terms) [J].
+  /// R_k - this is the part a smaller step should shrink.
+  Real nonconservative_work = 0;
 };
 struct EnergyAudit {
   std::vector<EnergyAuditTerm> terms;  ///< in the order the terms were added
@@ -124,10 +124,10 @@ struct EnergyAudit {
   Real dynamics_residual = 0;          ///< R_dyn [J]
   long steps = 0;                      ///< accepted steps since the audit started
   Real total() const;                  ///< the sum of every part's residual [J]
-  /// "residual by source [J]: <term> R (work W[, pair weights Ww]); ...; elastic R (work
+  /// "residual by source [J]: <term> R (work W[, non-conservative Wn]); ...; elastic R (work
   /// W); dynamics R; total R", for the logs.
   std::string describe() const;
-  /// The output attributes: energy_audit_<term>_residual / _work / _weight_work per term,
+  /// The output attributes: energy_audit_<term>_residual / _work / _nonconservative_work per term,
   /// energy_audit_elastic_residual, energy_audit_dynamics_residual, energy_audit_steps
   /// (braid-post reads them into summary.json).
   std::map<std::string, double> attributes() const;

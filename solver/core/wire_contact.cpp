@@ -163,11 +163,20 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     }
     Real w = w_cross;
     if (lambda > 0) {
-      sc = segment_overlap_point(s.x[a0], s.x[a1], s.x[b0], s.x[b1]);
+      const SegmentClosest so = segment_overlap_point(s.x[a0], s.x[a1], s.x[b0], s.x[b1]);
       const Real la = (s.x[a1] - s.x[a0]).norm(), lb = (s.x[b1] - s.x[b0]).norm();
-      const Real overlap = std::max(Real(0), sc.overlap_hi - sc.overlap_lo) * la;
+      const Real overlap = std::max(Real(0), so.overlap_hi - so.overlap_lo) * la;
       const Real w_par = std::min(Real(1), overlap / (0.5 * (la + lb)));
       w = lambda * w_par + (1 - lambda) * w_cross;
+      if (lambda >= 1) {
+        sc = so;
+      } else {  // the contact point blends too, so that it (and delta) is continuous in the angle
+        sc.s = lambda * so.s + (1 - lambda) * sc.s;
+        sc.t = lambda * so.t + (1 - lambda) * sc.t;
+        sc.point_p = s.x[a0] + sc.s * (s.x[a1] - s.x[a0]);
+        sc.point_q = s.x[b0] + sc.t * (s.x[b1] - s.x[b0]);
+        sc.distance = (sc.point_p - sc.point_q).norm();
+      }
     }
     const Real delta = ra + rb - sc.distance;
     if (!(delta > 0) || !(w > 0)) continue;
@@ -195,13 +204,19 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     ContactResult r;
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
     trapezoid_dissipation(n, va - vb, dt, h ? h->f_damp : Real(0), h ? h->f_t : Vec3(Vec3::Zero()), r);
-    Real weight_work = 0;  // wire_contact.h: the weights' change under load since the last commit
+    Real nonconservative_work = 0;  // wire_contact.h: since the last commit, the weights' change under load
     if (!h) {  // a new pair: from weight 0 at its penetration
-      weight_work = Real(0.5) * k_n * delta * delta * w;
+      nonconservative_work = Real(0.5) * k_n * delta * delta * w;
     } else if (h->w >= 0) {
-      weight_work = Real(0.25) * k_n * (h->delta * h->delta + delta * delta) * (w - h->w);
-      if (fric) weight_work += Real(0.5) * c.k_t * xi_old.squaredNorm() - h->energy;
+      nonconservative_work = Real(0.25) * k_n * (h->delta * h->delta + delta * delta) * (w - h->w);
+      if (fric) nonconservative_work += Real(0.5) * c.k_t * xi_old.squaredNorm() - h->energy;
     }
+    // A contact point that is not the closest pair (parallel and blended rules) moves along
+    // the segments without the force doing the work: f_el (n.d_b Dt - n.d_a Ds).
+    const Real f_el = c.k_n * delta;
+    const Real g_s = f_el * n.dot(s.x[a1] - s.x[a0]), g_t = f_el * n.dot(s.x[b1] - s.x[b0]);
+    if (h && h->s >= 0)
+      nonconservative_work += Real(0.5) * ((h->g_t + g_t) * (sc.t - h->t) - (h->g_s + g_s) * (sc.s - h->s));
     active_[k] = 1;
     Slot& sl = slots_[k];
     sl.force = r.force;
@@ -218,9 +233,11 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.friction = r.friction_work;
     sl.w = w;
     sl.delta = delta;
-    sl.weight_work = weight_work;
+    sl.nonconservative_work = nonconservative_work;
     sl.f_damp = r.f_damp;
     sl.f_t = r.f_t;
+    sl.g_s = g_s;
+    sl.g_t = g_t;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
   // The pairs in contact, in increasing k, listed without a branch (whether a candidate
@@ -244,12 +261,12 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     el += sl.elastic;
     dd += sl.damping;
     df += sl.friction;
-    dw += sl.weight_work;
+    dw += sl.nonconservative_work;
   }
   elastic_staged_ = el;
   d_damping_ = dd;
   d_friction_ = df;
-  d_weight_work_ = dw;
+  d_nonconservative_work_ = dw;
   staged_ = true;
 }
 
@@ -267,7 +284,8 @@ void WireContact::commit() {
     for (const int k : in_contact_) {
       const Slot& sl = slots_[k];
       hist_of_[k] = static_cast<int>(next.size());
-      next.push_back(Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t});
+      next.push_back(
+          Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t, sl.s, sl.t, sl.g_s, sl.g_t});
     }
     // Pairs that left: their friction spring's energy is dissipated (0 without friction),
     // and their weight goes to 0 at their last penetration (wire_contact.h).
@@ -276,23 +294,23 @@ void WireContact::commit() {
       while (j < next.size() && next[j].key < h.key) ++j;
       if (j == next.size() || next[j].key != h.key) {
         released += h.energy;
-        if (h.w > 0) d_weight_work_ -= Real(0.5) * pair_k_n(h.key) * h.delta * h.delta * h.w;
+        if (h.w > 0) d_nonconservative_work_ -= Real(0.5) * pair_k_n(h.key) * h.delta * h.delta * h.w;
       }
     }
     hist_.swap(next);
   }
   damping_ += d_damping_;
   friction_ += d_friction_ + released;
-  weight_work_ += d_weight_work_;
+  nonconservative_work_ += d_nonconservative_work_;
   elastic_ = elastic_staged_;
-  d_damping_ = d_friction_ = d_weight_work_ = 0;
+  d_damping_ = d_friction_ = d_nonconservative_work_ = 0;
 }
 
 void WireContact::add_energies(EnergyTally& t) const {
   t.contact += elastic_;
   t.contact_damping_dissipated += damping_;
   t.friction_dissipated += friction_;
-  t.weight_work += weight_work_;
+  t.nonconservative_work += nonconservative_work_;
 }
 
 std::vector<WireContactPoint> WireContact::contacts() const {
@@ -305,21 +323,21 @@ std::vector<WireContactPoint> WireContact::contacts() const {
 }
 
 // Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy, w,
-// delta, f_damp, f_t.x, f_t.y, f_t.z), then weight_work].  Keys are < 2^53 for any model
-// below ~9e7 elements, so they are exact as doubles.  The layout before the pair records
-// kept weights and forces (H x 5 values, no weight_work) still loads: its pairs' weights
-// are unknown (no weight work at the next step) and their forces 0 (one-point
-// dissipation for that step).
+// delta, f_damp, f_t.x, f_t.y, f_t.z, s, t, g_s, g_t), then nonconservative_work].  Keys
+// are < 2^53 for any model below ~9e7 elements, so they are exact as doubles.  The layout
+// before the pair records kept more than the spring (H x 5 values, no
+// nonconservative_work) still loads: its pairs' weights and points are unknown (nothing
+// booked for them at the next step) and their forces 0 (one-point dissipation then).
 namespace {
-constexpr size_t kHistValues = 11, kHistValuesV1 = 5;
+constexpr size_t kHistValues = 15, kHistValuesV1 = 5;
 }
 
 void WireContact::save_state(std::vector<Real>& out) const {
   out.insert(out.end(), {damping_, friction_, elastic_, static_cast<Real>(hist_.size())});
   for (const Hist& h : hist_)
     out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy, h.w, h.delta, h.f_damp,
-                           h.f_t.x(), h.f_t.y(), h.f_t.z()});
-  out.push_back(weight_work_);
+                           h.f_t.x(), h.f_t.y(), h.f_t.z(), h.s, h.t, h.g_s, h.g_t});
+  out.push_back(nonconservative_work_);
 }
 
 void WireContact::load_state(const std::vector<Real>& in) {
@@ -331,8 +349,8 @@ void WireContact::load_state(const std::vector<Real>& in) {
   damping_ = in[0];
   friction_ = in[1];
   elastic_ = in[2];
-  weight_work_ = current ? in.back() : 0;
-  d_damping_ = d_friction_ = d_weight_work_ = 0;
+  nonconservative_work_ = current ? in.back() : 0;
+  d_damping_ = d_friction_ = d_nonconservative_work_ = 0;
   hist_.resize(H);
   for (size_t i = 0; i < H; ++i) {
     const Real* p = &in[4 + stride * i];
@@ -343,6 +361,10 @@ void WireContact::load_state(const std::vector<Real>& in) {
       h.delta = p[6];
       h.f_damp = p[7];
       h.f_t = Vec3(p[8], p[9], p[10]);
+      h.s = p[11];
+      h.t = p[12];
+      h.g_s = p[13];
+      h.g_t = p[14];
     }
   }
   slots_.clear();

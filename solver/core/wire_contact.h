@@ -29,22 +29,31 @@
 //    parallel elements carries one k_n delta per element length whatever the relative
 //    node offset: the force is smooth as parallel wires slide past each other, and the
 //    aligned case is not double counted (end-to-end neighbours overlap with length 0).
-//  * in between, w blends linearly in |sin angle| from the parallel to the crossing rule.
+//  * in between, w blends linearly in |sin angle| from the parallel to the crossing rule,
+//    and the contact parameters (s, t) with it, so that delta and n are continuous.
 // k_n = params.k_n or stiffness_fraction * mean(EA_a/l_a, EA_b/l_b); m_eff = m_a m_b /
 // (m_a + m_b) with m_a = (1-s) m_a0 + s m_a1 (likewise b).  Forces act on translations
 // only (no contact moments, as in the paper).
 //
 // Friction history: one tangential spring per element pair in contact, keyed by (a, b),
 // staged in accumulate(), made permanent in commit(), dropped when the pair separates.
-// The same record keeps the pair's weight and penetration (with or without friction):
-// a weight that changes while the pair is loaded changes the stored energy 1/2 w k delta^2
-// (+ 1/2 w k_t |xi|^2) without a force doing that work (the force is k w delta n, not the
-// gradient of the energy), which EnergyTally::weight_work books per step over the pairs
-// in contact: 1/4 k (delta_n^2 + delta_n+1^2)(w_n+1 - w_n) (trapezoid) + 1/2 (w_n+1 -
-// w_n) k_t |xi_n|^2 (exact: the spring's ledger is evaluated at xi_n), with w = 0 for a
-// pair out of contact and delta held across the step it enters or leaves: a pair that
-// enters or leaves through its weight (a share that goes to 0 at delta > 0) is booked like
-// any weight change; one that does through delta = 0 books ~1/2 w k (v h)^2, negligible.
+// The same record keeps the pair's weight, penetration and contact point (with or without
+// friction), for EnergyTally::nonconservative_work, the energy the rules put into the
+// springs without a force doing that work, booked per step over the pairs in contact:
+//  * a weight that changes while the pair is loaded (the force is k w delta n, not the
+//    gradient of 1/2 w k delta^2): 1/4 k (delta_n^2 + delta_n+1^2)(w_n+1 - w_n)
+//    (trapezoid) + 1/2 (w_n+1 - w_n) k_t |xi_n|^2 (exact: the spring's ledger is evaluated
+//    at xi_n), with w = 0 for a pair out of contact and delta held across the step it
+//    enters or leaves: a pair that enters or leaves through its weight (a share that goes
+//    to 0 at delta > 0) is booked like any weight change; one that does through delta = 0
+//    books ~1/2 w k (v h)^2, negligible;
+//  * a contact point that is not the closest pair (the parallel rule's overlap midpoint,
+//    and the blend, whose point interpolates between the two rules' points so that it and
+//    delta are continuous in the angle) moves along the segments without the force doing
+//    the work: f_el (n.(b1 - b0) Dt - n.(a1 - a0) Ds), Ds and Dt the changes of the
+//    contact parameters, trapezoid.  (Until session 20 the
+//    blend switched from the overlap point to the closest points at 2 parallel_sin: delta
+//    jumped there, and that jump was most of the wire-wire energy residual.)
 // The record also keeps the pair's dashpot and tangential forces, so that the dashpots'
 // and the friction's dissipation is booked by the trapezoidal rule over each step
 // (trapezoid_dissipation in contact_law.h; from 0 for a pair entering contact).
@@ -124,6 +133,8 @@ class WireContact : public ForceTerm {
     Real delta = 0;   // penetration [m]
     Real f_damp = 0;  // normal dashpot force [N] (for the trapezoidal dissipation)
     Vec3 f_t = Vec3::Zero();  // tangential force on a [N] (likewise)
+    Real s = -1, t = -1;      // contact parameters (-1: unknown)
+    Real g_s = 0, g_t = 0;    // f_el n . (a1 - a0), f_el n . (b1 - b0) [N m]
   };
   // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
   // (force, parameters, nodes and elastic energy fill the first 64 bytes); the
@@ -135,7 +146,7 @@ class WireContact : public ForceTerm {
     Real elastic = 0, damping = 0, friction = 0;
     Vec3 xi = Vec3::Zero();
     Real e_t = 0;
-    Real w = 0, delta = 0, weight_work = 0, f_damp = 0;
+    Real w = 0, delta = 0, nonconservative_work = 0, f_damp = 0, g_s = 0, g_t = 0;
     Vec3 f_t = Vec3::Zero();
   };
   uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
@@ -169,8 +180,8 @@ class WireContact : public ForceTerm {
   bool remap_ = true;                  // hist_of_ must be rebuilt before use
   std::vector<Hist> hist_;  // committed, sorted by key
   std::vector<Hist> next_;  // commit() scratch
-  Real damping_ = 0, friction_ = 0, elastic_ = 0, weight_work_ = 0;
-  Real d_damping_ = 0, d_friction_ = 0, d_weight_work_ = 0, elastic_staged_ = 0;
+  Real damping_ = 0, friction_ = 0, elastic_ = 0, nonconservative_work_ = 0;
+  Real d_damping_ = 0, d_friction_ = 0, d_nonconservative_work_ = 0, elastic_staged_ = 0;
   bool staged_ = false;  // an accumulate() since the last commit()/load_state()
 };
 

@@ -159,8 +159,8 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   static const char* kAuditSources[] = {"wire-wire", "catheter", "artery", "pusher", "elastic", "dynamics"};
   for (const char* src : kAuditSources) {
     if (const auto v = sim.root_number(std::string("energy_audit_") + src + "_residual")) r.energy_audit.emplace_back(src, *v);
-    if (const auto v = sim.root_number(std::string("energy_audit_") + src + "_weight_work"); v && *v != 0)
-      r.energy_audit_weight_work.emplace_back(src, *v);
+    if (const auto v = sim.root_number(std::string("energy_audit_") + src + "_nonconservative_work"); v && *v != 0)
+      r.energy_audit_nonconservative.emplace_back(src, *v);
   }
   r.energy_audit_steps = sim.root_number("energy_audit_steps");
   r.max_kinetic_strain_ratio = sim.root_number("max_kinetic_strain_ratio");
@@ -516,9 +516,9 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     audit = "{\"steps\": " + O(r.energy_audit_steps) + ", \"residual_J\": {";
     for (size_t k = 0; k < r.energy_audit.size(); ++k)
       audit += (k ? ", " : "") + json_escape(r.energy_audit[k].first) + ": " + J(r.energy_audit[k].second);
-    audit += "}, \"weight_work_J\": {";
-    for (size_t k = 0; k < r.energy_audit_weight_work.size(); ++k)
-      audit += (k ? ", " : "") + json_escape(r.energy_audit_weight_work[k].first) + ": " + J(r.energy_audit_weight_work[k].second);
+    audit += "}, \"nonconservative_work_J\": {";
+    for (size_t k = 0; k < r.energy_audit_nonconservative.size(); ++k)
+      audit += (k ? ", " : "") + json_escape(r.energy_audit_nonconservative[k].first) + ": " + J(r.energy_audit_nonconservative[k].second);
     audit += "}}";
   }
   // Energy balance over the run, from the first and last history rows: what the stored,

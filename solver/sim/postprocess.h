@@ -100,9 +100,10 @@ struct PostResult {
   /// ones only; empty when the run had no audit.
   std::vector<std::pair<std::string, double>> energy_audit;
   std::optional<double> energy_audit_steps;
-  /// Of those residuals, the pair weights' work (energy_audit_<source>_weight_work), for
-  /// the sources that report one (the wire-wire contacts) [J].
-  std::vector<std::pair<std::string, double>> energy_audit_weight_work;
+  /// Of those residuals, the contact rules' non-conservative work
+  /// (energy_audit_<source>_nonconservative_work), for the sources that report a non-zero
+  /// one (the wire-wire contacts) [J].
+  std::vector<std::pair<std::string, double>> energy_audit_nonconservative;
   /// Root attributes of a deployment's relaxation (null in files older than them):
   /// relax_converged (1: the final kinetic/strain is below relax_kinetic_ratio; 0: the
   /// run stopped at relax_max_s above it), relax_time [s], final_kinetic_strain_ratio.

@@ -100,8 +100,8 @@ void write_sim(const std::string& path, const std::string& skip = "") {
     w.attr("/", "energy_audit_wire-wire_residual", -1.5);
     w.attr("/", "energy_audit_dynamics_residual", -0.25);
     w.attr("/", "energy_audit_wire-wire_work", 3.0);
-    w.attr("/", "energy_audit_wire-wire_weight_work", -0.5);
-    w.attr("/", "energy_audit_elastic_weight_work", 0.0);  // zero: left out
+    w.attr("/", "energy_audit_wire-wire_nonconservative_work", -0.5);
+    w.attr("/", "energy_audit_elastic_nonconservative_work", 0.0);  // zero: left out
     w.attr("/", "energy_audit_steps", 20.0);
   }
   if (skip != "forces") {  // a deployment's contact forces; the pusher's first row is outside phase 2
@@ -257,7 +257,7 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
   // the audit's residuals by source, in braid-sim's order, and the non-zero weight work;
   // null without them
   EXPECT_NE(eb.find("\"energy_audit\": {\"steps\": 20, \"residual_J\": {\"wire-wire\": -1.5, \"elastic\": -0.25, "
-                    "\"dynamics\": -0.25}, \"weight_work_J\": {\"wire-wire\": -0.5}}"),
+                    "\"dynamics\": -0.25}, \"nonconservative_work_J\": {\"wire-wire\": -0.5}}"),
             std::string::npos) << eb;
   EXPECT_NE(js.find("\"energy_audit\": null"), std::string::npos) << js;
   EXPECT_TRUE(fs::exists(d / "tables/frames.csv"));

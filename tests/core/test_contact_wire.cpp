@@ -371,19 +371,19 @@ TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
   EXPECT_LT(c.back().x(), b.back().x());  // the filtered list is shorter
 }
 
-// The pair weights' energy (EnergyTally::weight_work): rod B has a valley at its node 5
+// The pair weights' energy (EnergyTally::nonconservative_work): rod B has a valley at its node 5
 // (h = 10 um deep, a 3.8 degree kink: near the node two of its elements share the
 // contact by the weight rule, and their penetrations differ).  Rod A, across B, is driven
 // along B over the node, following the valley at a gap that widens, in N steps; B is
 // held.  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work of
 // the contact forces on the rods) is then the weights' work plus a quadrature error:
-// R - weight_work falls with the step, R does not.  Frictionless without dashpots, with
-// friction, with friction and dashpots (restitution 0.1).  Measured: R - weight_work is
+// R - nonconservative_work falls with the step, R does not.  Frictionless without dashpots, with
+// friction, with friction and dashpots (restitution 0.1).  Measured: R - nonconservative_work is
 // 1e-4 of R at N = 1000 in all three, 17x / 9.4x / 10x smaller than at N = 250 (with the
 // one-point dissipation booking before trapezoid_dissipation, friction left an O(h) rest
 // larger than the weights' work).
 struct WeightLedger {
-  Real residual = 0, weight_work = 0, stored_max = 0;
+  Real residual = 0, nonconservative_work = 0, stored_max = 0;
 };
 WeightLedger slide_over_kink(int N, Real mu, Real restitution = 1) {
   const Real d0 = 5e-7, h = 1e-5, dt = 1e-6, half = 1e-5;  // A's path: y in [-half, half]
@@ -433,20 +433,20 @@ WeightLedger slide_over_kink(int N, Real mu, Real restitution = 1) {
   wc.add_energies(e1);
   out.residual = (e1.contact - e0.contact) + (e1.friction_dissipated - e0.friction_dissipated) +
                  (e1.contact_damping_dissipated - e0.contact_damping_dissipated) + work;
-  out.weight_work = e1.weight_work - e0.weight_work;
+  out.nonconservative_work = e1.nonconservative_work - e0.nonconservative_work;
   return out;
 }
 
 TEST(WireContact, PairWeightWorkIsTheLedgersResidual) {
   for (const auto& [mu, e] : {std::pair<Real, Real>{0.0, 1.0}, {0.8, 1.0}, {0.8, 0.1}}) {
     const WeightLedger c = slide_over_kink(250, mu, e), f = slide_over_kink(1000, mu, e);
-    const Real rc = c.residual - c.weight_work, rf = f.residual - f.weight_work;
-    std::printf("[measured] mu %.1f e %.1f: residual %.4g / %.4g J, weight work %.4g / %.4g J, rest %.3g / %.3g J "
+    const Real rc = c.residual - c.nonconservative_work, rf = f.residual - f.nonconservative_work;
+    std::printf("[measured] mu %.1f e %.1f: residual %.4g / %.4g J, non-conservative work %.4g / %.4g J, rest %.3g / %.3g J "
                 "(N 250 / 1000; max stored %.3g J)\n",
-                mu, e, c.residual, f.residual, c.weight_work, f.weight_work, rc, rf, f.stored_max);
-    EXPECT_GT(std::abs(f.weight_work), 5e-3 * f.stored_max) << "mu " << mu << " e " << e;  // the weights change under load
+                mu, e, c.residual, f.residual, c.nonconservative_work, f.nonconservative_work, rc, rf, f.stored_max);
+    EXPECT_GT(std::abs(f.nonconservative_work), 5e-3 * f.stored_max) << "mu " << mu << " e " << e;  // the weights change under load
     // a path integral; with friction the stick-slip history it follows depends on the step
-    EXPECT_NEAR(f.weight_work, c.weight_work, (mu > 0 ? 0.15 : 2e-3) * std::abs(f.weight_work)) << "mu " << mu;
+    EXPECT_NEAR(f.nonconservative_work, c.nonconservative_work, (mu > 0 ? 0.15 : 2e-3) * std::abs(f.nonconservative_work)) << "mu " << mu;
     EXPECT_LT(std::abs(rf), 1e-3 * std::abs(f.residual)) << "mu " << mu << " e " << e;  // the rest is small
     EXPECT_GT(std::abs(rc), 6 * std::abs(rf)) << "mu " << mu << " e " << e;  // and falls as h^2 (16x ideal)
   }
@@ -482,6 +482,72 @@ TEST(WireContact, CheckpointRoundTripIsBitwise) {
   EXPECT_EQ(sa, sb);
 }
 
+// Rod B turns over rod A at a fixed height, about a point off the middle of their
+// overlap, through the angles where the contact blends from the parallel rule (|sin| <=
+// parallel_sin, the overlap midpoint) to the crossing rule (>= 2 parallel_sin, the closest
+// points).  The contact point blends with the weight, so the normal force changes
+// smoothly (measured: at most 0.14 % of the mean force per step; while the blend switched
+// to the closest points at 2 parallel_sin it jumped by 109 % there, and that energy jump
+// was not booked), and the contact's ledger closes on its non-conservative work.
+TEST(WireContact, BlendedRuleIsContinuousInTheAngle) {
+  const Real L = 4.5e-4, z = 2 * kR - 5e-7, dt = 1e-6;
+  auto run = [&](int N, Real* worst_jump, Real* mean_force) {
+    auto b_end = [&](Real th, int end) {
+      const Vec3 c(0.75 * L, 0, z), d(std::cos(th), std::sin(th), 0);
+      return Vec3(c + (end ? 0.5 : -0.5) * L * d);
+    };
+    auto angle = [&](int step) { return 0.03 + 0.12 * Real(step) / N; };  // sin 0.03 ... 0.15
+    Scene sc;
+    braid::testing::add_straight(sc, Vec3(0, 0, 0), Vec3(L, 0, 0), 1);
+    braid::testing::add_wire(sc, {b_end(angle(0), 0), b_end(angle(0), 1)});
+    WireContactParams wp;
+    wp.contact.mu_stick = 0;
+    wp.contact.restitution = 1;
+    WireContact wc(sc.model, wp);
+    NodalForces f0, f1;
+    f0.reset(4);
+    wc.accumulate(sc.model, sc.state, dt, f0);
+    wc.commit();
+    EnergyTally e0;
+    wc.add_energies(e0);
+    Real work = 0, prev = f0.f[0].norm() + f0.f[1].norm(), sum = 0;
+    *worst_jump = 0;
+    for (int step = 1; step <= N; ++step) {
+      std::vector<Vec3> dx(4, Vec3::Zero());
+      for (int e = 0; e < 2; ++e) {
+        const Vec3 x = b_end(angle(step), e);
+        dx[2 + e] = x - sc.state.x[2 + e];
+        sc.state.v[2 + e] = dx[2 + e] / dt;
+        sc.state.x[2 + e] = x;
+      }
+      f1.reset(4);
+      wc.accumulate(sc.model, sc.state, dt, f1);
+      wc.commit();
+      for (int i = 0; i < 4; ++i) work += 0.5 * (f0.f[i] + f1.f[i]).dot(dx[i]);
+      std::swap(f0, f1);
+      const Real fa = f0.f[0].norm() + f0.f[1].norm();
+      *worst_jump = std::max(*worst_jump, std::abs(fa - prev));
+      prev = fa;
+      sum += fa;
+    }
+    *mean_force = sum / N;
+    EnergyTally e1;
+    wc.add_energies(e1);
+    const Real residual = e1.contact - e0.contact + work;
+    return std::pair<Real, Real>{residual, e1.nonconservative_work - e0.nonconservative_work};
+  };
+  Real jump = 0, mean = 0, jump_f = 0, mean_f = 0;
+  const auto [rc, nc] = run(250, &jump, &mean);
+  const auto [rf, nf] = run(1000, &jump_f, &mean_f);
+  std::printf("[measured] blend: largest force change per step %.3g of the mean force (N 1000); residual %.4g / %.4g J, "
+              "non-conservative %.4g / %.4g J, rest %.3g / %.3g J (N 250 / 1000)\n",
+              jump_f / mean_f, rc, rf, nc, nf, rc - nc, rf - nf);
+  EXPECT_LT(jump_f / mean_f, 2e-3);           // 120 steps per parallel_sin: smooth
+  EXPECT_GT(std::abs(rf), 1e-6 * mean_f * L);  // the rules do put energy in
+  EXPECT_LT(std::abs(rf - nf), 1e-2 * std::abs(rf));
+  EXPECT_GT(std::abs(rc - nc), 6 * std::abs(rf - nf));
+}
+
 // A checkpoint written before the pair records kept weights and forces (H x 5 values, no
 // weight work at the end) still loads: same springs, same forces; its pairs book no
 // weight work at the first step (their previous weight is unknown).
@@ -498,9 +564,9 @@ TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
   a.save_state(st);
   const size_t H = a.history_size();
   ASSERT_GT(H, 0u);
-  ASSERT_EQ(st.size(), 4 + 11 * H + 1);
+  ASSERT_EQ(st.size(), 4 + 15 * H + 1);
   std::vector<Real> old(st.begin(), st.begin() + 4);
-  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 11 * i, st.begin() + 4 + 11 * i + 5);
+  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 15 * i, st.begin() + 4 + 15 * i + 5);
   WireContact b(sc.model, WireContactParams());
   b.load_state(old);
   EXPECT_EQ(b.history_size(), H);
@@ -513,7 +579,7 @@ TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
   b.commit();
   EnergyTally e;
   b.add_energies(e);
-  EXPECT_EQ(e.weight_work, 0);
+  EXPECT_EQ(e.nonconservative_work, 0);
   old.pop_back();  // neither layout
   EXPECT_THROW(b.load_state(old), InputError);
 }
