@@ -2,8 +2,8 @@
 // also when the crossing sits on a shared node of one or both rods: no double counting),
 // parallel rods along their length (constant total force whatever the node offset,
 // continuous nodal forces, steady friction while sliding), history staging and release,
-// checkpoint round trip, bitwise independence of thread count and candidate list, the
-// pair weights' energy.
+// checkpoint round trip (and the old layout), bitwise independence of thread count and
+// candidate list, the contact rules' non-conservative work (pair weights, the blend).
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -371,17 +371,17 @@ TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
   EXPECT_LT(c.back().x(), b.back().x());  // the filtered list is shorter
 }
 
-// The pair weights' energy (EnergyTally::nonconservative_work): rod B has a valley at its node 5
-// (h = 10 um deep, a 3.8 degree kink: near the node two of its elements share the
-// contact by the weight rule, and their penetrations differ).  Rod A, across B, is driven
-// along B over the node, following the valley at a gap that widens, in N steps; B is
-// held.  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work of
-// the contact forces on the rods) is then the weights' work plus a quadrature error:
-// R - nonconservative_work falls with the step, R does not.  Frictionless without dashpots, with
-// friction, with friction and dashpots (restitution 0.1).  Measured: R - nonconservative_work is
-// 1e-4 of R at N = 1000 in all three, 17x / 9.4x / 10x smaller than at N = 250 (with the
-// one-point dissipation booking before trapezoid_dissipation, friction left an O(h) rest
-// larger than the weights' work).
+// The pair weights' energy (EnergyTally::nonconservative_work): rod B has a valley at
+// its node 5 (h = 10 um deep, a 3.8 degree kink: near the node two of its elements share
+// the contact by the weight rule, and their penetrations differ).  Rod A, across B, is
+// driven along B over the node, following the valley at a gap that widens, in N steps; B
+// is held.  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work
+// of the contact forces on the rods) is then the weights' work plus a quadrature error:
+// R - (booked non-conservative work) falls with the step, R does not.  Frictionless
+// without dashpots, with friction, with friction and dashpots (restitution 0.1).
+// Measured: the rest is 1e-4 of R at N = 1000 in all three, 17x / 9.4x / 10x smaller than
+// at N = 250 (with the one-point dissipation booking before trapezoid_dissipation,
+// friction left an O(h) rest larger than the weights' work).
 struct WeightLedger {
   Real residual = 0, nonconservative_work = 0, stored_max = 0;
 };
@@ -444,23 +444,40 @@ TEST(WireContact, PairWeightWorkIsTheLedgersResidual) {
     std::printf("[measured] mu %.1f e %.1f: residual %.4g / %.4g J, non-conservative work %.4g / %.4g J, rest %.3g / %.3g J "
                 "(N 250 / 1000; max stored %.3g J)\n",
                 mu, e, c.residual, f.residual, c.nonconservative_work, f.nonconservative_work, rc, rf, f.stored_max);
-    EXPECT_GT(std::abs(f.nonconservative_work), 5e-3 * f.stored_max) << "mu " << mu << " e " << e;  // the weights change under load
+    // the weights change under load
+    EXPECT_GT(std::abs(f.nonconservative_work), 5e-3 * f.stored_max) << "mu " << mu << " e " << e;
     // a path integral; with friction the stick-slip history it follows depends on the step
-    EXPECT_NEAR(f.nonconservative_work, c.nonconservative_work, (mu > 0 ? 0.15 : 2e-3) * std::abs(f.nonconservative_work)) << "mu " << mu;
+    EXPECT_NEAR(f.nonconservative_work, c.nonconservative_work, (mu > 0 ? 0.15 : 2e-3) * std::abs(f.nonconservative_work))
+        << "mu " << mu;
     EXPECT_LT(std::abs(rf), 1e-3 * std::abs(f.residual)) << "mu " << mu << " e " << e;  // the rest is small
     EXPECT_GT(std::abs(rc), 6 * std::abs(rf)) << "mu " << mu << " e " << e;  // and falls as h^2 (16x ideal)
   }
 }
 
+// n evaluations of `wc` at the scene's (fixed) state, each committed.
+void evaluate_and_commit(WireContact& wc, const Scene& sc, int n) {
+  NodalForces f;
+  for (int s = 0; s < n; ++s) {
+    f.reset(sc.model.num_nodes());
+    wc.accumulate(sc.model, sc.state, 1e-8, f);
+    wc.commit();
+  }
+}
+
+// One (staged) evaluation of each at the scene's state: the same nodal forces.
+void expect_same_forces(WireContact& a, WireContact& b, const Scene& sc) {
+  NodalForces fa, fb;
+  fa.reset(sc.model.num_nodes());
+  fb.reset(sc.model.num_nodes());
+  a.accumulate(sc.model, sc.state, 1e-8, fa);
+  b.accumulate(sc.model, sc.state, 1e-8, fb);
+  EXPECT_EQ(fa.f, fb.f);
+}
+
 TEST(WireContact, CheckpointRoundTripIsBitwise) {
   Scene sc = jumble(9);
   WireContact a(sc.model, WireContactParams());
-  NodalForces f;
-  for (int s = 0; s < 5; ++s) {
-    f.reset(sc.model.num_nodes());
-    a.accumulate(sc.model, sc.state, 1e-8, f);
-    a.commit();
-  }
+  evaluate_and_commit(a, sc, 5);
   ASSERT_GT(a.history_size(), 0u);
   std::vector<Real> st;
   a.save_state(st);
@@ -468,12 +485,7 @@ TEST(WireContact, CheckpointRoundTripIsBitwise) {
   b.load_state(st);
   b.commit();  // a commit without an evaluation must not lose the restored history
   EXPECT_EQ(b.history_size(), a.history_size());
-  NodalForces fa, fb;
-  fa.reset(sc.model.num_nodes());
-  fb.reset(sc.model.num_nodes());
-  a.accumulate(sc.model, sc.state, 1e-8, fa);
-  b.accumulate(sc.model, sc.state, 1e-8, fb);
-  EXPECT_EQ(fa.f, fb.f);
+  expect_same_forces(a, b, sc);
   std::vector<Real> sa, sb;
   a.commit();
   b.commit();
@@ -548,18 +560,14 @@ TEST(WireContact, BlendedRuleIsContinuousInTheAngle) {
   EXPECT_GT(std::abs(rc - nc), 6 * std::abs(rf - nf));
 }
 
-// A checkpoint written before the pair records kept weights and forces (H x 5 values, no
-// weight work at the end) still loads: same springs, same forces; its pairs book no
-// weight work at the first step (their previous weight is unknown).
-TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
+// A checkpoint written before the pair records kept weights, forces and contact points
+// (H x 5 values, no non-conservative work at the end) still loads: same springs, same
+// forces; its pairs book no non-conservative work at the first step (their previous
+// weight and point are unknown).
+TEST(WireContact, CheckpointOfTheOldLayoutLoads) {
   Scene sc = jumble(9);
   WireContact a(sc.model, WireContactParams());
-  NodalForces f;
-  for (int s = 0; s < 5; ++s) {
-    f.reset(sc.model.num_nodes());
-    a.accumulate(sc.model, sc.state, 1e-8, f);
-    a.commit();
-  }
+  evaluate_and_commit(a, sc, 5);
   std::vector<Real> st;
   a.save_state(st);
   const size_t H = a.history_size();
@@ -570,12 +578,7 @@ TEST(WireContact, CheckpointOfTheLayoutBeforeTheWeightsLoads) {
   WireContact b(sc.model, WireContactParams());
   b.load_state(old);
   EXPECT_EQ(b.history_size(), H);
-  NodalForces fa, fb;
-  fa.reset(sc.model.num_nodes());
-  fb.reset(sc.model.num_nodes());
-  a.accumulate(sc.model, sc.state, 1e-8, fa);
-  b.accumulate(sc.model, sc.state, 1e-8, fb);
-  EXPECT_EQ(fa.f, fb.f);
+  expect_same_forces(a, b, sc);
   b.commit();
   EnergyTally e;
   b.add_energies(e);
