@@ -204,7 +204,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     ContactResult r;
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
     trapezoid_dissipation(n, va - vb, dt, h ? h->f_damp : Real(0), h ? h->f_t : Vec3(Vec3::Zero()), r);
-    Real nonconservative_work = 0;  // wire_contact.h: since the last commit, the weights' change under load
+    Real nonconservative_work = 0;  // the rules' since the last commit (wire_contact.h): weights, points
     if (!h) {  // a new pair: from weight 0 at its penetration
       nonconservative_work = Real(0.5) * k_n * delta * delta * w;
     } else if (h->w >= 0) {

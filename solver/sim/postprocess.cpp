@@ -513,13 +513,13 @@ void write_summary_json(const std::string& path, const PostResult& r) {
   // The energy audit of the run (braid-sim output.energy_audit): residual by source.
   std::string audit = "null";
   if (!r.energy_audit.empty()) {
-    audit = "{\"steps\": " + O(r.energy_audit_steps) + ", \"residual_J\": {";
-    for (size_t k = 0; k < r.energy_audit.size(); ++k)
-      audit += (k ? ", " : "") + json_escape(r.energy_audit[k].first) + ": " + J(r.energy_audit[k].second);
-    audit += "}, \"nonconservative_work_J\": {";
-    for (size_t k = 0; k < r.energy_audit_nonconservative.size(); ++k)
-      audit += (k ? ", " : "") + json_escape(r.energy_audit_nonconservative[k].first) + ": " + J(r.energy_audit_nonconservative[k].second);
-    audit += "}}";
+    auto by_source = [&](const std::vector<std::pair<std::string, double>>& v) {
+      std::string o = "{";
+      for (size_t k = 0; k < v.size(); ++k) o += (k ? ", " : "") + json_escape(v[k].first) + ": " + J(v[k].second);
+      return o + "}";
+    };
+    audit = "{\"steps\": " + O(r.energy_audit_steps) + ", \"residual_J\": " + by_source(r.energy_audit) +
+            ", \"nonconservative_work_J\": " + by_source(r.energy_audit_nonconservative) + "}";
   }
   // Energy balance over the run, from the first and last history rows: what the stored,
   // kinetic and contact energies gained minus the external work plus what was dissipated
