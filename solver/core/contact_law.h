@@ -90,7 +90,7 @@ struct ContactResult {
   Vec3 xi = Vec3::Zero();      ///< updated tangential spring [m] (to be committed)
   bool slipping = false;
   Real elastic_energy = 0;     ///< 1/2 k_n delta^2 + 1/2 k_t |xi|^2 after the step [J]
-  Real damping_work = 0;       ///< energy dissipated by the normal dashpot over dt [J] (>= 0)
+  Real damping_work = 0;       ///< energy dissipated by the normal dashpot over dt [J] (>= 0 as contact_force books it)
   Real friction_work = 0;      ///< energy dissipated by friction over dt [J]
   Real work_on_pair = 0;       ///< force . v_rel dt: work of the contact force on the relative motion [J]
   Real f_damp = 0;             ///< the normal dashpot's part of f_n, f_n - k_n delta (after the release clamp) [N]

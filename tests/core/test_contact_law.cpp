@@ -1,6 +1,7 @@
 // contact_law: the restitution inversion under the release rule (against an ODE solve),
 // never-attractive normal force, stick -> slip transition of the tangential spring,
-// its rotation into the tangent plane, and the energy terms of one step.
+// its rotation into the tangent plane, the energy terms of one step, and their
+// trapezoidal rebooking.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -110,6 +111,33 @@ TEST(ContactLaw, StickThenSlipWithSpringAtSlipLimit) {
   contact_force(c, n, delta, Vec3::Zero(), r.xi, true, dt, r);
   EXPECT_FALSE(r.slipping);
   EXPECT_NEAR(r.force.x(), -c.mu_slip * fn, 1e-12 * fn);
+}
+
+// trapezoid_dissipation against closed forms.  A sticking spring without a tangential
+// dashpot stores all the work done on it: the one-point booking -f_t,n+1 . v_t dt -
+// d(1/2 k_t xi^2) counts 1/2 k_t |v_t dt|^2 per step as dissipated, the trapezoid nothing.
+// A dashpot force that changes over the step is booked at its mean.
+TEST(ContactLaw, TrapezoidDissipationAgainstClosedForms) {
+  ContactCoefficients c = coeffs(0.8);
+  c.eta_t = 0;
+  const Vec3 n = Vec3::UnitZ();
+  const Real delta = 1e-6, dt = 1e-7, v = 1e-3;
+  const Vec3 xi_old(2e-10, 0, 0);
+  ContactResult r;
+  contact_force(c, n, delta, Vec3(v, 0, 0), xi_old, true, dt, r);
+  ASSERT_FALSE(r.slipping);
+  EXPECT_NEAR(r.friction_work, 0.5 * c.k_t * (v * dt) * (v * dt), 1e-12 * c.k_t * (v * dt) * (v * dt));
+  trapezoid_dissipation(n, Vec3(v, 0, 0), dt, 0, -c.k_t * xi_old, r);
+  EXPECT_NEAR(r.friction_work, 0, 1e-9 * c.k_t * (v * dt) * (v * dt));
+  // Normal dashpot: approaching at vn, the dashpot force eta vn at the end; from f0 at
+  // the start the booking is 1/2 (f0 + eta vn) vn dt.
+  const Real vn = 1e-3, f0 = 0.25 * c.eta_n * vn;
+  ContactResult q;
+  contact_force(c, n, delta, Vec3(0, 0, -vn), Vec3::Zero(), false, dt, q);
+  EXPECT_NEAR(q.f_damp, c.eta_n * vn, 1e-12 * c.eta_n * vn);
+  EXPECT_NEAR(q.damping_work, c.eta_n * vn * vn * dt, 1e-12 * c.eta_n * vn * vn * dt);
+  trapezoid_dissipation(n, Vec3(0, 0, -vn), dt, f0, Vec3::Zero(), q);
+  EXPECT_NEAR(q.damping_work, 0.5 * (f0 + c.eta_n * vn) * vn * dt, 1e-12 * c.eta_n * vn * vn * dt);
 }
 
 TEST(ContactLaw, SpringRotatesIntoTangentPlane) {
