@@ -115,9 +115,12 @@ void BM_BroadPhaseBruteForce(benchmark::State& st) {
 BENCHMARK(BM_BroadPhaseBruteForce)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // One contact evaluation per step on the candidate list (no rebuild: static braid).
+// Arg: 1 = the kink shares' gradient in the force (the default), 0 = without it.
 void BM_WireContactStep(benchmark::State& st) {
   Braid b = crimped_braid();
-  WireContact wc(b.model, WireContactParams());
+  WireContactParams wp;
+  wp.share_gradient = st.range(0) != 0;
+  WireContact wc(b.model, wp);
   NodalForces f;
   f.reset(b.model.num_nodes());
   for (auto _ : st) {
@@ -131,7 +134,7 @@ void BM_WireContactStep(benchmark::State& st) {
   st.counters["ns_per_element"] =
       benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_WireContactStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WireContactStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // Brute-force narrow phase: every non-excluded element pair tested every step.
 void BM_BruteForceNarrowStep(benchmark::State& st) {

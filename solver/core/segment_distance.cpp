@@ -113,4 +113,44 @@ SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
   return r;
 }
 
+SegmentClosestGradient segment_closest_gradient(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                                                const SegmentClosest& c) {
+  SegmentClosestGradient g;
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, w = c.point_p - c.point_q;
+  const Vec3 n = w / c.distance;
+  const Real shape_p[2] = {1 - c.s, c.s}, shape_q[2] = {1 - c.t, c.t};
+  for (int i = 0; i < 2; ++i) {
+    g.distance[i] = shape_p[i] * n;
+    g.distance[2 + i] = -shape_q[i] * n;
+  }
+  // g1 = w.d1, g2 = w.d2 at fixed (s, t), by end point
+  Vec3 g1[4], g2[4];
+  g1[0] = (1 - c.s) * d1 - w;
+  g1[1] = c.s * d1 + w;
+  g1[2] = -(1 - c.t) * d1;
+  g1[3] = -c.t * d1;
+  g2[0] = (1 - c.s) * d2;
+  g2[1] = c.s * d2;
+  g2[2] = -(1 - c.t) * d2 - w;
+  g2[3] = -c.t * d2 + w;
+  const bool s_free = c.s > 0 && c.s < 1, t_free = c.t > 0 && c.t < 1;
+  const Real a = d1.squaredNorm(), b = d1.dot(d2), e = d2.squaredNorm();
+  for (int i = 0; i < 4; ++i) {
+    g.s[i].setZero();
+    g.t[i].setZero();
+  }
+  if (s_free && t_free) {  // [a -b; b -e] [ds; dt] = -[dg1; dg2]
+    const Real det = b * b - a * e;
+    for (int i = 0; i < 4; ++i) {
+      g.s[i] = (e * g1[i] - b * g2[i]) / det;
+      g.t[i] = (b * g1[i] - a * g2[i]) / det;
+    }
+  } else if (s_free) {  // a ds + dg1 = 0
+    for (int i = 0; i < 4; ++i) g.s[i] = -g1[i] / a;
+  } else if (t_free) {  // -e dt + dg2 = 0
+    for (int i = 0; i < 4; ++i) g.t[i] = g2[i] / e;
+  }
+  return g;
+}
+
 }  // namespace braid

@@ -44,4 +44,17 @@ SegmentClosest segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
 /// re-projected if t was clamped.
 SegmentClosest segment_overlap_point(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
 
+/// First derivatives of the closest points `c` (from segment_closest, not parallel)
+/// with respect to the four end points, in the order p0, p1, q0, q1: of the parameters s
+/// and t (implicit differentiation of the orthogonality conditions (P - Q).d_P = 0 where
+/// s is interior, (P - Q).d_Q = 0 where t is interior; a clamped parameter is constant)
+/// and of the distance (the unit vector n = (P - Q) / |P - Q| weighted by the shape
+/// functions: the parameters' own change does not move a minimum distance).  Needs a
+/// finite distance > 0.
+struct SegmentClosestGradient {
+  Vec3 s[4], t[4], distance[4];
+};
+SegmentClosestGradient segment_closest_gradient(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                                                const SegmentClosest& c);
+
 }  // namespace braid

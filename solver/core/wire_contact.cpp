@@ -79,7 +79,7 @@ void WireContact::remap(const std::vector<ElementPair>& pairs) {
 // the share goes continuously to 1 (to 0) as the neighbour's point (this one) reaches
 // the node.
 Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, int o, Real u, Real delta,
-                                   const Vec3& q, bool e_first) const {
+                                   const Vec3& q, bool e_first, KinkShare* share) const {
   const Wire& w = m.wires[m.elements[e].wire];
   const bool has_next = e + 1 < w.first_element + w.node_count - 1 && !bp_.excluded(e + 1, o);
   const bool has_prev = e > w.first_element && !bp_.excluded(e - 1, o);
@@ -98,13 +98,20 @@ Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, 
   const Real from_node = (next_side ? 1 - u : u) * m.elements[e].rest_length;
   if (from_node > bp_.element_radius(e) + bp_.element_radius(o)) return 1;
   const int nb = next_side ? e + 1 : e - 1;
-  // Prefilter on q, the other element's closest point: the neighbour's point can be
-  // interior and touching only if q's foot on the neighbour lies past the shared node N
-  // and within reach.  Where it fails the neighbour's share is near 0 anyway, so the
-  // weights stay continuous; it spares most pairs the closest-point search.
+  // A prefilter before the neighbour's closest points.  With the shares' gradient the
+  // exact one: the neighbour's box farther than reach from o's (it cannot touch, its share
+  // is 0), so the share is continuous and its gradient pays all of its work.  Without it
+  // (the rule before session 21) one on q, the other element's closest point: the
+  // neighbour's point can be interior and touching only if q's foot on the neighbour lies
+  // past the shared node N and within reach; where it fails the neighbour's share is near
+  // 0 but not 0 (in the paper stent's bend the weights' jumps there were a third of the
+  // wire-wire residual, docs/performance.md §23); it spares most pairs the closest points.
   const Element& en = m.elements[nb];
+  const Element& eo = m.elements[o];
   const Real reach = bp_.element_radius(nb) + bp_.element_radius(o);
-  {
+  if (p_.share_gradient) {
+    if (boxes_apart(s.x[en.nodes[0]], s.x[en.nodes[1]], s.x[eo.nodes[0]], s.x[eo.nodes[1]], reach)) return 1;
+  } else {
     const Vec3& n0 = s.x[next_side ? en.nodes[0] : en.nodes[1]];  // the shared node
     const Vec3 along = s.x[next_side ? en.nodes[1] : en.nodes[0]] - n0;
     const Real len2 = along.squaredNorm();
@@ -114,7 +121,6 @@ Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, 
     if (!((q - foot).squaredNorm() < reach * reach)) return 1;
   }
   // the closest points of the pair (nb, o), in the pair's own order
-  const Element& eo = m.elements[o];
   const SegmentClosest c =
       e_first ? segment_closest(s.x[en.nodes[0]], s.x[en.nodes[1]], s.x[eo.nodes[0]], s.x[eo.nodes[1]], kParallelSin, reach)
               : segment_closest(s.x[eo.nodes[0]], s.x[eo.nodes[1]], s.x[en.nodes[0]], s.x[en.nodes[1]], kParallelSin, reach);
@@ -123,7 +129,35 @@ Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, 
   if (!(u_nb > 0) || !(delta_nb > 0)) return 1;
   const Real own = from_node * delta;
   const Real other = u_nb * m.elements[nb].rest_length * delta_nb;
-  return own + other > 0 ? own / (own + other) : Real(0.5);
+  const Real weight = own + other > 0 ? own / (own + other) : Real(0.5);
+  if (share && own > 0 && other > 0)
+    *share = KinkShare{nb, next_side, c, delta_nb, from_node, u_nb * m.elements[nb].rest_length, weight};
+  return weight;
+}
+
+// The share w = A / (A + B), A = u_own delta, B = u_nb delta_nb (near_node_weight), has
+// grad w = w (1 - w) (grad A / A - grad B / B), grad A / A = grad u_own / u_own + grad
+// delta / delta; u and delta are functions of the two pairs' closest points
+// (segment_closest_gradient: delta = r - distance, u = the point's parameter from the
+// shared node times the rest length).  Adds coef x grad w on the pair's four nodes and on
+// the neighbour pair's (two of them shared).
+void WireContact::add_share_gradient(const RodModel& m, const RodState& s, int e, int o, bool e_first,
+                                     const SegmentClosest& own, Real delta, const KinkShare& ks, Real coef,
+                                     Correction& out) const {
+  const Real g = coef * ks.w * (1 - ks.w);
+  auto side = [&](int el, const SegmentClosest& c, Real d, Real u, Real sign, Real factor) {
+    const Element& ee = m.elements[el];
+    const Element& eo = m.elements[o];
+    const int nodes[4] = {e_first ? ee.nodes[0] : eo.nodes[0], e_first ? ee.nodes[1] : eo.nodes[1],
+                          e_first ? eo.nodes[0] : ee.nodes[0], e_first ? eo.nodes[1] : ee.nodes[1]};
+    const SegmentClosestGradient gr =
+        segment_closest_gradient(s.x[nodes[0]], s.x[nodes[1]], s.x[nodes[2]], s.x[nodes[3]], c);
+    const Real du = sign * ee.rest_length / u;  // d(u)/d(param) / u
+    for (int i = 0; i < 4; ++i) out.add(nodes[i], factor * (du * (e_first ? gr.s[i] : gr.t[i]) - gr.distance[i] / d));
+  };
+  // u_own = (next_side ? 1 - param : param) l_e; u_nb = (next_side ? param : 1 - param) l_nb
+  side(e, own, delta, ks.u_own, ks.next_side ? -1 : 1, g);
+  side(ks.nb, ks.c, ks.delta_nb, ks.u_nb, ks.next_side ? 1 : -1, -g);
 }
 
 void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, NodalForces& out) {
@@ -135,6 +169,8 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   if (rebuilt || remap_ || hist_of_.size() != pairs.size()) remap(pairs);
   slots_.resize(P);
   if (record_) points_.resize(P);
+  const bool gradient = p_.share_gradient;
+  if (gradient) corrections_.resize(P);
   recorded_ = record_;
   active_.resize(P);
   const Real ps = p_.parallel_sin;
@@ -152,14 +188,16 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     // Weight: crossing rule (ownership of end points) blended with the parallel rule.
     const Real lambda = ps > 0 ? std::clamp((2 * ps - sc.sin_angle) / ps, Real(0), Real(1)) : Real(0);
     Real w_cross = 1;
+    KinkShare share_a, share_b;  // the sides' kink shares, for their gradient where lambda = 0
     {
       const Real reach = ra + rb, delta0 = reach - sc.distance;  // > 0: the continue above
+      const bool want = gradient && lambda == 0;
       // the common case, a point farther than reach from both ends of its element, inline
       auto far_from_nodes = [reach](Real u, Real l) { return u * l > reach && (1 - u) * l > reach; };
       if (!far_from_nodes(sc.s, ea.rest_length))
-        w_cross = near_node_weight(m, s, a, b, sc.s, delta0, sc.point_q, true);
+        w_cross = near_node_weight(m, s, a, b, sc.s, delta0, sc.point_q, true, want ? &share_a : nullptr);
       if (w_cross > 0 && !far_from_nodes(sc.t, eb.rest_length))
-        w_cross *= near_node_weight(m, s, b, a, sc.t, delta0, sc.point_p, false);
+        w_cross *= near_node_weight(m, s, b, a, sc.t, delta0, sc.point_p, false, want ? &share_b : nullptr);
     }
     Real w = w_cross;
     if (lambda > 0) {
@@ -208,7 +246,9 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     if (!h) {  // a new pair: from weight 0 at its penetration
       nonconservative_work = Real(0.5) * k_n * delta * delta * w;
     } else if (h->w >= 0) {
-      nonconservative_work = Real(0.25) * k_n * (h->delta * h->delta + delta * delta) * (w - h->w);
+      // a crossing's share is paid by its gradient (below) where the force has it
+      if (!(gradient && lambda == 0 && h->lambda == 0))
+        nonconservative_work = Real(0.25) * k_n * (h->delta * h->delta + delta * delta) * (w - h->w);
       if (fric) nonconservative_work += Real(0.5) * c.k_t * xi_old.squaredNorm() - h->energy;
     }
     // A contact point that is not the closest pair (parallel and blended rules) moves along
@@ -219,6 +259,17 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
       nonconservative_work += Real(0.5) * ((h->g_t + g_t) * (sc.t - h->t) - (h->g_s + g_s) * (sc.s - h->s));
     active_[k] = 1;
     Slot& sl = slots_[k];
+    // The shares' gradient (lambda = 0: sc are the closest points): E = 1/2 k_n w_a w_b
+    // delta^2, so -1/2 k_n delta^2 (w_b grad w_a + w_a grad w_b) beside the force at the
+    // contact point.
+    sl.corrected = share_a.nb >= 0 || share_b.nb >= 0;
+    if (sl.corrected) {
+      Correction& co = corrections_[k];
+      co.n = 0;
+      const Real coef = -Real(0.5) * k_n * delta * delta;
+      if (share_a.nb >= 0) add_share_gradient(m, s, a, b, true, sc, delta, share_a, coef * share_b.w, co);
+      if (share_b.nb >= 0) add_share_gradient(m, s, b, a, false, sc, delta, share_b, coef * share_a.w, co);
+    }
     sl.force = r.force;
     sl.s = sc.s;
     sl.t = sc.t;
@@ -238,6 +289,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.f_t = r.f_t;
     sl.g_s = g_s;
     sl.g_t = g_t;
+    sl.lambda = lambda;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
   // The pairs in contact, in increasing k, listed without a branch (whether a candidate
@@ -258,6 +310,10 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     out.f[sl.nodes[1]] += sl.s * F;
     out.f[sl.nodes[2]] -= (1 - sl.t) * F;
     out.f[sl.nodes[3]] -= sl.t * F;
+    if (sl.corrected) {
+      const Correction& co = corrections_[k];
+      for (int j = 0; j < co.n; ++j) out.f[co.node[j]] += co.f[j];
+    }
     el += sl.elastic;
     dd += sl.damping;
     df += sl.friction;
@@ -285,7 +341,7 @@ void WireContact::commit() {
       const Slot& sl = slots_[k];
       hist_of_[k] = static_cast<int>(next.size());
       next.push_back(
-          Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t, sl.s, sl.t, sl.g_s, sl.g_t});
+          Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t, sl.s, sl.t, sl.g_s, sl.g_t, sl.lambda});
     }
     // Pairs that left: their friction spring's energy is dissipated (0 without friction),
     // and their weight goes to 0 at their last penetration (wire_contact.h).
@@ -323,29 +379,34 @@ std::vector<WireContactPoint> WireContact::contacts() const {
 }
 
 // Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy, w,
-// delta, f_damp, f_t.x, f_t.y, f_t.z, s, t, g_s, g_t), then nonconservative_work].  Keys
-// are < 2^53 for any model below ~9e7 elements, so they are exact as doubles.  The layout
-// before the pair records kept more than the spring (H x 5 values, no
-// nonconservative_work) still loads: its pairs' weights and points are unknown (nothing
-// booked for them at the next step) and their forces 0 (one-point dissipation then).
+// delta, f_damp, f_t.x, f_t.y, f_t.z, s, t, g_s, g_t, lambda), then nonconservative_work].
+// Keys are < 2^53 for any model below ~9e7 elements, so they are exact as doubles.  Two
+// older layouts still load: session 20's (H x 15 values, no lambda: unknown, so the
+// pairs' next weight change is booked) and the one before the pair records kept more than
+// the spring (H x 5 values, no nonconservative_work): its pairs' weights and points are
+// unknown (nothing booked for them at the next step) and their forces 0 (one-point
+// dissipation then).
 namespace {
-constexpr size_t kHistValues = 15, kHistValuesV1 = 5;
+constexpr size_t kHistValues = 16, kHistValuesV2 = 15, kHistValuesV1 = 5;
 }
 
 void WireContact::save_state(std::vector<Real>& out) const {
   out.insert(out.end(), {damping_, friction_, elastic_, static_cast<Real>(hist_.size())});
   for (const Hist& h : hist_)
     out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy, h.w, h.delta, h.f_damp,
-                           h.f_t.x(), h.f_t.y(), h.f_t.z(), h.s, h.t, h.g_s, h.g_t});
+                           h.f_t.x(), h.f_t.y(), h.f_t.z(), h.s, h.t, h.g_s, h.g_t, h.lambda});
   out.push_back(nonconservative_work_);
 }
 
 void WireContact::load_state(const std::vector<Real>& in) {
   if (in.size() < 4) throw InputError("wire contact: checkpoint state too short");
   const size_t H = static_cast<size_t>(in[3]);
-  const bool current = in.size() == 4 + kHistValues * H + 1;
-  if (!current && in.size() != 4 + kHistValuesV1 * H) throw InputError("wire contact: checkpoint state has the wrong size");
-  const size_t stride = current ? kHistValues : kHistValuesV1;
+  const size_t stride = in.size() == 4 + kHistValues * H + 1     ? kHistValues
+                        : in.size() == 4 + kHistValuesV2 * H + 1 ? kHistValuesV2
+                        : in.size() == 4 + kHistValuesV1 * H     ? kHistValuesV1
+                                                                 : 0;
+  if (stride == 0) throw InputError("wire contact: checkpoint state has the wrong size");
+  const bool current = stride != kHistValuesV1;  // has the pair records
   damping_ = in[0];
   friction_ = in[1];
   elastic_ = in[2];
@@ -365,6 +426,7 @@ void WireContact::load_state(const std::vector<Real>& in) {
       h.t = p[12];
       h.g_s = p[13];
       h.g_t = p[14];
+      if (stride == kHistValues) h.lambda = p[15];
     }
   }
   slots_.clear();

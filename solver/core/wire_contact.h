@@ -21,6 +21,8 @@
 //        + u' delta'), u the distance of each point from the node, continuous as either
 //        point reaches the node.  Only points within r_a + r_b of the node look at the
 //        neighbour (both interior needs u <= (r_a + r_b) tan(kink): exact up to 45 degrees).
+//        With share_gradient (the default) the force is the gradient of the shared energy:
+//        -1/2 k delta^2 grad(w) on the nodes of both pairs as well (add_share_gradient).
 //    Before session 18 only the first rule existed, and the braid's crossings on nodes
 //    counted two or four times (docs/performance.md §20.3).
 //  * parallel pairs (|sin angle| <= parallel_sin): the closest pair is a whole interval.
@@ -41,7 +43,9 @@
 // friction), for EnergyTally::nonconservative_work, the energy the rules put into the
 // springs without a force doing that work, booked per step over the pairs in contact:
 //  * a weight that changes while the pair is loaded (the force is k w delta n, not the
-//    gradient of 1/2 w k delta^2): 1/4 k (delta_n^2 + delta_n+1^2)(w_n+1 - w_n)
+//    gradient of 1/2 w k delta^2; except a crossing's kink shares with share_gradient,
+//    lambda = 0 at both ends of the step, which are paid): 1/4 k (delta_n^2 +
+//    delta_n+1^2)(w_n+1 - w_n)
 //    (trapezoid) + 1/2 (w_n+1 - w_n) k_t |xi_n|^2 (exact: the spring's ledger is evaluated
 //    at xi_n), with w = 0 for a pair out of contact and delta held across the step it
 //    enters or leaves: a pair that enters or leaves through its weight (a share that goes
@@ -69,6 +73,7 @@
 #include "core/broad_phase.h"
 #include "core/contact_law.h"
 #include "core/force_term.h"
+#include "core/segment_distance.h"
 
 namespace braid {
 
@@ -86,6 +91,11 @@ struct WireContactParams {
   int exclude_neighbours = 1;
   /// |sin angle| below which two segments are treated as parallel (line contact) [-].
   Real parallel_sin = 0.05;
+  /// The kink share's force is the gradient of its energy: with the weights' own
+  /// gradient -1/2 k_n delta^2 grad(w) beside k_n w delta n, on the five or six nodes the
+  /// share depends on (config key share_gradient; false: k_n w delta n alone, the force
+  /// before session 21, whose shares' work is non-conservative).
+  bool share_gradient = true;
 };
 
 /// One active contact (diagnostics).
@@ -135,6 +145,7 @@ class WireContact : public ForceTerm {
     Vec3 f_t = Vec3::Zero();  // tangential force on a [N] (likewise)
     Real s = -1, t = -1;      // contact parameters (-1: unknown)
     Real g_s = 0, g_t = 0;    // f_el n . (a1 - a0), f_el n . (b1 - b0) [N m]
+    Real lambda = -1;         // the parallel rule's blend factor (-1: unknown)
   };
   // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
   // (force, parameters, nodes and elastic energy fill the first 64 bytes); the
@@ -148,6 +159,32 @@ class WireContact : public ForceTerm {
     Real e_t = 0;
     Real w = 0, delta = 0, nonconservative_work = 0, f_damp = 0, g_s = 0, g_t = 0;
     Vec3 f_t = Vec3::Zero();
+    Real lambda = 0;
+    bool corrected = false;  // corrections_[k] holds the share gradients' forces
+  };
+  // A kink share of one side of a pair (near_node_weight's third rule), for its gradient.
+  struct KinkShare {
+    int nb = -1;                // the neighbour element across the shared node (-1: no share)
+    bool next_side = false;     // the neighbour is the next element
+    SegmentClosest c;           // the neighbour pair's closest points, in its own order
+    Real delta_nb = 0;          // its penetration [m]
+    Real u_own = 0, u_nb = 0;   // the two points' distances from the shared node [m]
+    Real w = 1;                 // the share
+  };
+  // The share gradients' nodal forces of one pair (at most six nodes).
+  struct Correction {
+    int n = 0;
+    int node[6] = {0, 0, 0, 0, 0, 0};
+    Vec3 f[6];
+    void add(int i, const Vec3& v) {
+      for (int j = 0; j < n; ++j)
+        if (node[j] == i) {
+          f[j] += v;
+          return;
+        }
+      node[n] = i;
+      f[n++] = v;
+    }
   };
   uint64_t key(int a, int b) const { return uint64_t(a) * uint64_t(num_elements_) + uint64_t(b); }
   /// The pair's k_n before its weight [N/m].
@@ -160,7 +197,10 @@ class WireContact : public ForceTerm {
   }
   /// Weight of element e's side of the pair (e, o) near e's end nodes (wire_contact.cpp).
   Real near_node_weight(const RodModel& m, const RodState& s, int e, int o, Real u, Real delta, const Vec3& q,
-                        bool e_first) const;
+                        bool e_first, KinkShare* share = nullptr) const;
+  /// coef x grad(share) of e's side of the pair (e, o) into `out` (wire_contact.cpp).
+  void add_share_gradient(const RodModel& m, const RodState& s, int e, int o, bool e_first, const SegmentClosest& own,
+                          Real delta, const KinkShare& share, Real coef, Correction& out) const;
   /// hist_of_ for a new candidate list (one merge of the two sorted key sequences).
   void remap(const std::vector<ElementPair>& pairs);
 
@@ -171,6 +211,7 @@ class WireContact : public ForceTerm {
   BroadPhase bp_;
   // Per candidate pair of bp_.pairs() (which changes only inside accumulate()):
   std::vector<Slot> slots_;
+  std::vector<Correction> corrections_;  // where slots_[k].corrected
   std::vector<WireContactPoint> points_;  // where record_
   bool record_ = false;
   bool recorded_ = false;  // the last accumulate() recorded points_

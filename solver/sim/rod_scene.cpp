@@ -147,6 +147,7 @@ void read_wire_contact_params(const Config& c, WireContactParams& p) {
   }
   p.exclude_neighbours = c.get_or<int>("exclude_neighbours", p.exclude_neighbours);
   if (p.exclude_neighbours < 1) c.fail("exclude_neighbours", "must be >= 1");
+  p.share_gradient = c.get_or<bool>("share_gradient", p.share_gradient);
 }
 
 RodScene read_rod_scene(const Config& cfg) {

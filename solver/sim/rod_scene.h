@@ -58,7 +58,8 @@ const char* term_velocity_name(IntegratorSettings::TermVelocity v);
 void read_contact_params(const Config& c, ContactParams& p);
 
 /// Wire-wire keys: the contact keys above plus skin_mm, inner_skin_mm (the broad phase's
-/// second-level skin: absent = skin/4, 0 = off, else < the skin) and exclude_neighbours,
+/// second-level skin: absent = skin/4, 0 = off, else < the skin), exclude_neighbours and
+/// share_gradient (the kink shares' force is the gradient of their energy),
 /// into `p`; shared by the deployment and bench scenes.
 void read_wire_contact_params(const Config& c, WireContactParams& p);
 

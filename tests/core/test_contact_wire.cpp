@@ -145,6 +145,77 @@ TEST(WireContact, CrossingOnAKinkedNodeCountsOnce) {
   }
 }
 
+// The kink share's force is the gradient of its energy (share_gradient, the default):
+// A crosses B's valley node (B kinked by 1 um, A kinked by 0.5 um at its node 5 too) off
+// the node by a fraction of a micrometre, so that two (four) pairs share the contact
+// with unequal weights.  The frictionless, undamped nodal forces against central
+// differences of the stored energy (1/2 k_n w delta^2 over the pairs) at every node
+// coordinate: equal to 1e-6 of the largest force with the gradient (measured 4e-10);
+// without it (share_gradient false, the force before session 21) off by 0.25 % of it.
+TEST(WireContact, KinkShareForceIsTheGradientOfItsEnergy) {
+  const Real h = 1e-6;
+  for (bool kink_a : {false, true}) {
+    Scene sc;
+    std::vector<Vec3> pa, pb;
+    // A is 50 nm into B at the crossing, 0.1 um off B's node and 30 nm off its own
+    const Real z = 2 * kR - h - 5e-8 - (kink_a ? h / 2 : 0);
+    for (int i = 0; i <= 10; ++i) pa.push_back(Vec3(-5 * kL + i * kL + 3e-8, 1e-7, z + (kink_a && i == 5 ? h / 2 : 0)));
+    for (int i = 0; i <= 10; ++i) pb.push_back(Vec3(0, -5 * kL + i * kL, i == 5 ? -h : 0));
+    braid::testing::add_wire(sc, pa);
+    braid::testing::add_wire(sc, pb);
+    const int n = sc.model.num_nodes();
+    auto evaluate = [&](bool gradient, NodalForces* f, std::vector<WireContactPoint>* points) {
+      WireContactParams wp;
+      wp.contact.mu_stick = 0;
+      wp.contact.restitution = 1;  // no dashpots
+      wp.share_gradient = gradient;
+      WireContact wc(sc.model, wp);
+      wc.record_contacts(points != nullptr);
+      NodalForces local;
+      NodalForces& out = f ? *f : local;
+      out.reset(n);
+      wc.accumulate(sc.model, sc.state, 1e-9, out);
+      if (points) *points = wc.contacts();
+      wc.commit();
+      EnergyTally e;
+      wc.add_energies(e);
+      return e.contact;
+    };
+    std::vector<WireContactPoint> points;
+    NodalForces f_grad, f_old;
+    evaluate(true, &f_grad, &points);
+    evaluate(false, &f_old, nullptr);
+    ASSERT_EQ(points.size(), kink_a ? 4u : 2u);
+    Real w_max = 0, w_min = 1, f_max = 0;
+    for (const WireContactPoint& c : points) {
+      w_max = std::max(w_max, c.weight);
+      w_min = std::min(w_min, c.weight);
+    }
+    ASSERT_LT(w_max, 0.9);           // shared
+    ASSERT_GT(w_max - w_min, 0.05);  // unequally
+    for (int i = 0; i < n; ++i) f_max = std::max(f_max, f_grad.f[i].norm());
+    Real err_grad = 0, err_old = 0;
+    const Real dx = 1e-11;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const Real x0 = sc.state.x[i][k];
+        sc.state.x[i][k] = x0 + dx;
+        const Real ep = evaluate(true, nullptr, nullptr);
+        sc.state.x[i][k] = x0 - dx;
+        const Real em = evaluate(true, nullptr, nullptr);
+        sc.state.x[i][k] = x0;
+        const Real force = -(ep - em) / (2 * dx);
+        err_grad = std::max(err_grad, std::abs(f_grad.f[i][k] - force));
+        err_old = std::max(err_old, std::abs(f_old.f[i][k] - force));
+      }
+    std::printf("[measured] kinked A %d: largest weight %.3f, force - (-dE/dx): %.3g with the share gradient, %.3g "
+                "without (largest force %.3g N)\n",
+                int(kink_a), w_max, err_grad, err_old, f_max);
+    EXPECT_LT(err_grad, 1e-6 * f_max) << "kinked A " << kink_a;
+    EXPECT_GT(err_old, 1e-3 * f_max) << "kinked A " << kink_a;  // the test can tell
+  }
+}
+
 // Sliding A across B's kinked node (and past it) at a fixed height: the normal force on A
 // varies continuously (no jump as the pairs hand over) and stays that of one contact.
 TEST(WireContact, CrossingSlidingOverAKinkedNodeIsContinuous) {
@@ -375,7 +446,8 @@ TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
 // its node 5 (h = 10 um deep, a 3.8 degree kink: near the node two of its elements share
 // the contact by the weight rule, and their penetrations differ).  Rod A, across B, is
 // driven along B over the node, following the valley at a gap that widens, in N steps; B
-// is held.  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work
+// is held.  The force without the shares' gradient (share_gradient false, the force
+// before session 21; with it, the next test).  The contact ledger R = d(stored) + d(dissipated) + W (W the trapezoidal work
 // of the contact forces on the rods) is then the weights' work plus a quadrature error:
 // R - (booked non-conservative work) falls with the step, R does not.  Frictionless
 // without dashpots, with friction, with friction and dashpots (restitution 0.1).
@@ -385,11 +457,12 @@ TEST(WireContact, FrictionHistorySurvivesCandidateListRebuilds) {
 struct WeightLedger {
   Real residual = 0, nonconservative_work = 0, stored_max = 0;
 };
-WeightLedger slide_over_kink(int N, Real mu, Real restitution = 1) {
+WeightLedger slide_over_kink(int N, Real mu, Real restitution = 1, bool share_gradient = false) {
   const Real d0 = 5e-7, h = 1e-5, dt = 1e-6, half = 1e-5;  // A's path: y in [-half, half]
   WireContactParams wp;
   wp.contact.restitution = restitution;
   wp.contact.mu_stick = mu;
+  wp.share_gradient = share_gradient;
   auto a_shift = [&](Real q) {  // A's offset at path parameter q in [0, 1]
     const Real y = half * (2 * q - 1);
     return Vec3(0, y, -h * (1 - std::abs(y) / kL) + 2e-7 * q);
@@ -451,6 +524,28 @@ TEST(WireContact, PairWeightWorkIsTheLedgersResidual) {
         << "mu " << mu;
     EXPECT_LT(std::abs(rf), 1e-3 * std::abs(f.residual)) << "mu " << mu << " e " << e;  // the rest is small
     EXPECT_GT(std::abs(rc), 6 * std::abs(rf)) << "mu " << mu << " e " << e;  // and falls as h^2 (16x ideal)
+  }
+}
+
+// The same path with the shares' gradient in the force (the default): the shares' energy
+// is paid by the force and no longer booked, so without friction the ledger's residual is
+// the quadrature error alone and falls with the step; with friction the spring's
+// energy, whose weight is not in the gradient, is still booked (the rest falls).
+// Measured: frictionless residual 1.8e-12 / 3.0e-13 J at N = 250 / 1000 (without the
+// gradient -4.5e-11 J at both); with friction residual - booked 1.7e-12 / 2.1e-13 J.
+TEST(WireContact, ShareGradientPaysTheSharesWork) {
+  for (const auto& [mu, e] : {std::pair<Real, Real>{0.0, 1.0}, {0.8, 1.0}, {0.8, 0.1}}) {
+    const WeightLedger c = slide_over_kink(250, mu, e, true), f = slide_over_kink(1000, mu, e, true);
+    const WeightLedger old = slide_over_kink(1000, mu, e, false);
+    const Real rc = c.residual - c.nonconservative_work, rf = f.residual - f.nonconservative_work;
+    std::printf("[measured] share gradient, mu %.1f e %.1f: residual %.4g / %.4g J, booked %.4g / %.4g J, rest %.3g / "
+                "%.3g J (N 250 / 1000; without the gradient: residual %.4g J)\n",
+                mu, e, c.residual, f.residual, c.nonconservative_work, f.nonconservative_work, rc, rf, old.residual);
+    EXPECT_GT(std::abs(rc), 4 * std::abs(rf)) << "mu " << mu << " e " << e;          // falls with the step
+    EXPECT_LT(std::abs(rf), 0.02 * std::abs(old.residual)) << "mu " << mu << " e " << e;  // a fraction of the shares' work
+    if (mu == 0) {
+      EXPECT_LT(std::abs(f.nonconservative_work), 0.01 * std::abs(old.nonconservative_work));
+    }
   }
 }
 
@@ -572,9 +667,9 @@ TEST(WireContact, CheckpointOfTheOldLayoutLoads) {
   a.save_state(st);
   const size_t H = a.history_size();
   ASSERT_GT(H, 0u);
-  ASSERT_EQ(st.size(), 4 + 15 * H + 1);
+  ASSERT_EQ(st.size(), 4 + 16 * H + 1);
   std::vector<Real> old(st.begin(), st.begin() + 4);
-  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 15 * i, st.begin() + 4 + 15 * i + 5);
+  for (size_t i = 0; i < H; ++i) old.insert(old.end(), st.begin() + 4 + 16 * i, st.begin() + 4 + 16 * i + 5);
   WireContact b(sc.model, WireContactParams());
   b.load_state(old);
   EXPECT_EQ(b.history_size(), H);
@@ -585,6 +680,14 @@ TEST(WireContact, CheckpointOfTheOldLayoutLoads) {
   EXPECT_EQ(e.nonconservative_work, 0);
   old.pop_back();  // neither layout
   EXPECT_THROW(b.load_state(old), InputError);
+  // session 20's layout: the pair records without the blend factor
+  std::vector<Real> v2(st.begin(), st.begin() + 4);
+  for (size_t i = 0; i < H; ++i) v2.insert(v2.end(), st.begin() + 4 + 16 * i, st.begin() + 4 + 16 * i + 15);
+  v2.push_back(st.back());
+  WireContact c(sc.model, WireContactParams());
+  c.load_state(v2);
+  EXPECT_EQ(c.history_size(), H);
+  expect_same_forces(a, c, sc);
 }
 
 TEST(WireContact, NeighboursOfTheSameWireNeverTouch) {

@@ -152,3 +152,45 @@ TEST(SegmentDistance, ReachGivesTheSameAnswerOrInfinity) {
   EXPECT_EQ(within, 1000);
   EXPECT_EQ(beyond, 1000);
 }
+
+// segment_closest_gradient against central differences of segment_closest, on random
+// crossing segments at the wire scale: both parameters interior, one clamped (the other
+// segment's end point against a segment), and both clamped.  Central differences with
+// step 1e-9 m on 1e-4 m segments are good to ~1e-7 of the derivatives.
+TEST(SegmentDistance, ClosestPointGradientMatchesFiniteDifferences) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> u(-1e-4, 1e-4);
+  auto rnd = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  int cases[3] = {0, 0, 0};  // free parameters: 2, 1, 0
+  for (int trial = 0; trial < 400; ++trial) {
+    Vec3 x[4] = {rnd(), rnd(), rnd(), rnd()};
+    const SegmentClosest c = segment_closest(x[0], x[1], x[2], x[3]);
+    if (c.sin_angle < 0.1 || !(c.distance > 1e-6)) continue;
+    // skip parameters within 1e-3 of a clamp, where the difference straddles the kink
+    auto near_kink = [](Real p) { return (p > 0 && p < 1e-3) || (p < 1 && p > 1 - 1e-3); };
+    if (near_kink(c.s) || near_kink(c.t)) continue;
+    const int n_free = (c.s > 0 && c.s < 1) + (c.t > 0 && c.t < 1);
+    ++cases[2 - n_free];
+    const SegmentClosestGradient g = segment_closest_gradient(x[0], x[1], x[2], x[3], c);
+    const Real h = 1e-9;
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 3; ++k) {
+        Vec3 xp[4] = {x[0], x[1], x[2], x[3]}, xm[4] = {x[0], x[1], x[2], x[3]};
+        xp[i][k] += h;
+        xm[i][k] -= h;
+        const SegmentClosest cp = segment_closest(xp[0], xp[1], xp[2], xp[3]);
+        const SegmentClosest cm = segment_closest(xm[0], xm[1], xm[2], xm[3]);
+        const Real ds = (cp.s - cm.s) / (2 * h), dt = (cp.t - cm.t) / (2 * h);
+        const Real dd = (cp.distance - cm.distance) / (2 * h);
+        const Real scale = 1 / 1e-4;  // parameters change by O(1) per segment length
+        EXPECT_NEAR(g.s[i][k], ds, 1e-5 * scale + 1e-5 * std::abs(ds)) << "trial " << trial << " point " << i;
+        EXPECT_NEAR(g.t[i][k], dt, 1e-5 * scale + 1e-5 * std::abs(dt)) << "trial " << trial << " point " << i;
+        EXPECT_NEAR(g.distance[i][k], dd, 1e-6) << "trial " << trial << " point " << i;
+      }
+  }
+  std::printf("[measured] gradient cases: %d with both parameters free, %d with one, %d with none\n", cases[0], cases[1],
+              cases[2]);
+  EXPECT_GT(cases[0], 20);
+  EXPECT_GT(cases[1], 20);
+  EXPECT_GT(cases[2], 5);
+}
