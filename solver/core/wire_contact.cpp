@@ -104,8 +104,9 @@ Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, 
   // (the rule before session 21) one on q, the other element's closest point: the
   // neighbour's point can be interior and touching only if q's foot on the neighbour lies
   // past the shared node N and within reach; where it fails the neighbour's share is near
-  // 0 but not 0 (in the paper stent's bend the weights' jumps there were a third of the
-  // wire-wire residual, docs/performance.md §23); it spares most pairs the closest points.
+  // 0 but not 0 (a jump; with the gradient and this prefilter the paper kappa 0.05 case
+  // left 6.0e-5 J of its wire-wire residual unbooked, with the exact one 8.6e-6 J:
+  // docs/performance.md §23); it spares most pairs the closest points.
   const Element& en = m.elements[nb];
   const Element& eo = m.elements[o];
   const Real reach = bp_.element_radius(nb) + bp_.element_radius(o);
@@ -191,7 +192,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     KinkShare share_a, share_b;  // the sides' kink shares, for their gradient where lambda = 0
     {
       const Real reach = ra + rb, delta0 = reach - sc.distance;  // > 0: the continue above
-      const bool want = gradient && lambda == 0;
+      const bool want = gradient && lambda == 0 && sc.distance > 0;
       // the common case, a point farther than reach from both ends of its element, inline
       auto far_from_nodes = [reach](Real u, Real l) { return u * l > reach && (1 - u) * l > reach; };
       if (!far_from_nodes(sc.s, ea.rest_length))
@@ -242,12 +243,18 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     ContactResult r;
     contact_force(c, n, delta, va - vb, xi_old, fric, dt, r);
     trapezoid_dissipation(n, va - vb, dt, h ? h->f_damp : Real(0), h ? h->f_t : Vec3(Vec3::Zero()), r);
+    // A crossing's weight is paid by the shares' gradient (below) where every share's
+    // neighbour pair is a crossing too: a nearly parallel neighbour's closest points, and
+    // so its share, change as 1 / sin^2 of its angle (then the weight change is booked).
+    const Real min_sin = std::max(2 * ps, Real(0.1));
+    auto gradient_ok = [&](const KinkShare& ks) { return ks.nb < 0 || (ks.c.sin_angle >= min_sin && ks.c.distance > 0); };
+    const bool paid = gradient && lambda == 0 && sc.distance > 0 && gradient_ok(share_a) && gradient_ok(share_b);
     Real nonconservative_work = 0;  // the rules' since the last commit (wire_contact.h): weights, points
     if (!h) {  // a new pair: from weight 0 at its penetration
       nonconservative_work = Real(0.5) * k_n * delta * delta * w;
     } else if (h->w >= 0) {
-      // a crossing's share is paid by its gradient (below) where the force has it
-      if (!(gradient && lambda == 0 && h->lambda == 0))
+      // a crossing's shares are paid by their gradient (below) where the force has it
+      if (!(paid && h->paid == 1))
         nonconservative_work = Real(0.25) * k_n * (h->delta * h->delta + delta * delta) * (w - h->w);
       if (fric) nonconservative_work += Real(0.5) * c.k_t * xi_old.squaredNorm() - h->energy;
     }
@@ -262,7 +269,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     // The shares' gradient (lambda = 0: sc are the closest points): E = 1/2 k_n w_a w_b
     // delta^2, so -1/2 k_n delta^2 (w_b grad w_a + w_a grad w_b) beside the force at the
     // contact point.
-    sl.corrected = share_a.nb >= 0 || share_b.nb >= 0;
+    sl.corrected = paid && (share_a.nb >= 0 || share_b.nb >= 0);
     if (sl.corrected) {
       Correction& co = corrections_[k];
       co.n = 0;
@@ -289,7 +296,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.f_t = r.f_t;
     sl.g_s = g_s;
     sl.g_t = g_t;
-    sl.lambda = lambda;
+    sl.paid = paid ? 1 : 0;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
   // The pairs in contact, in increasing k, listed without a branch (whether a candidate
@@ -341,7 +348,7 @@ void WireContact::commit() {
       const Slot& sl = slots_[k];
       hist_of_[k] = static_cast<int>(next.size());
       next.push_back(
-          Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t, sl.s, sl.t, sl.g_s, sl.g_t, sl.lambda});
+          Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t, sl.s, sl.t, sl.g_s, sl.g_t, sl.paid});
     }
     // Pairs that left: their friction spring's energy is dissipated (0 without friction),
     // and their weight goes to 0 at their last penetration (wire_contact.h).
@@ -379,10 +386,10 @@ std::vector<WireContactPoint> WireContact::contacts() const {
 }
 
 // Layout: [damping, friction, elastic, H, then H x (key, xi.x, xi.y, xi.z, energy, w,
-// delta, f_damp, f_t.x, f_t.y, f_t.z, s, t, g_s, g_t, lambda), then nonconservative_work].
+// delta, f_damp, f_t.x, f_t.y, f_t.z, s, t, g_s, g_t, paid), then nonconservative_work].
 // Keys are < 2^53 for any model below ~9e7 elements, so they are exact as doubles.  Two
-// older layouts still load: session 20's (H x 15 values, no lambda: unknown, so the
-// pairs' next weight change is booked) and the one before the pair records kept more than
+// older layouts still load: session 20's (H x 15 values, no paid flag: 0, so the pairs'
+// next weight change is booked) and the one before the pair records kept more than
 // the spring (H x 5 values, no nonconservative_work): its pairs' weights and points are
 // unknown (nothing booked for them at the next step) and their forces 0 (one-point
 // dissipation then).
@@ -394,7 +401,7 @@ void WireContact::save_state(std::vector<Real>& out) const {
   out.insert(out.end(), {damping_, friction_, elastic_, static_cast<Real>(hist_.size())});
   for (const Hist& h : hist_)
     out.insert(out.end(), {static_cast<Real>(h.key), h.xi.x(), h.xi.y(), h.xi.z(), h.energy, h.w, h.delta, h.f_damp,
-                           h.f_t.x(), h.f_t.y(), h.f_t.z(), h.s, h.t, h.g_s, h.g_t, h.lambda});
+                           h.f_t.x(), h.f_t.y(), h.f_t.z(), h.s, h.t, h.g_s, h.g_t, h.paid});
   out.push_back(nonconservative_work_);
 }
 
@@ -426,7 +433,7 @@ void WireContact::load_state(const std::vector<Real>& in) {
       h.t = p[12];
       h.g_s = p[13];
       h.g_t = p[14];
-      if (stride == kHistValues) h.lambda = p[15];
+      if (stride == kHistValues) h.paid = p[15];
     }
   }
   slots_.clear();

@@ -44,7 +44,7 @@
 // springs without a force doing that work, booked per step over the pairs in contact:
 //  * a weight that changes while the pair is loaded (the force is k w delta n, not the
 //    gradient of 1/2 w k delta^2; except a crossing's kink shares with share_gradient,
-//    lambda = 0 at both ends of the step, which are paid): 1/4 k (delta_n^2 +
+//    paid by their gradient at both ends of the step): 1/4 k (delta_n^2 +
 //    delta_n+1^2)(w_n+1 - w_n)
 //    (trapezoid) + 1/2 (w_n+1 - w_n) k_t |xi_n|^2 (exact: the spring's ledger is evaluated
 //    at xi_n), with w = 0 for a pair out of contact and delta held across the step it
@@ -145,7 +145,7 @@ class WireContact : public ForceTerm {
     Vec3 f_t = Vec3::Zero();  // tangential force on a [N] (likewise)
     Real s = -1, t = -1;      // contact parameters (-1: unknown)
     Real g_s = 0, g_t = 0;    // f_el n . (a1 - a0), f_el n . (b1 - b0) [N m]
-    Real lambda = -1;         // the parallel rule's blend factor (-1: unknown)
+    Real paid = 0;            // 1: the weight was a crossing's, its shares paid by their gradient
   };
   // Per candidate pair, valid where active_[k]: what the ordered gather and commit() read
   // (force, parameters, nodes and elastic energy fill the first 64 bytes); the
@@ -159,7 +159,7 @@ class WireContact : public ForceTerm {
     Real e_t = 0;
     Real w = 0, delta = 0, nonconservative_work = 0, f_damp = 0, g_s = 0, g_t = 0;
     Vec3 f_t = Vec3::Zero();
-    Real lambda = 0;
+    Real paid = 0;
     bool corrected = false;  // corrections_[k] holds the share gradients' forces
   };
   // A kink share of one side of a pair (near_node_weight's third rule), for its gradient.
