@@ -105,7 +105,8 @@ Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, 
   // neighbour's point can be interior and touching only if q's foot on the neighbour lies
   // past the shared node N and within reach; where it fails the neighbour's share is near
   // 0 but not 0 (a jump; with the gradient and this prefilter the paper kappa 0.05 case
-  // left 6.0e-5 J of its wire-wire residual unbooked, with the exact one 8.6e-6 J:
+  // left 6.0e-5 J of its wire-wire residual unbooked, with the exact one (and without
+  // the neighbour guard in accumulate) 8.6e-6 J:
   // docs/performance.md §23); it spares most pairs the closest points.
   const Element& en = m.elements[nb];
   const Element& eo = m.elements[o];

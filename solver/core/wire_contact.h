@@ -22,7 +22,11 @@
 //        point reaches the node.  Only points within r_a + r_b of the node look at the
 //        neighbour (both interior needs u <= (r_a + r_b) tan(kink): exact up to 45 degrees).
 //        With share_gradient (the default) the force is the gradient of the shared energy:
-//        -1/2 k delta^2 grad(w) on the nodes of both pairs as well (add_share_gradient).
+//        -1/2 k delta^2 grad(w) on the nodes of both pairs as well (add_share_gradient),
+//        where every share's neighbour pair is a crossing too (|sin| >= max(2
+//        parallel_sin, 0.1); a nearly parallel neighbour's share changes as 1 / sin^2, and
+//        its change is booked instead), with an exact prefilter before the neighbour's
+//        closest points.
 //    Before session 18 only the first rule existed, and the braid's crossings on nodes
 //    counted two or four times (docs/performance.md §20.3).
 //  * parallel pairs (|sin angle| <= parallel_sin): the closest pair is a whole interval.
