@@ -115,7 +115,7 @@ void BM_BroadPhaseBruteForce(benchmark::State& st) {
 BENCHMARK(BM_BroadPhaseBruteForce)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // One contact evaluation per step on the candidate list (no rebuild: static braid).
-// Arg: 1 = the kink shares' gradient in the force (the default), 0 = without it.
+// Arg: 1 = the kink shares' gradient in the force (share_gradient), 0 = without it (the default).
 void BM_WireContactStep(benchmark::State& st) {
   Braid b = crimped_braid();
   WireContactParams wp;

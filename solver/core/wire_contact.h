@@ -21,7 +21,7 @@
 //        + u' delta'), u the distance of each point from the node, continuous as either
 //        point reaches the node.  Only points within r_a + r_b of the node look at the
 //        neighbour (both interior needs u <= (r_a + r_b) tan(kink): exact up to 45 degrees).
-//        With share_gradient (the default) the force is the gradient of the shared energy:
+//        With share_gradient (an option) the force is the gradient of the shared energy:
 //        -1/2 k delta^2 grad(w) on the nodes of both pairs as well (add_share_gradient),
 //        where every share's neighbour pair is a crossing too (|sin| >= max(2
 //        parallel_sin, 0.1); a nearly parallel neighbour's share changes as 1 / sin^2, and
@@ -97,9 +97,11 @@ struct WireContactParams {
   Real parallel_sin = 0.05;
   /// The kink share's force is the gradient of its energy: with the weights' own
   /// gradient -1/2 k_n delta^2 grad(w) beside k_n w delta n, on the five or six nodes the
-  /// share depends on (config key share_gradient; false: k_n w delta n alone, the force
-  /// before session 21, whose shares' work is non-conservative).
-  bool share_gradient = true;
+  /// share depends on, and an exact prefilter (config key share_gradient).  Off by
+  /// default (k_n w delta n alone, bitwise the force of session 20, whose shares' work is
+  /// non-conservative): on, the paper stent's crimp and bend residuals fall 4x and 2x,
+  /// but the bent deployments' grow (docs/performance.md §23).
+  bool share_gradient = false;
 };
 
 /// One active contact (diagnostics).

@@ -179,7 +179,7 @@ std::string describe(const DeploySettings& s) {
      << ", e " << s.wire_contact.contact.restitution << ", k_n "
      << (s.wire_contact.contact.k_n > 0 ? std::to_string(s.wire_contact.contact.k_n) + " N/m"
                                         : std::to_string(s.wire_contact.contact.stiffness_fraction) + " EA/l_e")
-     << (s.wire_contact.share_gradient ? "" : ", kink shares without their gradient") << "\n  artery contact: mu_stick " << s.artery_contact.mu_stick << ", e " << s.artery_contact.restitution
+     << (s.wire_contact.share_gradient ? ", kink shares with their gradient" : "") << "\n  artery contact: mu_stick " << s.artery_contact.mu_stick << ", e " << s.artery_contact.restitution
      << ", normal " << (s.artery_normal == SdfGrid::Normal::kGradient ? "gradient" : "interpolated")
      << "\n  catheter contact: mu_stick " << s.catheter_contact.mu_stick << ", e " << s.catheter_contact.restitution
      << (s.pusher ? "\n  pusher contact: mu_stick " + std::to_string(s.pusher_contact.mu_stick) + ", e " +

@@ -145,7 +145,7 @@ TEST(WireContact, CrossingOnAKinkedNodeCountsOnce) {
   }
 }
 
-// The kink share's force is the gradient of its energy (share_gradient, the default):
+// The kink share's force is the gradient of its energy with share_gradient:
 // A crosses B's valley node (B kinked by 1 um, A kinked by 0.5 um at its node 5 too) off
 // the node by a fraction of a micrometre, so that two (four) pairs share the contact
 // with unequal weights.  The frictionless, undamped nodal forces against central
@@ -527,7 +527,7 @@ TEST(WireContact, PairWeightWorkIsTheLedgersResidual) {
   }
 }
 
-// The same path with the shares' gradient in the force (the default): the shares' energy
+// The same path with the shares' gradient in the force (share_gradient): the shares' energy
 // is paid by the force and no longer booked, so without friction the ledger's residual is
 // the quadrature error alone and falls with the step; with friction the spring's
 // energy, whose weight is not in the gradient, is still booked (the rest falls).
