@@ -199,14 +199,18 @@ TEST(WireContact, KinkShareForceIsTheGradientOfItsEnergy) {
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) {
         const Real x0 = sc.state.x[i][k];
-        sc.state.x[i][k] = x0 + dx;
-        const Real ep = evaluate(true, nullptr, nullptr);
-        sc.state.x[i][k] = x0 - dx;
-        const Real em = evaluate(true, nullptr, nullptr);
-        sc.state.x[i][k] = x0;
-        const Real force = -(ep - em) / (2 * dx);
-        err_grad = std::max(err_grad, std::abs(f_grad.f[i][k] - force));
-        err_old = std::max(err_old, std::abs(f_old.f[i][k] - force));
+        // each mode against its own stored energy (the prefilters differ)
+        Real force[2];
+        for (int g = 0; g < 2; ++g) {
+          sc.state.x[i][k] = x0 + dx;
+          const Real ep = evaluate(g == 1, nullptr, nullptr);
+          sc.state.x[i][k] = x0 - dx;
+          const Real em = evaluate(g == 1, nullptr, nullptr);
+          sc.state.x[i][k] = x0;
+          force[g] = -(ep - em) / (2 * dx);
+        }
+        err_grad = std::max(err_grad, std::abs(f_grad.f[i][k] - force[1]));
+        err_old = std::max(err_old, std::abs(f_old.f[i][k] - force[0]));
       }
     std::printf("[measured] kinked A %d: largest weight %.3f, force - (-dE/dx): %.3g with the share gradient, %.3g "
                 "without (largest force %.3g N)\n",
