@@ -142,24 +142,25 @@ Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, 
 // delta / delta; u and delta are functions of the two pairs' closest points
 // (segment_closest_gradient: delta = r - distance, u = the point's parameter from the
 // shared node times the rest length).  Adds coef x grad w on the pair's four nodes and on
-// the neighbour pair's (two of them shared).
+// the neighbour pair's (two of them shared).  `own_nodes` and `own_grad` are the pair's
+// nodes in its order and its closest points' gradient (one per pair, for both sides).
 void WireContact::add_share_gradient(const RodModel& m, const RodState& s, int e, int o, bool e_first,
-                                     const SegmentClosest& own, Real delta, const KinkShare& ks, Real coef,
-                                     Correction& out) const {
+                                     const int own_nodes[4], const SegmentClosestGradient& own_grad, Real delta,
+                                     const KinkShare& ks, Real coef, Correction& out) const {
   const Real g = coef * ks.w * (1 - ks.w);
-  auto side = [&](int el, const SegmentClosest& c, Real d, Real u, Real sign, Real factor) {
-    const Element& ee = m.elements[el];
-    const Element& eo = m.elements[o];
-    const int nodes[4] = {e_first ? ee.nodes[0] : eo.nodes[0], e_first ? ee.nodes[1] : eo.nodes[1],
-                          e_first ? eo.nodes[0] : ee.nodes[0], e_first ? eo.nodes[1] : ee.nodes[1]};
-    const SegmentClosestGradient gr =
-        segment_closest_gradient(s.x[nodes[0]], s.x[nodes[1]], s.x[nodes[2]], s.x[nodes[3]], c);
-    const Real du = sign * ee.rest_length / u;  // d(u)/d(param) / u
+  auto add = [&](const int nodes[4], const SegmentClosestGradient& gr, Real d, Real du, Real factor) {
     for (int i = 0; i < 4; ++i) out.add(nodes[i], factor * (du * (e_first ? gr.s[i] : gr.t[i]) - gr.distance[i] / d));
   };
-  // u_own = (next_side ? 1 - param : param) l_e; u_nb = (next_side ? param : 1 - param) l_nb
-  side(e, own, delta, ks.u_own, ks.next_side ? -1 : 1, g);
-  side(ks.nb, ks.c, ks.delta_nb, ks.u_nb, ks.next_side ? 1 : -1, -g);
+  // d(u)/d(param) / u: u_own = (next_side ? 1 - param : param) l_e, u_nb = (next_side ?
+  // param : 1 - param) l_nb
+  add(own_nodes, own_grad, delta, (ks.next_side ? -1 : 1) * m.elements[e].rest_length / ks.u_own, g);
+  const Element& en = m.elements[ks.nb];
+  const Element& eo = m.elements[o];
+  const int nodes[4] = {e_first ? en.nodes[0] : eo.nodes[0], e_first ? en.nodes[1] : eo.nodes[1],
+                        e_first ? eo.nodes[0] : en.nodes[0], e_first ? eo.nodes[1] : en.nodes[1]};
+  const SegmentClosestGradient gr =
+      segment_closest_gradient(s.x[nodes[0]], s.x[nodes[1]], s.x[nodes[2]], s.x[nodes[3]], ks.c);
+  add(nodes, gr, ks.delta_nb, (ks.next_side ? 1 : -1) * m.elements[ks.nb].rest_length / ks.u_nb, -g);
 }
 
 void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, NodalForces& out) {
@@ -176,6 +177,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   recorded_ = record_;
   active_.resize(P);
   const Real ps = p_.parallel_sin;
+  const Real min_sin = std::max(2 * ps, Real(0.1));  // a share's neighbour pair is a crossing (the gradient's guard)
 #pragma omp parallel for schedule(dynamic, 64) if (P > 512)
   for (int k = 0; k < P; ++k) {
     active_[k] = 0;
@@ -247,7 +249,6 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     // A crossing's weight is paid by the shares' gradient (below) where every share's
     // neighbour pair is a crossing too: a nearly parallel neighbour's closest points, and
     // so its share, change as 1 / sin^2 of its angle (then the weight change is booked).
-    const Real min_sin = std::max(2 * ps, Real(0.1));
     auto gradient_ok = [&](const KinkShare& ks) { return ks.nb < 0 || (ks.c.sin_angle >= min_sin && ks.c.distance > 0); };
     const bool paid = gradient && lambda == 0 && sc.distance > 0 && gradient_ok(share_a) && gradient_ok(share_b);
     Real nonconservative_work = 0;  // the rules' since the last commit (wire_contact.h): weights, points
@@ -275,8 +276,10 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
       Correction& co = corrections_[k];
       co.n = 0;
       const Real coef = -Real(0.5) * k_n * delta * delta;
-      if (share_a.nb >= 0) add_share_gradient(m, s, a, b, true, sc, delta, share_a, coef * share_b.w, co);
-      if (share_b.nb >= 0) add_share_gradient(m, s, b, a, false, sc, delta, share_b, coef * share_a.w, co);
+      const int nodes[4] = {a0, a1, b0, b1};
+      const SegmentClosestGradient grad = segment_closest_gradient(s.x[a0], s.x[a1], s.x[b0], s.x[b1], sc);
+      if (share_a.nb >= 0) add_share_gradient(m, s, a, b, true, nodes, grad, delta, share_a, coef * share_b.w, co);
+      if (share_b.nb >= 0) add_share_gradient(m, s, b, a, false, nodes, grad, delta, share_b, coef * share_a.w, co);
     }
     sl.force = r.force;
     sl.s = sc.s;

@@ -205,8 +205,9 @@ class WireContact : public ForceTerm {
   Real near_node_weight(const RodModel& m, const RodState& s, int e, int o, Real u, Real delta, const Vec3& q,
                         bool e_first, KinkShare* share = nullptr) const;
   /// coef x grad(share) of e's side of the pair (e, o) into `out` (wire_contact.cpp).
-  void add_share_gradient(const RodModel& m, const RodState& s, int e, int o, bool e_first, const SegmentClosest& own,
-                          Real delta, const KinkShare& share, Real coef, Correction& out) const;
+  void add_share_gradient(const RodModel& m, const RodState& s, int e, int o, bool e_first, const int own_nodes[4],
+                          const SegmentClosestGradient& own_grad, Real delta, const KinkShare& share, Real coef,
+                          Correction& out) const;
   /// hist_of_ for a new candidate list (one merge of the two sorted key sequences).
   void remap(const std::vector<ElementPair>& pairs);
 
