@@ -2,13 +2,14 @@
 #   make          set up, build, run the quick reproduction sweep (results/quick/)
 #   make paper    the full-resolution paper sweep (results/paper/)
 #   make test     every test tier (C++ unit/verification, ASan+UBSan unit, Python, workflow)
-#   make bench    the benchmarks: micro, and the two work-precision studies below (results/bench/)
+#   make bench    the benchmarks: micro, the two work-precision studies and the ensembles below (results/bench/)
 #   make design   the design study of braid angle, wires and friction (results/design_quick/)
 #   make flattening  why the stent stays flat in the 0.094/mm bend (results/flat_quick/)
 #   make step-sensitivity  how far the results move with the time step alone (results/step_sens_quick/)
 #   make pusher-study      work-precision with the stent held by a pusher (results/pusher_quick/)
 #   make pusher-paper-study  the same for the paper stent, 40 deployments (results/pusher_paper/)
 #   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
+#   make ensemble-study    five-run ensembles per mass scaling, their means compared (results/ensemble_quick/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -26,7 +27,7 @@ SNAKE   := $(PY) -m snakemake
 # omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study bench-tests stress fuzz clean
 
 all: quick
 
@@ -74,14 +75,15 @@ test-workflow: build
 
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the work-precision studies of the quick and the
-# paper stent with the pusher (≈ 14 h on 2 cores; their tables and plots are copied to
-# results/bench/).
+# paper stent with the pusher, and the quick stent's ensembles (≈ 15 h on 2 cores; their
+# tables and plots are copied to results/bench/).
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
-	$(MAKE) pusher-study pusher-paper-study
-	cp results/pusher_quick/work_precision_pusher_quick*.* results/pusher_paper/work_precision_pusher_paper*.* results/bench/
+	$(MAKE) pusher-study pusher-paper-study ensemble-study
+	cp results/pusher_quick/work_precision_pusher_quick*.* results/pusher_paper/work_precision_pusher_paper*.* \
+	    results/ensemble_quick/ensemble_ensemble_quick*.* results/bench/
 
 # The first work-precision study (docs/performance.md section 4): the paper's free ends,
 # against a reference at mass scaling 10 that is not converged (section 12.1).
@@ -149,6 +151,14 @@ pusher-paper-study: build
 	    $(PY) analysis/scripts/work_precision.py results/pusher_paper --out results/pusher_paper \
 	        --reference $$ref --cost steps --floor sdf0p5,sf0p79sdf0p5,sf0p81sdf0p5,tol1e-4sdf0p5 \
 	        || exit 1; done
+
+# Ensembles of the quick stent (docs/performance.md §24): every setting (mass scaling 100 =
+# the default, 10, 1 = the real mass) run five times with stability factors 0.78 ... 0.82,
+# and the settings' means compared with the real mass's, with their standard errors.
+ensemble-study: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_quick.yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/ensemble.py results/ensemble_quick --reference ms1
 
 bench-tests: build
 	@mkdir -p results/bench_tests

@@ -174,9 +174,9 @@ def perturbation_floor(runs: Sequence[Run], members: Sequence[str]) -> Dict[str,
     return floors
 
 
-def load_study(sweep_dir, reference: str = "ref") -> List[Run]:
+def load_study(sweep_dir, reference: Optional[str] = "ref") -> List[Run]:
     """Every case of results/<sweep>/cases/*/summary.json, with its errors against the
-    group's <group>_<reference> case."""
+    group's <group>_<reference> case (reference None: no errors, e.g. for ensembles)."""
     root = Path(sweep_dir) / "cases"
     runs = []
     for p in sorted(root.glob("*/summary.json")):
@@ -184,7 +184,7 @@ def load_study(sweep_dir, reference: str = "ref") -> List[Run]:
             runs.append(run_from_summary(p.parent.name, json.load(f)))
     if not runs:
         raise FileNotFoundError(f"{root}: no */summary.json")
-    return compute_errors(runs, reference)
+    return runs if reference is None else compute_errors(runs, reference)
 
 
 def write_table(runs: Sequence[Run], csv_path, md_path, floors: Optional[Dict[str, dict]] = None) -> None:
@@ -281,4 +281,193 @@ def plot(runs: Sequence[Run], stem, reference: str = "ref", study: str = "", cos
         fig.suptitle("Work-precision" + (f", {study}" if study else "") + " (dotted: the 3 % target" +
                      ("; shaded: perturbation floor)" if floors else ")") +
                      ("" if reference == "ref" else f"; reference <group>_{reference}"))
+        return save_figure(fig, stem)
+
+
+# --- ensembles -------------------------------------------------------------------------
+# Where one run's answer scatters under a rounding-level perturbation by more than the
+# 3 % target (the flattened stent's ends and torsion, docs/performance.md §16.4), the
+# comparison that means something is between the settings' ensembles: several runs of one
+# setting that differ only by a perturbation (the stability factor), named
+# <group>_<setting>-<member>.
+
+#: the quantities an ensemble summarises: name, how its difference is measured
+#: ("abs": absolute, as φ_max is already a ratio; "rel": relative to the reference's mean)
+ENSEMBLE_QOIS = (
+    ("phi_max", "abs"),
+    ("proximal_diameter_mm", "rel"),
+    ("mid_diameter_mm", "rel"),
+    ("distal_diameter_mm", "rel"),
+    ("bend_energy", "rel"),
+    ("twist_energy", "rel"),
+)
+
+#: the target the verdicts judge against (the issue's 3 %)
+ENSEMBLE_TARGET = 0.03
+
+
+@dataclass
+class Ensemble:
+    group: str
+    setting: str
+    members: List[str]
+    mean_steps: float
+    mean_wall_s: float
+    mean: Dict[str, float]
+    std: Dict[str, float]  # the sample standard deviation (n - 1); NaN for one member
+    values: Dict[str, List[float]] = field(default_factory=dict, repr=False)
+
+    @property
+    def n(self) -> int:
+        return len(self.members)
+
+    def sem(self, k: str) -> float:
+        """The standard error of the mean of quantity k."""
+        return self.std[k] / math.sqrt(self.n) if self.n > 1 else float("nan")
+
+
+def ensembles(runs: Sequence[Run]) -> Dict[Tuple[str, str], Ensemble]:
+    """The runs whose variant is <setting>-<member>, gathered by (group, setting).  Runs
+    without "-" in the variant are not ensemble members and are left out."""
+    by = {}
+    for r in runs:
+        if "-" not in r.variant:
+            continue
+        setting, member = r.variant.split("-", 1)
+        if not setting or not member:
+            raise ValueError(f"case {r.group}_{r.variant}: expected <group>_<setting>-<member>")
+        by.setdefault((r.group, setting), []).append((member, r))
+    out = {}
+    for key, mr in sorted(by.items()):
+        mr.sort(key=lambda x: x[0])
+        values = {k: [float(r.qoi[k]) for _, r in mr] for k, _ in ENSEMBLE_QOIS}
+        mean, std = {}, {}
+        for k, v in values.items():
+            a = np.array(v, dtype=float)
+            if not np.all(np.isfinite(a)):
+                mean[k] = std[k] = float("nan")
+                continue
+            mean[k] = float(a.mean())
+            std[k] = float(a.std(ddof=1)) if len(a) > 1 else float("nan")
+        out[key] = Ensemble(key[0], key[1], [m for m, _ in mr],
+                            float(np.mean([r.steps for _, r in mr])), float(np.mean([r.wall_time_s for _, r in mr])),
+                            mean, std, values)
+    return out
+
+
+def compare_ensembles(ens: Dict[Tuple[str, str], Ensemble], reference: str) -> List[dict]:
+    """One row per (group, setting, quantity): the setting's mean, its scatter, and the
+    difference of its mean from the reference setting's mean in the same group, with that
+    difference's standard error √(se² + se_ref²).  Differences are absolute for φ_max and
+    relative to the reference's mean otherwise (ENSEMBLE_QOIS).  The verdict against the
+    3 % target, at two standard errors: "met" when |d| + 2 se_d ≤ 3 %, "not met" when
+    |d| − 2 se_d > 3 %, else "unresolved" (the ensembles are too small to tell).  The
+    reference's own rows have d = 0 and judge its resolution: 2 se ≤ 3 % or not."""
+    groups = sorted({g for g, _ in ens})
+    rows = []
+    for g in groups:
+        ref = ens.get((g, reference))
+        if ref is None:
+            raise ValueError(f"group {g!r} has no {g}_{reference}-<member> cases")
+        for (gg, setting), e in ens.items():
+            if gg != g:
+                continue
+            for k, how in ENSEMBLE_QOIS:
+                scale = 1.0 if how == "abs" else abs(ref.mean[k])
+                if not (math.isfinite(scale) and scale > 0):
+                    scale = float("nan")
+                d = (e.mean[k] - ref.mean[k]) / scale
+                if e is ref:
+                    se_d = ref.sem(k) / scale
+                else:
+                    se_d = math.sqrt(e.sem(k) ** 2 + ref.sem(k) ** 2) / scale
+                spread = e.std[k] / (1.0 if how == "abs" else abs(e.mean[k]) if e.mean[k] else float("nan"))
+                if not (math.isfinite(d) and math.isfinite(se_d)):
+                    verdict = "unresolved"
+                elif abs(d) + 2 * se_d <= ENSEMBLE_TARGET:
+                    verdict = "met"
+                elif abs(d) - 2 * se_d > ENSEMBLE_TARGET:
+                    verdict = "not met"
+                else:
+                    verdict = "unresolved"
+                rows.append({"group": g, "setting": setting, "n": e.n, "quantity": k, "measure": how,
+                             "mean": e.mean[k], "std": e.std[k], "spread": spread, "diff": d, "se_diff": se_d,
+                             "verdict": verdict, "mean_steps": e.mean_steps, "mean_wall_s": e.mean_wall_s})
+    return rows
+
+
+def write_ensemble_table(rows: Sequence[dict], csv_path, md_path, reference: str) -> None:
+    cols = ["group", "setting", "n", "quantity", "measure", "mean", "std", "spread", "diff", "se_diff",
+            "verdict", "mean_steps", "mean_wall_s"]
+    with open(csv_path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([r[c] if isinstance(r[c], (str, int)) else f"{r[c]:.6g}" for c in cols])
+
+    def pct(v, how):
+        if not math.isfinite(v):
+            return "–"
+        return f"{v:.3f}" if how == "abs" else f"{100 * v:+.1f} %"
+
+    with open(md_path, "w") as f:
+        f.write(f"Means of each setting's ensemble against the reference setting `{reference}` "
+                f"(difference ± one standard error; φ_max absolute, the rest relative to the reference's "
+                f"mean); spread: one run's scatter (standard deviation, relative).  Verdict at two "
+                f"standard errors against {100 * ENSEMBLE_TARGET:.0f} %.\n\n")
+        f.write("| group | setting | n | mean steps | quantity | mean | spread | difference ± se | verdict |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            how = r["measure"]
+            spread = "–" if not math.isfinite(r["spread"]) else (f"{r['spread']:.3f}" if how == "abs"
+                                                                   else f"{100 * r['spread']:.1f} %")
+            se = "–" if not math.isfinite(r["se_diff"]) else (f"{r['se_diff']:.3f}" if how == "abs"
+                                                              else f"{100 * r['se_diff']:.1f} %")
+            f.write(f"| {r['group']} | {r['setting']} | {r['n']} | {r['mean_steps']:.0f} | {r['quantity']} | "
+                    f"{r['mean']:.4g} | {spread} | {pct(r['diff'], how)} ± {se} | {r['verdict']} |\n")
+
+
+def plot_ensembles(ens: Dict[Tuple[str, str], Ensemble], reference: str, stem, study: str = "") -> List[Path]:
+    """One panel per quantity: every member (small markers) and each setting's mean ± two
+    standard errors (bars), relative to the reference setting's mean (φ_max: absolute
+    difference), one colour per group; the shaded band is the 3 % target around 0."""
+    from .style import colors, figure_style, save_figure
+    import matplotlib.pyplot as plt
+
+    groups = sorted({g for g, _ in ens})
+    settings = sorted({s for _, s in ens}, key=lambda s: (s != reference, s))
+    with figure_style():
+        fig, axes = plt.subplots(2, 3, figsize=(9.0, 5.6))
+        fig.subplots_adjust(wspace=0.4, hspace=0.45)
+        pal = colors()
+        for ax, (k, how) in zip(axes.flat, ENSEMBLE_QOIS):
+            ax.axhspan(-ENSEMBLE_TARGET, ENSEMBLE_TARGET, color="0.85", lw=0)
+            ax.axhline(0.0, color="0.5", lw=0.6)
+            for gi, g in enumerate(groups):
+                ref = ens.get((g, reference))
+                if ref is None:
+                    continue
+                scale = 1.0 if how == "abs" else abs(ref.mean[k])
+                for si, s in enumerate(settings):
+                    e = ens.get((g, s))
+                    if e is None or not (math.isfinite(scale) and scale > 0):
+                        continue
+                    x = si + (gi - (len(groups) - 1) / 2) * 0.18
+                    v = (np.array(e.values[k]) - ref.mean[k]) / scale
+                    ax.scatter(np.full(v.shape, x + 0.06), v, s=5, color=pal[gi % len(pal)], alpha=0.5, lw=0)
+                    m = (e.mean[k] - ref.mean[k]) / scale
+                    err = 2 * e.sem(k) / scale
+                    ax.errorbar([x], [m], yerr=[[err], [err]] if math.isfinite(err) else None, fmt="o", ms=3,
+                                color=pal[gi % len(pal)], capsize=2, lw=0.9, label=g if si == 0 else None)
+            ax.set_xticks(range(len(settings)))
+            ax.set_xticklabels(settings)
+            ax.set_xlim(-0.6, len(settings) - 0.4)
+            ax.set_xlabel("setting")
+            ax.set_ylabel(("Δ" if how == "abs" else "ΔX/X_ref, ") + k.replace("_", " "))
+        handles, labels = axes.flat[0].get_legend_handles_labels()
+        fig.legend(handles, labels, title="group: mean ± 2 se (dots: members)", loc="lower center",
+                   ncol=max(1, len(groups)), fontsize=7, title_fontsize=7)
+        fig.subplots_adjust(bottom=0.16)
+        fig.suptitle(f"Ensembles{', ' + study if study else ''}: against the {reference} mean "
+                     f"(shaded: the {100 * ENSEMBLE_TARGET:.0f} % target)")
         return save_figure(fig, stem)

@@ -182,3 +182,62 @@ def test_tables_show_each_runs_energy_balance(tmp_path):
     col = [c.strip() for c in md[0].split("|")].index("energy balance")
     cell = {l.split("|")[1].strip(): l.split("|")[col].strip() for l in md[2:]}
     assert cell == {"k0_ref": "0.038", "k0_null": "–", "k0_old": "–"}
+
+
+def test_ensembles_compare_means_with_standard_errors(tmp_path):
+    # k1: the reference ms1 has members 1.0, 1.1, 0.9 in the proximal diameter (mean 1.0,
+    # std 0.1, se 0.1/sqrt(3)); ms100's members 1.2, 1.3, 1.1 (mean 1.2): 20 % above it,
+    # with se_d = sqrt(2) 0.1/sqrt(3) = 8.2 %: "not met" (20 - 16.3 > 3).  The mid diameter
+    # is 2.0 in every run: 0 ± 0, "met".  The distal one scatters 1 ... 3 in ms100: its mean
+    # equals the reference's but the difference's two se exceed 3 %: "unresolved".
+    # A case without "-" is no ensemble member.
+    from braidsim_analysis.work_precision import compare_ensembles, ensembles
+    for setting, prox, dist, phi in (("ms1", (1.0, 1.1, 0.9), (2.0, 2.0, 2.0), (0.50, 0.52, 0.54)),
+                                     ("ms100", (1.2, 1.3, 1.1), (1.0, 2.0, 3.0), (0.60, 0.60, 0.60))):
+        for i in range(3):
+            _write(tmp_path, f"k1_{setting}-sf{i}",
+                   _summary(phi[i], prox[i], dist[i], 3.0, 4.0, [0, 0, 0, 0, 0], steps=10 * (i + 1), dm=2.0))
+    _write(tmp_path, "k1_single", _summary(0.9, 9.0, 9.0, 9.0, 9.0, [0, 0, 0, 0, 0], dm=9.0))
+    runs = load_study(tmp_path, reference=None)
+    assert all(not r.errors for r in runs)                  # no single-run reference needed
+    ens = ensembles(runs)
+    assert sorted(ens) == [("k1", "ms1"), ("k1", "ms100")]
+    e = ens[("k1", "ms100")]
+    assert e.members == ["sf0", "sf1", "sf2"] and e.n == 3 and e.mean_steps == pytest.approx(20.0)
+    assert e.mean["proximal_diameter_mm"] == pytest.approx(1.2)
+    assert e.std["proximal_diameter_mm"] == pytest.approx(0.1)
+    rows = {(r["setting"], r["quantity"]): r for r in compare_ensembles(ens, "ms1")}
+    p = rows[("ms100", "proximal_diameter_mm")]
+    assert p["diff"] == pytest.approx(0.2)
+    assert p["se_diff"] == pytest.approx(math.sqrt(2) * 0.1 / math.sqrt(3))
+    assert p["spread"] == pytest.approx(0.1 / 1.2)
+    assert p["verdict"] == "not met"
+    assert rows[("ms100", "mid_diameter_mm")]["verdict"] == "met"
+    assert rows[("ms100", "distal_diameter_mm")]["diff"] == pytest.approx(0.0)
+    assert rows[("ms100", "distal_diameter_mm")]["verdict"] == "unresolved"
+    # phi_max is compared absolutely: 0.60 - 0.52
+    assert rows[("ms100", "phi_max")]["diff"] == pytest.approx(0.08)
+    assert rows[("ms100", "phi_max")]["measure"] == "abs"
+    # the reference against itself: difference 0, its own standard error
+    r = rows[("ms1", "proximal_diameter_mm")]
+    assert r["diff"] == 0 and r["se_diff"] == pytest.approx(0.1 / math.sqrt(3))
+    with pytest.raises(ValueError, match="no k1_ms10-<member>"):
+        compare_ensembles(ens, "ms10")
+
+
+def test_ensemble_script_writes_tables_and_plot(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+    sweep = tmp_path / "ens"
+    for setting in ("ms1", "ms100"):
+        for i in range(2):
+            _write(sweep, f"k0_{setting}-sf{i}", _summary(0.01 * (i + 1), 3.0 + i, 3.0, 1.0, 1.0, [0, 0, 0, 0, 0], dm=3.5))
+    script = Path(__file__).resolve().parents[1] / "scripts" / "ensemble.py"
+    p = subprocess.run([sys.executable, str(script), str(sweep), "--reference", "ms1"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    for ext in ("csv", "md", "pdf", "png"):
+        assert (sweep / f"ensemble_ens_vs_ms1.{ext}").stat().st_size > 0
+    assert "| k0 | ms100 | 2 |" in (sweep / "ensemble_ens_vs_ms1.md").read_text()
+    bad = subprocess.run([sys.executable, str(script), str(sweep), "--reference", "ms4"], capture_output=True, text=True)
+    assert bad.returncode == 1 and "group 'k0' has no k0_ms4-<member> cases" in bad.stderr

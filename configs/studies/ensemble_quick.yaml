@@ -1,0 +1,54 @@
+# Ensembles of the quick stent (docs/performance.md section 24): at kappa = 0.094 the
+# flattened stent's ends and torsion settle into one of several states, and a 1 % change
+# of every time step picks which (the perturbation floor, sections 6.4 and 16.4).  One run
+# against one reference then says nothing at the 3 % level.  Here each setting is run
+# five times, with stability factors 0.78 ... 0.82 (every step scaled by at most 2.5 %,
+# a perturbation, not a change of the physics), and the settings' MEANS are compared,
+# with their standard errors: `analysis/scripts/ensemble.py`.
+# Case names <group>_<setting>-<member>: the setting is the mass scaling (ms100 = the
+# default scene; ms10; ms1 = the real mass, the reference), the member the stability
+# factor (sf0p80 = the default's own).
+# Run: make ensemble-study (25 deployments, ~45 min on 2 cores; results/ensemble_quick/).
+sweep: ensemble_quick
+bin_dir: build/bin
+analysis_dir: analysis
+stent: configs/stents/quick.yaml
+artery: configs/arteries/curved.yaml
+curvatures_per_mm: []
+share_crimp: false
+cases:
+- {name: k0p094_ms100-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {stability_factor: 0.78}}}}
+- {name: k0p094_ms100-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {stability_factor: 0.79}}}}
+- {name: k0p094_ms100-sf0p80, curvature_per_mm: 0.094}
+- {name: k0p094_ms100-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
+- {name: k0p094_ms100-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {stability_factor: 0.82}}}}
+- {name: k0p094_ms10-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.78}}}}
+- {name: k0p094_ms10-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.79}}}}
+- {name: k0p094_ms10-sf0p80, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10}}}
+- {name: k0p094_ms10-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.81}}}}
+- {name: k0p094_ms10-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.82}}}}
+- {name: k0p094_ms1-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.78}}}}
+- {name: k0p094_ms1-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.79}}}}
+- {name: k0p094_ms1-sf0p80, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 1}}}
+- {name: k0p094_ms1-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}}}
+- {name: k0p094_ms1-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.82}}}}
+- {name: k0_ms100-sf0p78, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.78}}}}
+- {name: k0_ms100-sf0p79, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.79}}}}
+- {name: k0_ms100-sf0p80, curvature_per_mm: 0.0}
+- {name: k0_ms100-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
+- {name: k0_ms100-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.82}}}}
+- {name: k0_ms1-sf0p78, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.78}}}}
+- {name: k0_ms1-sf0p79, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.79}}}}
+- {name: k0_ms1-sf0p80, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1}}}
+- {name: k0_ms1-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}}}
+- {name: k0_ms1-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.82}}}}
+sdf:
+  cell_mm: 1.0
+  padding_mm: 3.0
+  source_generated: tube
+  source_user: mesh
+scene: configs/scenes/deploy_quick.yaml
+scene_overrides: {}
+post:
+  station_spacing_mm: 0.5
+  bin_mm: 0.5
