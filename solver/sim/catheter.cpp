@@ -103,12 +103,15 @@ Real CatheterWall::radius_at(Real s) const {
   return r_ + (std::max(sched_.r_open, r_) - r_) * smoothstep(u);
 }
 
-// d/dt of radius_at(s) at a fixed s: r' (1 - S(u)) + (R - r) S'(u) du/dt with du/dt =
-// -tip'/flare, R = max(r_open, r) (R = r: the flare is flat, r' everywhere).
-Real CatheterWall::radius_rate_at(Real s) const {
+// d/ds and d2/ds2 of radius_at(s): the flare's slope (R - r) S'(u) / flare and its rate
+// of change, 0 elsewhere.
+void CatheterWall::radius_slope_at(Real s, Real& slope, Real& curvature) const {
   const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
-  if (u <= 0 || !(sched_.r_open > r_)) return r_rate_;
-  return r_rate_ * (1 - smoothstep(u)) - (sched_.r_open - r_) * smoothstep_rate(u) * tip_rate_ / sched_.flare;
+  slope = curvature = 0;
+  if (u <= 0 || u >= 1 || !(sched_.r_open > r_)) return;
+  const Real a = (sched_.r_open - r_) / sched_.flare;
+  slope = a * smoothstep_rate(u);
+  curvature = a * (6 - 12 * u) / sched_.flare;
 }
 
 bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
@@ -140,18 +143,46 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
                              WallSample& out) const {
   if (p.s > tip_) return false;
   const Real r = radius_at(p.s);
-  out.distance = r - p.distance;
+  // The wall is the surface rho = R(s).  Its distance is (R - rho) / g with g = sqrt(1 +
+  // R'^2), the surface's to first order in the gap; on the straight part R' = 0 and it is
+  // r - rho.  The normal is that distance's gradient G (within a path segment, s grows
+  // along t and rho along the radial direction):
+  //   G = (R' / g - (R - rho) R' R'' / g^3) t - radial / g,
+  // and the elastic force k delta |G| along G / |G| (gradient_norm, as the SDF's gradient
+  // normal) is the gradient of 1/2 k delta^2 exactly: a node sits a wire radius inside the
+  // wall, where in the flare's bend the R'' term is 20 % of the force's axial part.  In
+  // the flare, a cone as steep as 73 degrees, the wall thus pushes an expanding wire out of
+  // the tip along the axis (docs/deployment.md "Tip", docs/performance.md §24.3).
+  Real slope, curvature;
+  radius_slope_at(p.s, slope, curvature);
+  const Real g2 = 1 + slope * slope, g = std::sqrt(g2);
+  const Real gap = r - p.distance;
+  out.distance = gap / g;
   if (out.distance < -outside_tolerance) return false;
   if (out.distance > reach) return true;  // free inside the tube: no normal needed
   const Vec3 tangent = current_.tangent_on(p.s, p.segment);
   const Vec3 radial = p.distance > 0 ? Vec3((x - p.point) / p.distance) : Vec3(tangent.unitOrthogonal());
-  out.normal = -radial;
-  // Wall velocity: its normal part is the rate of the radius at this s (the shrink r'(t),
-  // and in the flare the cone's passing as the tip slides), so that v_wall . n = -d(distance)
-  // /dt at a fixed point: the dashpot sees the true approach rate, and the external work
-  // F . v_wall dt is the work the moving wall does (docs/performance.md §21); plus the
-  // axial slide, tangential.
-  out.velocity = radius_rate_at(p.s) * radial + tip_rate_ * tangent;
+  if (slope == 0) {
+    out.normal = -radial;
+    out.gradient_norm = 1;
+  } else {
+    // along the segment itself (s's gradient there), not the blended tangent
+    const auto& pts = current_.points();
+    const Vec3 along = (pts[p.segment + 1] - pts[p.segment]).normalized();
+    const Vec3 grad = (slope / g - gap * slope * curvature / (g2 * g)) * along - radial / g;
+    out.gradient_norm = grad.norm();
+    out.normal = grad / out.gradient_norm;
+  }
+  // Wall velocity: the wall's own material velocity, the radial shrink of the crimp
+  // (r'(t) (1 - S) in the flare), the withdrawal along the path and the path's motion in
+  // the bend.  Its normal part is then the rate at which the wall approaches a fixed point
+  // on it, v_wall . n = -d(distance)/dt, the flare's passing cone included (R' tip' / g):
+  // the dashpot sees the true approach rate, the external work F . v_wall dt is the moving
+  // wall's (docs/performance.md §21, §24.3), and a wire carried along with the catheter
+  // has no approach rate and no slip.
+  const Real u = (p.s - (tip_ - sched_.flare)) / sched_.flare;
+  const Real shrink = (u > 0 && sched_.r_open > r_) ? r_rate_ * (1 - smoothstep(u)) : r_rate_;
+  out.velocity = shrink * radial + tip_rate_ * tangent;
   if (moving_path_) out.velocity += (current_.point_on(p.s, p.segment) - previous_.point_on(p.s, p.segment)) / path_dt_;
   return true;
 }

@@ -85,7 +85,8 @@ class CatheterWall : public Wall {
 
  private:
   Real radius_at(Real s) const;   ///< at the current time, flare included
-  Real radius_rate_at(Real s) const;  ///< d/dt radius_at(s) at a fixed s [m/s]
+  /// d/ds radius_at(s), the flare's slope [1], and d2/ds2 [1/m]
+  void radius_slope_at(Real s, Real& slope, Real& curvature) const;
   bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
   mutable std::vector<int> hint_; ///< per node: segment of its last projection (-1: none)
   struct ReleaseBound {

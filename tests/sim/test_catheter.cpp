@@ -62,7 +62,9 @@ TEST(Catheter, TipFlareIsSmoothAndNothingActsBeyondTheTip) {
     prev = ws.distance;
   }
   EXPECT_LT(worst_jump, 1e-4 * 3);  // smooth: < 3e-4 per 10 um step (max slope 1.5 (r_open-r)/L_f)
-  EXPECT_NEAR(prev, 2.5e-3 - 0.3e-3, 1e-6);  // fully open at the tip
+  // fully open at the tip: the last sample, 10 um before it, is where the slope is still
+  // 1.5 (2.5 - 0.35) 6 u (1 - u) / 1 = 0.13 (u = 0.99): the surface's distance (R - rho) / g
+  EXPECT_NEAR(prev, (2.5e-3 - 0.3e-3) / std::sqrt(1 + 0.1277 * 0.1277), 1e-6);
   EXPECT_FALSE(w.sample(Vec3(0.3e-3, 0, 0.1e-3), 2.5, ws));
   // the axial wall velocity is the pull-back speed
   ASSERT_TRUE(w.sample(Vec3(0.3e-3, 0, -5e-3), 2.5, ws));
@@ -246,12 +248,14 @@ TEST(Pusher, FaceActsWithinTheLumenAndDepthOnly) {
   EXPECT_FALSE(p.sample(c - 1.01e-3 * a, 0, out));                // past its depth
 }
 
-// The wall's normal velocity is the rate at which it approaches a fixed point:
+// The wall's normal velocity is the rate at which it approaches a fixed point on it:
 // v_wall . n = -d(distance)/dt (central difference in time, 1e-6 of the phase), in the
 // crimp and during the withdrawal, on the straight part and across the flare, where the
-// passing cone moves the wall radially although the radius r(t) is constant.  A wall
-// velocity without that part (before session 19: none in the flare) gives the dashpot the
-// wrong approach rate and the moving wall's work a hole.
+// passing cone moves the wall although the radius r(t) is constant.  A wall velocity
+// without that part (before session 19: none in the flare) gives the dashpot the wrong
+// approach rate and the moving wall's work a hole.  The point is put on the wall (the
+// distance is linear in the radius at a fixed s: two samples give the wall's radius),
+// where the distance is the surface's to first order.
 TEST(Catheter, WallVelocityIsTheRateOfItsDistance) {
   CatheterWall w(CatheterPath(arc_line(0), 0), schedule());
   auto distance = [&](const Vec3& x, Real t) {
@@ -263,15 +267,68 @@ TEST(Catheter, WallVelocityIsTheRateOfItsDistance) {
   int in_flare = 0;
   for (const Real t : {0.5, 2.5}) {
     for (Real z = -1.95e-3; z < -1e-5; z += 0.1e-3) {  // off the flare's start (a kink in time)
-      const Vec3 x(0.3e-3, 0, z);
+      const Real d1 = distance(Vec3(0.3e-3, 0, z), t), d2 = distance(Vec3(0.31e-3, 0, z), t);
+      const Vec3 x(0.3e-3 + d1 * 0.01e-3 / (d1 - d2), 0, z);  // on the wall at t
       const Real eps = 1e-6;
       const Real rate = (distance(x, t + eps) - distance(x, t - eps)) / (2 * eps);
       w.update(t);
       WallSample ws;
       ASSERT_TRUE(w.sample(x, t, ws));
+      EXPECT_NEAR(ws.distance, 0, 1e-15);
       EXPECT_NEAR(ws.velocity.dot(ws.normal), -rate, 1e-6 * (1 + std::abs(rate))) << "t " << t << " z " << z;
       in_flare += t > 2 && z > -1e-3 && std::abs(rate) > 1e-4;
     }
   }
   EXPECT_GT(in_flare, 5);  // the flare's points were tested
+}
+
+// The normal is the wall surface's, the gradient of the distance (central differences in
+// space, 1e-8 m, at points on the wall): in the flare it leans along the axis, so the
+// cone pushes an expanding wire out of the tip, and the contact force k delta n is the
+// gradient of its energy.  The wall's velocity there is the catheter's own (the
+// withdrawal, no radial part after the crimp): a wire carried along with the catheter
+// neither approaches the wall nor slips on it.  A radial normal (before session 22) has
+// no axial part: it fails the first two assertions.
+TEST(Catheter, FlareNormalIsTheGradientOfTheDistance) {
+  CatheterWall w(CatheterPath(arc_line(0), 0), schedule());
+  const Real t = 2.5;  // mid-withdrawal: tip at 0, flare over z in (-1, 0) mm
+  w.update(t);
+  auto distance = [&](const Vec3& x) {
+    WallSample ws;
+    EXPECT_TRUE(w.sample(x, t, ws));
+    return ws.distance;
+  };
+  Real largest_axial = 0;
+  for (Real z = -1.95e-3; z < -0.04e-3; z += 0.1e-3) {  // off the flare's start (a kink in R'')
+    const Real d1 = distance(Vec3(0.3e-3, 0, z)), d2 = distance(Vec3(0.31e-3, 0, z));
+    const Vec3 x = Vec3(0.3e-3 + d1 * 0.01e-3 / (d1 - d2), 0, z);  // on the wall
+    const Real h = 1e-8;
+    Vec3 grad;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = h;
+      grad[k] = (distance(x + e) - distance(x - e)) / (2 * h);
+    }
+    WallSample ws;
+    ASSERT_TRUE(w.sample(x, t, ws));
+    EXPECT_NEAR((ws.normal - grad).norm(), 0, 1e-6) << "z " << z;
+    EXPECT_NEAR(ws.normal.norm(), 1, 1e-12);
+    EXPECT_NEAR(ws.gradient_norm, 1, 1e-12);  // on the wall the distance is the surface's
+    // a wire radius (50 um) off the wall, in the lumen, where a node in contact sits: the force
+    // direction times gradient_norm is still the distance's gradient
+    const Vec3 y = x + 50e-6 * ws.normal;
+    Vec3 grad_y;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e = Vec3::Zero();
+      e[k] = h;
+      grad_y[k] = (distance(y + e) - distance(y - e)) / (2 * h);
+    }
+    WallSample wy;
+    ASSERT_TRUE(w.sample(y, t, wy));
+    EXPECT_NEAR((wy.gradient_norm * wy.normal - grad_y).norm(), 0, 1e-6) << "z " << z;
+    largest_axial = std::max(largest_axial, ws.normal.z());
+    EXPECT_NEAR((ws.velocity - Vec3(0, 0, w.tip_speed(t))).norm(), 0, 1e-12) << "z " << z;
+  }
+  // the steepest flare slope is 1.5 (2.5 - 0.35) / 1 = 3.2: n_z = 3.2 / sqrt(1 + 3.2^2)
+  EXPECT_NEAR(largest_axial, 3.225 / std::sqrt(1 + 3.225 * 3.225), 0.01);
 }
