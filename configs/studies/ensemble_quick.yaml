@@ -6,9 +6,14 @@
 # a perturbation, not a change of the physics), and the settings' MEANS are compared,
 # with their standard errors: `analysis/scripts/ensemble.py`.
 # Case names <group>_<setting>-<member>: the setting is the mass scaling (ms100 = the
-# default scene; ms10; ms1 = the real mass, the reference), the member the stability
+# default scene's; ms10; ms1 = the real mass, the reference), the member the stability
 # factor (sf0p80 = the default's own).
-# Run: make ensemble-study (25 deployments, ~45 min on 2 cores; results/ensemble_quick/).
+# Every case holds the stent with the pusher (procedure.pusher: true, docs/deployment.md
+# "The pusher"): with the paper's free ends the real mass's stent is carried away by the
+# catheter (26 mm at kappa = 0, section 24.4): only the mass-proportional damping, an
+# anchor that grows with the mass scaling, holds a free stent, so a free-end run has no
+# mass-scaling limit to converge to.
+# Run: make ensemble-study (25 deployments, ~1 h on 2 cores; results/ensemble_quick/).
 sweep: ensemble_quick
 bin_dir: build/bin
 analysis_dir: analysis
@@ -48,7 +53,8 @@ sdf:
   source_generated: tube
   source_user: mesh
 scene: configs/scenes/deploy_quick.yaml
-scene_overrides: {}
+scene_overrides:
+  procedure: {pusher: true}
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5

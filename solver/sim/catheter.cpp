@@ -149,10 +149,11 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   // along t and rho along the radial direction):
   //   G = (R' / g - (R - rho) R' R'' / g^3) t - radial / g,
   // and the elastic force k delta |G| along G / |G| (gradient_norm, as the SDF's gradient
-  // normal) is the gradient of 1/2 k delta^2 exactly: a node sits a wire radius inside the
-  // wall, where in the flare's bend the R'' term is 20 % of the force's axial part.  In
-  // the flare, a cone as steep as 73 degrees, the wall thus pushes an expanding wire out of
-  // the tip along the axis (docs/deployment.md "Tip", docs/performance.md §24.3).
+  // normal) is the gradient of 1/2 k delta^2 exactly.  The R'' term matters: a node in
+  // contact sits a wire radius off the wall, where without it the normal is up to 0.25 off
+  // the gradient (test Catheter.FlareNormalIsTheGradientOfTheDistance).  In the flare, a
+  // cone as steep as 73 degrees, the wall thus pushes an expanding wire out of the tip
+  // along the axis (docs/deployment.md "Tip", docs/performance.md §24.3).
   Real slope, curvature;
   radius_slope_at(p.s, slope, curvature);
   const Real g2 = 1 + slope * slope, g = std::sqrt(g2);
