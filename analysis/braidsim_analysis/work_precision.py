@@ -463,7 +463,8 @@ def plot_ensembles(ens: Dict[Tuple[str, str], Ensemble], reference: str, stem, s
             ax.set_xticklabels(settings)
             ax.set_xlim(-0.6, len(settings) - 0.4)
             ax.set_xlabel("setting")
-            ax.set_ylabel(("Δ" if how == "abs" else "ΔX/X_ref, ") + k.replace("_", " "))
+            name = k.replace("_mm", "").replace("_", " ")
+            ax.set_ylabel(f"Δ {name}" if how == "abs" else f"relative Δ {name}")
         handles, labels = axes.flat[0].get_legend_handles_labels()
         fig.legend(handles, labels, title="group: mean ± 2 se (dots: members)", loc="lower center",
                    ncol=max(1, len(groups)), fontsize=7, title_fontsize=7)
