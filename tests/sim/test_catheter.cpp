@@ -298,10 +298,7 @@ TEST(Catheter, FlareNormalIsTheGradientOfTheDistance) {
     EXPECT_TRUE(w.sample(x, t, ws));
     return ws.distance;
   };
-  Real largest_axial = 0;
-  for (Real z = -1.95e-3; z < -0.04e-3; z += 0.1e-3) {  // off the flare's start (a kink in R'')
-    const Real d1 = distance(Vec3(0.3e-3, 0, z)), d2 = distance(Vec3(0.31e-3, 0, z));
-    const Vec3 x = Vec3(0.3e-3 + d1 * 0.01e-3 / (d1 - d2), 0, z);  // on the wall
+  auto gradient = [&](const Vec3& x) {  // central differences, 1e-8 m
     const Real h = 1e-8;
     Vec3 grad;
     for (int k = 0; k < 3; ++k) {
@@ -309,23 +306,23 @@ TEST(Catheter, FlareNormalIsTheGradientOfTheDistance) {
       e[k] = h;
       grad[k] = (distance(x + e) - distance(x - e)) / (2 * h);
     }
+    return grad;
+  };
+  Real largest_axial = 0;
+  for (Real z = -1.95e-3; z < -0.04e-3; z += 0.1e-3) {  // off the flare's start (a kink in R'')
+    const Real d1 = distance(Vec3(0.3e-3, 0, z)), d2 = distance(Vec3(0.31e-3, 0, z));
+    const Vec3 x = Vec3(0.3e-3 + d1 * 0.01e-3 / (d1 - d2), 0, z);  // on the wall
     WallSample ws;
     ASSERT_TRUE(w.sample(x, t, ws));
-    EXPECT_NEAR((ws.normal - grad).norm(), 0, 1e-6) << "z " << z;
+    EXPECT_NEAR((ws.normal - gradient(x)).norm(), 0, 1e-6) << "z " << z;
     EXPECT_NEAR(ws.normal.norm(), 1, 1e-12);
     EXPECT_NEAR(ws.gradient_norm, 1, 1e-12);  // on the wall the distance is the surface's
     // a wire radius (50 um) off the wall, in the lumen, where a node in contact sits: the force
     // direction times gradient_norm is still the distance's gradient
     const Vec3 y = x + 50e-6 * ws.normal;
-    Vec3 grad_y;
-    for (int k = 0; k < 3; ++k) {
-      Vec3 e = Vec3::Zero();
-      e[k] = h;
-      grad_y[k] = (distance(y + e) - distance(y - e)) / (2 * h);
-    }
     WallSample wy;
     ASSERT_TRUE(w.sample(y, t, wy));
-    EXPECT_NEAR((wy.gradient_norm * wy.normal - grad_y).norm(), 0, 1e-6) << "z " << z;
+    EXPECT_NEAR((wy.gradient_norm * wy.normal - gradient(y)).norm(), 0, 1e-6) << "z " << z;
     largest_axial = std::max(largest_axial, ws.normal.z());
     EXPECT_NEAR((ws.velocity - Vec3(0, 0, w.tip_speed(t))).norm(), 0, 1e-12) << "z " << z;
   }
