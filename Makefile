@@ -152,7 +152,7 @@ pusher-paper-study: build
 	        --reference $$ref --cost steps --floor sdf0p5,sf0p79sdf0p5,sf0p81sdf0p5,tol1e-4sdf0p5 \
 	        || exit 1; done
 
-# Ensembles of the quick stent (docs/performance.md §24): every setting (mass scaling 100 =
+# Ensembles of the quick stent held by the pusher (docs/performance.md §24): every setting (mass scaling 100 =
 # the default, 10, 1 = the real mass) run five times with stability factors 0.78 ... 0.82,
 # and the settings' means compared with the real mass's, with their standard errors.
 ensemble-study: build

@@ -14,7 +14,7 @@ procedure:                      # choice (not in the paper); quasi-static check:
   crimp_duration_s: 0.04
   bend_duration_s: 0.03
   deploy_duration_s: 0.05
-  relax_max_s: 0.1               # ends earlier at the criterion below: kappa = 0.094 needs 0.007-0.04 s (docs/performance.md §24.1)
+  relax_max_s: 0.1               # ends earlier at the criterion below: kappa = 0.094 needed 0.004-0.045 s (docs/performance.md §24.1, §24.5)
   relax_real_kinetic_ratio: 1.0e-6  # kinetic energy at the real masses / strain energy
 contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01,   # paper
