@@ -97,21 +97,26 @@ int CatheterWall::released_bounds() const {
   return k;
 }
 
-Real CatheterWall::radius_at(Real s) const {
+// The wall's profile at s, at the current time: the radius R (the flare opens it from r
+// to max(r_open, r) with S(u), u = (s - (tip - flare)) / flare), its slope R' =
+// (R_open - r) S'(u) / flare and R'' (0 off the flare), and 1 - S, the share of the
+// crimp's shrink r'(t) the wall moves with there (1 off the flare).
+CatheterWall::Profile CatheterWall::profile_at(Real s) const {
+  Profile f;
   const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
-  if (u <= 0) return r_;
-  return r_ + (std::max(sched_.r_open, r_) - r_) * smoothstep(u);
-}
-
-// d/ds and d2/ds2 of radius_at(s): the flare's slope (R - r) S'(u) / flare and its rate
-// of change, 0 elsewhere.
-void CatheterWall::radius_slope_at(Real s, Real& slope, Real& curvature) const {
-  const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
-  slope = curvature = 0;
-  if (u <= 0 || u >= 1 || !(sched_.r_open > r_)) return;
+  if (u <= 0) {
+    f.radius = r_;
+    return f;
+  }
+  const Real S = smoothstep(u);
+  f.radius = r_ + (std::max(sched_.r_open, r_) - r_) * S;
+  if (!(sched_.r_open > r_)) return f;
+  f.shrink_share = 1 - S;
+  if (u >= 1) return f;
   const Real a = (sched_.r_open - r_) / sched_.flare;
-  slope = a * smoothstep_rate(u);
-  curvature = a * (6 - 12 * u) / sched_.flare;
+  f.slope = a * smoothstep_rate(u);
+  f.curvature = a * (6 - 12 * u) / sched_.flare;
+  return f;
 }
 
 bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
@@ -142,7 +147,7 @@ bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, 
 bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Real reach,
                              WallSample& out) const {
   if (p.s > tip_) return false;
-  const Real r = radius_at(p.s);
+  const Profile f = profile_at(p.s);
   // The wall is the surface rho = R(s).  Its distance is (R - rho) / g with g = sqrt(1 +
   // R'^2), the surface's to first order in the gap; on the straight part R' = 0 and it is
   // r - rho.  The normal is that distance's gradient G (within a path segment, s grows
@@ -154,10 +159,9 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   // the gradient (test Catheter.FlareNormalIsTheGradientOfTheDistance).  In the flare, a
   // cone as steep as 73 degrees, the wall thus pushes an expanding wire out of the tip
   // along the axis (docs/deployment.md "Tip", docs/performance.md §24.3).
-  Real slope, curvature;
-  radius_slope_at(p.s, slope, curvature);
+  const Real slope = f.slope, curvature = f.curvature;
   const Real g2 = 1 + slope * slope, g = std::sqrt(g2);
-  const Real gap = r - p.distance;
+  const Real gap = f.radius - p.distance;
   out.distance = gap / g;
   if (out.distance < -outside_tolerance) return false;
   if (out.distance > reach) return true;  // free inside the tube: no normal needed
@@ -181,9 +185,7 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   // the dashpot sees the true approach rate, the external work F . v_wall dt is the moving
   // wall's (docs/performance.md §21, §24.3), and a wire carried along with the catheter
   // has no approach rate and no slip.
-  const Real u = (p.s - (tip_ - sched_.flare)) / sched_.flare;
-  const Real shrink = (u > 0 && sched_.r_open > r_) ? r_rate_ * (1 - smoothstep(u)) : r_rate_;
-  out.velocity = shrink * radial + tip_rate_ * tangent;
+  out.velocity = r_rate_ * f.shrink_share * radial + tip_rate_ * tangent;
   if (moving_path_) out.velocity += (current_.point_on(p.s, p.segment) - previous_.point_on(p.s, p.segment)) / path_dt_;
   return true;
 }

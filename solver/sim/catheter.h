@@ -84,9 +84,13 @@ class CatheterWall : public Wall {
   void set_release_bounds(bool on) { use_release_ = on; }
 
  private:
-  Real radius_at(Real s) const;   ///< at the current time, flare included
-  /// d/ds radius_at(s), the flare's slope [1], and d2/ds2 [1/m]
-  void radius_slope_at(Real s, Real& slope, Real& curvature) const;
+  struct Profile {
+    Real radius = 0;        ///< R(s) [m], flare included
+    Real slope = 0;         ///< dR/ds [1]
+    Real curvature = 0;     ///< d2R/ds2 [1/m]
+    Real shrink_share = 1;  ///< dR/dr: the share of r'(t) the wall moves with here [1]
+  };
+  Profile profile_at(Real s) const;  ///< at the current time
   bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
   mutable std::vector<int> hint_; ///< per node: segment of its last projection (-1: none)
   struct ReleaseBound {
