@@ -13,7 +13,12 @@
 # catheter (26 mm at kappa = 0, section 24.4): only the mass-proportional damping, an
 # anchor that grows with the mass scaling, holds a free stent, so a free-end run has no
 # mass-scaling limit to converge to.
-# Run: make ensemble-study (25 deployments, ~1 h on 2 cores; results/ensemble_quick/).
+# Settings ms100psi1 and ms100psi10 (docs/performance.md §25): mass scaling 100 with
+# psi_per_s 1 and 10 on the scaled masses, i.e. solver.integrator.damping_mass: real and
+# modal (psi 100 / 100 and 100 / sqrt(100): the same numbers, the same runs bitwise, measured);
+# ms100realrs: damping_mass: real with the relaxation's on the scaled masses
+# (procedure.relax_damping_mass: scaled); ms10real: mass scaling 10 with damping_mass: real.
+# Run: make ensemble-study (60 deployments, ~1.6 h on 2 cores; results/ensemble_quick/).
 sweep: ensemble_quick
 bin_dir: build/bin
 analysis_dir: analysis
@@ -47,6 +52,41 @@ cases:
 - {name: k0_ms1-sf0p80, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1}}}
 - {name: k0_ms1-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.81}}}}
 - {name: k0_ms1-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 1, integrator: {stability_factor: 0.82}}}}
+- {name: k0p094_ms100psi1-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.78}}}}
+- {name: k0p094_ms100psi1-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.79}}}}
+- {name: k0p094_ms100psi1-sf0p80, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 1}}}}
+- {name: k0p094_ms100psi1-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.81}}}}
+- {name: k0p094_ms100psi1-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.82}}}}
+- {name: k0p094_ms100psi10-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.78}}}}
+- {name: k0p094_ms100psi10-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.79}}}}
+- {name: k0p094_ms100psi10-sf0p80, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 10}}}}
+- {name: k0p094_ms100psi10-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.81}}}}
+- {name: k0p094_ms100psi10-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.82}}}}
+- {name: k0_ms100psi1-sf0p78, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.78}}}}
+- {name: k0_ms100psi1-sf0p79, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.79}}}}
+- {name: k0_ms100psi1-sf0p80, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 1}}}}
+- {name: k0_ms100psi1-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.81}}}}
+- {name: k0_ms100psi1-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 1, stability_factor: 0.82}}}}
+- {name: k0_ms100psi10-sf0p78, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.78}}}}
+- {name: k0_ms100psi10-sf0p79, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.79}}}}
+- {name: k0_ms100psi10-sf0p80, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 10}}}}
+- {name: k0_ms100psi10-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.81}}}}
+- {name: k0_ms100psi10-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {psi_per_s: 10, stability_factor: 0.82}}}}
+- {name: k0p094_ms10real-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {damping_mass: real, stability_factor: 0.78}}}}
+- {name: k0p094_ms10real-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {damping_mass: real, stability_factor: 0.79}}}}
+- {name: k0p094_ms10real-sf0p80, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {damping_mass: real}}}}
+- {name: k0p094_ms10real-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {damping_mass: real, stability_factor: 0.81}}}}
+- {name: k0p094_ms10real-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {mass_scaling: 10, integrator: {damping_mass: real, stability_factor: 0.82}}}}
+- {name: k0p094_ms100realrs-sf0p78, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.78}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0p094_ms100realrs-sf0p79, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.79}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0p094_ms100realrs-sf0p80, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {damping_mass: real}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0p094_ms100realrs-sf0p81, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.81}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0p094_ms100realrs-sf0p82, curvature_per_mm: 0.094, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.82}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0_ms100realrs-sf0p78, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.78}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0_ms100realrs-sf0p79, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.79}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0_ms100realrs-sf0p80, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {damping_mass: real}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0_ms100realrs-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.81}}, procedure: {relax_damping_mass: scaled}}}
+- {name: k0_ms100realrs-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {damping_mass: real, stability_factor: 0.82}}, procedure: {relax_damping_mass: scaled}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0

@@ -35,6 +35,7 @@
 // the terms are.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
@@ -69,6 +70,33 @@ struct IntegratorSettings {
   /// broke that limit: docs/model_rods.md §5, docs/performance.md §21).
   enum class TermVelocity { kPredictor, kMidpoint };
   TermVelocity term_velocity = TermVelocity::kMidpoint;
+  /// Which masses psi multiplies when the scene scales the masses by a factor a (the
+  /// integrator itself applies `psi` to the masses it is given; the scenes, which know a,
+  /// pass it psi_for(a)):
+  ///  kScaled (default): C = psi M_scaled, i.e. psi a on the real masses: the damping
+  ///    force grows with the mass scaling;
+  ///  kReal: C = psi M_real, the paper's damping (psi / a on the scaled masses);
+  ///  kModal: every mode keeps its real-mass damping ratio psi / (2 omega), omega ~ a^-1/2
+  ///    (psi / sqrt(a) on the scaled masses).
+  /// docs/performance.md §25.
+  enum class DampingMass { kScaled, kReal, kModal };
+  DampingMass damping_mass = DampingMass::kScaled;
+  /// psi to apply to masses scaled by `mass_scaling` [1/s].
+  Real psi_for(Real mass_scaling) const {
+    switch (damping_mass) {
+      case DampingMass::kReal: return psi / mass_scaling;
+      case DampingMass::kModal: return psi / std::sqrt(mass_scaling);
+      default: return psi;
+    }
+  }
+  /// These settings for an integrator of masses scaled by `mass_scaling`: psi_for() as
+  /// psi, on the masses it is given (kScaled).
+  IntegratorSettings for_mass_scaling(Real mass_scaling) const {
+    IntegratorSettings c = *this;
+    c.psi = psi_for(mass_scaling);
+    c.damping_mass = DampingMass::kScaled;
+    return c;
+  }
 };
 
 /// Prescribed motion of some nodes (clamps, drivers).  After every step the integrator

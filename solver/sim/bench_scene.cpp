@@ -428,8 +428,8 @@ std::string describe(const RadialForceSettings& s) {
      << "  wire-wire contact: " << (s.wire_wire ? "on" : "off") << ", mu_stick " << s.wire_contact.contact.mu_stick
      << ", e " << s.wire_contact.contact.restitution << "\n"
      << "  cylinder contact: mu_stick " << s.wall_contact.mu_stick << ", e " << s.wall_contact.restitution << "\n"
-     << "  mass scaling " << s.mass_scaling << ", stretch inertia factor " << s.stretch_inertia_factor << ", psi "
-     << s.integrator.psi << " 1/s, tolerance " << s.integrator.tolerance << ", term velocity "
+     << "  mass scaling " << s.mass_scaling << ", stretch inertia factor " << s.stretch_inertia_factor << ", "
+     << describe_damping(s.integrator, s.mass_scaling) << ", tolerance " << s.integrator.tolerance << ", term velocity "
      << term_velocity_name(s.integrator.term_velocity) << "\n  checkpoint every " << s.checkpoint_every_wall_s << " s wall\n";
   return os.str();
 }
@@ -459,7 +459,7 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   sched.t_unload = sched.t_hold + s.unload_duration;
 
   // 3. force terms and integrator
-  Integrator integ(model, state, s.integrator);
+  Integrator integ(model, state, s.integrator.for_mass_scaling(s.mass_scaling));
   std::unique_ptr<WireContact> wire;
   if (s.wire_wire) {
     wire = std::make_unique<WireContact>(model, s.wire_contact);
@@ -786,7 +786,7 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   EndRotation clamps(nodes, sign, centre, state, phi, rate);
 
   // 2. integrator (wire-wire contact only)
-  Integrator integ(model, state, s.integrator);
+  Integrator integ(model, state, s.integrator.for_mass_scaling(s.mass_scaling));
   std::unique_ptr<WireContact> wire;
   if (s.wire_wire) {
     wire = std::make_unique<WireContact>(model, s.wire_contact);
@@ -799,7 +799,7 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
     std::cerr << "flexural-rigidity scene (SI units)\n  stent " << s.stent_file << "\n  end angle " << s.end_angle
               << " rad, clamp length " << s.clamp_length << " m, " << nodes.size() << " clamped nodes, L0 " << L0
               << " m\n  mass scaling " << s.mass_scaling << ", stretch inertia factor " << s.stretch_inertia_factor
-              << ", psi " << s.integrator.psi << " 1/s; checkpoint every "
+              << ", " << describe_damping(s.integrator, s.mass_scaling) << "; checkpoint every "
               << s.checkpoint_every_wall_s << " s wall\n";
 
   // 3. march and sample at equally spaced angles

@@ -97,6 +97,13 @@ int CatheterWall::released_bounds() const {
   return k;
 }
 
+int CatheterWall::count_inside(const std::vector<Vec3>& x) const {
+  int k = 0;
+  WallSample ws;
+  for (const Vec3& p : x) k += sample_at(p, current_.project_near(p), 0, ws);
+  return k;
+}
+
 // The wall's profile at s, at the current time: the radius R (the flare opens it from r
 // to max(r_open, r) with S(u), u = (s - (tip - flare)) / flare), its slope R' =
 // (R_open - r) S'(u) / flare and R'' (0 off the flare), and 1 - S, the share of the

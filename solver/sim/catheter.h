@@ -80,6 +80,11 @@ class CatheterWall : public Wall {
   Real outside_tolerance = 40e-6; ///< [m]
   /// Number of bound nodes that hold a release bound now (see the file comment).
   int released_bounds() const;
+  /// Number of the points x that lie inside the catheter at the current time: their
+  /// closest centerline point is at or behind the tip and they are not outside the tube
+  /// (the test of sample()).  At the end of the withdrawal a correct deployment has none;
+  /// more mean the stent was carried along with the catheter.
+  int count_inside(const std::vector<Vec3>& x) const;
   /// Switch the release bounds off (for the benchmark's baseline); on by default.
   void set_release_bounds(bool on) { use_release_ = on; }
 

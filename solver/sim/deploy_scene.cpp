@@ -112,6 +112,10 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
               "(old value / solver.mass_scaling: 1.0e-6 for the old 1.0e-4 at mass scaling 100)");
   s.relax_real_kinetic_ratio = proc.positive_or("relax_real_kinetic_ratio", s.relax_real_kinetic_ratio);
   s.pusher = proc.get_or<bool>("pusher", false);
+  if (proc.has("relax_damping_mass")) {
+    s.relax_damping_set = true;
+    s.relax_damping_mass = damping_mass_from_name(proc.choice("relax_damping_mass", {"scaled", "real", "modal"}));
+  }
 
   if (cfg.has("contact")) {
     const Config c = cfg.child("contact");
@@ -174,6 +178,9 @@ std::string describe(const DeploySettings& s) {
      << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until real-mass kinetic/strain < "
      << s.relax_real_kinetic_ratio << ", scaled-mass " << s.relax_kinetic_ratio() << ")"
      << (s.pusher ? ", pusher held behind the proximal end during deployment" : "")
+     << (s.relax_damping_set ? std::string(", relaxation damping on the ") + damping_mass_name(s.relax_damping_mass) +
+                                   " masses (psi " + std::to_string(s.relax_psi()) + " 1/s on the scaled)"
+                             : std::string())
      << "\n"
      << "  wire-wire contact: " << (s.wire_wire ? "on" : "off") << ", mu_stick " << s.wire_contact.contact.mu_stick
      << ", e " << s.wire_contact.contact.restitution << ", k_n "
@@ -189,7 +196,7 @@ std::string describe(const DeploySettings& s) {
      << (s.sphere_radius > 0 ? std::to_string(s.sphere_radius) + " m" : std::string("= wire radius"))
      << ", stretch inertia factor " << s.stretch_inertia_factor << "\n"
      << "  integrator " << (s.integrator.mode == IntegratorSettings::Mode::kFixed ? "fixed" : "adaptive")
-     << ": tolerance " << s.integrator.tolerance << ", psi " << s.integrator.psi << " 1/s, dt_max "
+     << ": tolerance " << s.integrator.tolerance << ", " << describe_damping(s.integrator, s.mass_scaling) << ", dt_max "
      << s.integrator.dt_max << " s, stability factor " << s.integrator.stability_factor << ", term velocity "
      << term_velocity_name(s.integrator.term_velocity) << "\n"
      << "  output: frames at deployment %";
@@ -285,6 +292,7 @@ class Deployment {
   long last_history_step_ = -1, last_frame_step_ = 0;
   Real max_ratio_phase_ = 0;
   std::array<Real, 4> max_ratio_{{0, 0, 0, 0}};  // per phase, from the history rows
+  int inside_at_withdrawal_end_ = -1;  // nodes still in the catheter at deploy_end (-1: not yet there)
   std::vector<HistoryRow> rows_;
   std::vector<FrameRecord> frames_;
   bool warned_ = false;
@@ -352,7 +360,7 @@ void Deployment::build() {
   energy_bound_ = s_.energy_bound_factor * e_ref;
 
   // 4. force terms
-  integ_ = std::make_unique<Integrator>(model_, state_, s_.integrator);
+  integ_ = std::make_unique<Integrator>(model_, state_, s_.integrator.for_mass_scaling(s_.mass_scaling));
   if (s_.wire_wire) {
     wire_ = std::make_unique<WireContact>(model_, s_.wire_contact);
     integ_->add_term(wire_.get(), "wire-wire");
@@ -394,6 +402,12 @@ void Deployment::set_phase(int phase, bool ended) {
   catheter_term_->enabled = phase <= 2;
   artery_term_->enabled = phase >= 2;
   if (pusher_term_) pusher_term_->enabled = phase == 2;
+  // the relaxation's damping (procedure.relax_damping_mass), also on a restart in it
+  if (integ_ && phase >= 3 && s_.relax_damping_set) {
+    IntegratorSettings is = integ_->settings();
+    is.psi = s_.relax_psi();
+    integ_->set_settings(is);
+  }
   max_ratio_phase_ = 0;
   warned_ = false;
 }
@@ -557,6 +571,7 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
   for (const auto& r : rows_) forces.insert(forces.end(), {r.catheter_force, r.pusher_force});
   w.write("/history_forces", forces, {rows_.size(), 2});
   w.write("/history_forces_tally", forces_.save());
+  w.attr("/", "nodes_in_catheter_at_withdrawal_end", int64_t(inside_at_withdrawal_end_));
   for (size_t k = 0; k < frames_.size(); ++k) {
     const FrameRecord& f = frames_[k];
     const std::string g = "/frames/" + std::to_string(k);
@@ -617,6 +632,10 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
     }
   }
   max_ratio_phase_ = sc[7];
+  // absent from the checkpoints of older binaries (then measured again if still ahead)
+  inside_at_withdrawal_end_ = r.has_attr("/", "nodes_in_catheter_at_withdrawal_end")
+                                  ? static_cast<int>(r.attr_int("/", "nodes_in_catheter_at_withdrawal_end"))
+                                  : -1;
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
   catheter_->reset(catheter_path(), sched_);
@@ -788,6 +807,14 @@ int Deployment::run() {
     }
     if (!march_to(sched_.deploy_end)) return kExitRuntime;
     record_history();
+    // A stent carried along by the catheter (a free stent at a small mass scaling,
+    // docs/deployment.md "The pusher") is still inside it now; the relaxation, without the
+    // catheter, would release it at once and the result would look like a deployment.
+    inside_at_withdrawal_end_ = catheter_->count_inside(state_.x);
+    if (inside_at_withdrawal_end_ > 0)
+      std::cerr << "braid-sim: warning: " << inside_at_withdrawal_end_ << " of " << state_.x.size()
+                << " nodes are still inside the catheter at the end of its withdrawal (t = " << state_.time
+                << " s): the stent was carried along with it, not deployed (docs/deployment.md \"The pusher\")\n";
     set_phase(3);
   }
   if (phase_ == 3) {
@@ -819,6 +846,8 @@ int Deployment::run() {
                    {"final_force_residual", fres},
                    {"final_moment_residual", mres},
                    {"mass_scaling", s_.mass_scaling},
+                   {"psi_on_scaled_masses", s_.integrator.psi_for(s_.mass_scaling)},
+                   {"psi_on_scaled_masses_relax", s_.relax_psi()},
                    {"stretch_inertia_factor", s_.stretch_inertia_factor},
                    {"s_distal_start", s_distal_},
                    {"s_proximal_start", s_proximal_},
@@ -831,6 +860,7 @@ int Deployment::run() {
                    {"relax_real_kinetic_ratio", s_.relax_real_kinetic_ratio},
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
+                   {"nodes_in_catheter_at_withdrawal_end", double(inside_at_withdrawal_end_)},
                    {"crimp_wall_time", crimp_wall_}};
   if (integ_->energy_audit_on())  // the audit since the run (or its restart) started
     for (const auto& [name, value] : integ_->energy_audit().attributes()) numbers[name] = value;

@@ -40,6 +40,17 @@ struct DeploySettings {
   /// kinetic energy / mass_scaling) is below this times the strain energy [-].  At the same
   /// velocities it does not depend on the mass scaling (docs/deployment.md).
   Real relax_real_kinetic_ratio = 1e-6;
+  /// procedure.relax_damping_mass: the masses psi multiplies in the relaxation (a numerical
+  /// device to reach the deployed stent's rest state, not part of the procedure); absent:
+  /// the solver's solver.integrator.damping_mass throughout (docs/performance.md §25).
+  bool relax_damping_set = false;
+  IntegratorSettings::DampingMass relax_damping_mass = IntegratorSettings::DampingMass::kScaled;
+  /// psi on the scaled masses in the relaxation / before it [1/s].
+  Real relax_psi() const {
+    IntegratorSettings s = integrator;
+    if (relax_damping_set) s.damping_mass = relax_damping_mass;
+    return s.psi_for(mass_scaling);
+  }
   /// A pusher held behind the stent's proximal end during the pull-back (sim/catheter.h;
   /// not in the paper, whose stent ends are both free)
   bool pusher = false;

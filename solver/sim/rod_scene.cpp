@@ -121,12 +121,41 @@ void read_integrator_settings(const Config& c, IntegratorSettings& s) {
   s.growth_max = c.in_range_or("growth_max", 1.0, 10.0, s.growth_max);
   s.stability_factor = c.in_range_or("stability_factor", 0.01, 10.0, s.stability_factor);
   s.psi = c.non_negative_or("psi_per_s", s.psi);
+  s.damping_mass =
+      damping_mass_from_name(c.choice_or("damping_mass", {"scaled", "real", "modal"}, damping_mass_name(s.damping_mass)));
   s.allow_unstable = c.get_or<bool>("allow_unstable", false);
   s.term_velocity = c.choice_or("term_velocity", {"predictor", "midpoint"}, term_velocity_name(s.term_velocity)) ==
                             "midpoint"
                         ? IntegratorSettings::TermVelocity::kMidpoint
                         : IntegratorSettings::TermVelocity::kPredictor;
   if (s.dt_min > s.dt_max) c.fail("dt_min_s", "must not exceed dt_max_s");
+}
+
+std::string describe_damping(const IntegratorSettings& s, Real mass_scaling) {
+  std::ostringstream os;
+  os << "psi " << s.psi << " 1/s";
+  if (s.damping_mass == IntegratorSettings::DampingMass::kScaled) {
+    os << " on the " << (mass_scaling != 1 ? "scaled " : "") << "masses";
+  } else {
+    os << (s.damping_mass == IntegratorSettings::DampingMass::kReal ? " on the real masses"
+                                                                     : " as the real masses' modal damping ratios")
+       << " (" << s.psi_for(mass_scaling) << " 1/s on the masses scaled by " << mass_scaling << ")";
+  }
+  return os.str();
+}
+
+IntegratorSettings::DampingMass damping_mass_from_name(const std::string& name) {
+  return name == "real"    ? IntegratorSettings::DampingMass::kReal
+         : name == "modal" ? IntegratorSettings::DampingMass::kModal
+                           : IntegratorSettings::DampingMass::kScaled;
+}
+
+const char* damping_mass_name(IntegratorSettings::DampingMass d) {
+  switch (d) {
+    case IntegratorSettings::DampingMass::kReal: return "real";
+    case IntegratorSettings::DampingMass::kModal: return "modal";
+    default: return "scaled";
+  }
 }
 
 int RodScene::node_index(int rod, int node) const {
@@ -260,7 +289,7 @@ std::string describe(const RodScene& sc) {
   const IntegratorSettings& s = sc.integrator;
   os << "  integrator " << (s.mode == IntegratorSettings::Mode::kFixed ? "fixed" : "adaptive") << ": dt "
      << s.dt << " s, dt_min " << s.dt_min << ", dt_max " << s.dt_max << ", tolerance " << s.tolerance
-     << ", stability factor " << s.stability_factor << ", psi " << s.psi << " 1/s, term velocity "
+     << ", stability factor " << s.stability_factor << ", " << describe_damping(s, sc.mass.mass_scaling) << ", term velocity "
      << term_velocity_name(s.term_velocity) << "\n";
   if (sc.run == RodScene::Run::kDynamic)
     os << "  run dynamic for " << sc.duration << " s, " << sc.frames << " frames\n";
@@ -274,7 +303,7 @@ RodRunResult run_rod_scene(RodScene& sc, SimWriter* writer, Progress* progress) 
   PrescribedMotion kin(sc.initial, sc.drivers);
   NodalLoads loads(sc.initial, sc.loads);
   Gravity gravity(sc.initial, sc.gravity);
-  Integrator integ(sc.model, sc.state, sc.integrator);
+  Integrator integ(sc.model, sc.state, sc.integrator.for_mass_scaling(sc.mass.mass_scaling));
   if (!sc.drivers.empty()) integ.set_kinematics(&kin);
   if (!sc.loads.empty()) integ.add_term(&loads);
   if (sc.gravity.norm() > 0) integ.add_term(&gravity);

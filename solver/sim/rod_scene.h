@@ -45,9 +45,18 @@ struct RodScene {
 };
 
 /// Integrator keys of a scene (mode, dt_s, dt_min_s, dt_max_s, tolerance, safety,
-/// growth_max, stability_factor, psi_per_s, allow_unstable, term_velocity) into `s`; shared
+/// growth_max, stability_factor, psi_per_s, damping_mass, allow_unstable, term_velocity) into `s`; shared
 /// by all scenes.
 void read_integrator_settings(const Config& c, IntegratorSettings& s);
+
+/// "scaled", "real" or "modal" (the `damping_mass` key's values).
+const char* damping_mass_name(IntegratorSettings::DampingMass d);
+/// The inverse of damping_mass_name for a validated value.
+IntegratorSettings::DampingMass damping_mass_from_name(const std::string& name);
+
+/// "psi 100 1/s on the scaled masses", or on the real ones with the value it gives the
+/// scaled masses: the damping line of the scenes' descriptions.
+std::string describe_damping(const IntegratorSettings& s, Real mass_scaling);
 
 /// "predictor" or "midpoint" (the `term_velocity` key's values).
 const char* term_velocity_name(IntegratorSettings::TermVelocity v);

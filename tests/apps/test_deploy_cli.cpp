@@ -33,13 +33,14 @@ class DeployCli : public braid_test::ScratchTest {
     ASSERT_EQ(run(kBin + "/braid-sdf " + at("artery.h5") + " -o " + at("sdf.h5") + " --cell-mm 0.5").code, 0);
   }
   // `extra`: more top-level keys; `procedure`: more procedure keys (", key: value").
-  std::string scene(const std::string& extra = "", const std::string& procedure = "") {
+  std::string scene(const std::string& extra = "", const std::string& procedure = "",
+                    const std::string& solver = "mass_scaling: 1000") {
     return write("scene.yaml", std::string(
                  "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
                  "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
                  "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015, "
                  "relax_max_s: 0.005" + procedure + "}\n"
-                 "solver: {mass_scaling: 1000}\n") +
+                 "solver: {" + solver + "}\n") +
                  (extra.find("output:") == std::string::npos ? "output: {history_every_steps: 50}\n" : "") +
                      extra);
   }
@@ -205,7 +206,8 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
     return z;
   };
   std::string sc = scene(rough);
-  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1").code, 0);
+  const auto free_run = run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1");
+  ASSERT_EQ(free_run.code, 0) << free_run.err;
   sc = scene(rough, ", pusher: true");
   const auto held_run = run(kBin + "/braid-sim " + sc + " -o " + at("held.h5") + " --threads 1");
   ASSERT_EQ(held_run.code, 0) << held_run.err;
@@ -226,6 +228,13 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   // free: dragged by more than 0.1 mm; held: within 10 um (the contact's penetration)
   EXPECT_LT(z_min(f, "deploy_100"), z0 - 0.1e-3);
   for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"}) EXPECT_GT(z_min(h, l), z0 - 10e-6) << l;
+  // The free stent's dragged proximal end is still inside the catheter when the withdrawal
+  // ends (measured 6 of 90 nodes): counted, and warned about; the held stent has none.
+  EXPECT_GT(f.attr_double("/", "nodes_in_catheter_at_withdrawal_end"), 0);
+  EXPECT_NE(free_run.err.find("nodes are still inside the catheter at the end of its withdrawal"), std::string::npos)
+      << free_run.err;
+  EXPECT_EQ(h.attr_double("/", "nodes_in_catheter_at_withdrawal_end"), 0);
+  EXPECT_EQ(held_run.err.find("still inside the catheter"), std::string::npos) << held_run.err;
 
   // the contact forces of the history (means over the interval since the previous row):
   // the catheter's in every deployment, the pusher's only with it, and only in the
@@ -275,6 +284,16 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_EQ(h.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
   EXPECT_EQ(fc, s.doubles("/history/catheter_force"));
   EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
+  // a free run stopped in the relaxation keeps its count through the checkpoint
+  sc = scene(rough);
+  const auto part = run(kBin + "/braid-sim " + sc + " -o " + at("free2.h5") + " --threads 1 --stop-after-steps 8500");
+  ASSERT_EQ(part.code, 1) << part.err;
+  EXPECT_NE(part.err.find("still inside the catheter"), std::string::npos) << part.err;
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("free2.h5") + " --threads 1 --restart").code, 0);
+  braid::H5Reader f2(at("free2.h5"));
+  ASSERT_EQ(f2.doubles("/history/phase"), f.doubles("/history/phase"));
+  EXPECT_EQ(f2.attr_double("/", "nodes_in_catheter_at_withdrawal_end"),
+            f.attr_double("/", "nodes_in_catheter_at_withdrawal_end"));
 
   // the pusher's contact keys without the pusher: exit 2, naming the key
   scene("contact: {pusher: {mu_stick: 0.1}}\n");
@@ -331,6 +350,68 @@ TEST_F(DeployCli, RecordsWhetherTheRelaxationConverged) {
   EXPECT_NE(old.err.find("procedure.relax_kinetic_ratio"), std::string::npos) << old.err;
   EXPECT_NE(old.err.find("relax_real_kinetic_ratio"), std::string::npos) << old.err;
   EXPECT_FALSE(braid_test::fs::exists(at("old.h5")));
+}
+
+// solver.integrator.damping_mass: psi on the real masses is psi / mass_scaling on the
+// scaled ones (the same run, bitwise, as that psi given directly), modal is
+// psi / sqrt(mass_scaling); the scene's description and the result say which.  And
+// procedure.relax_damping_mass, the relaxation's own.
+TEST_F(DeployCli, DampingMassChoosesTheMassesPsiMultiplies) {
+  make_inputs();
+  auto history = [&](const std::string& solver, const std::string& out, std::string* err = nullptr,
+                     const std::string& procedure = "") {
+    const auto r = run(kBin + "/braid-sim " + scene("", procedure, solver) + " -o " + at(out) + " --threads 1");
+    EXPECT_EQ(r.code, 0) << r.err;
+    if (err) *err = r.err;
+    braid::H5Reader h(at(out));
+    return std::make_pair(h.doubles("/history/kinetic"), h.attr_double("/", "psi_on_scaled_masses"));
+  };
+  std::string err_real, err_modal;
+  const auto real = history("mass_scaling: 1000, integrator: {damping_mass: real}", "real.h5", &err_real);
+  const auto direct = history("mass_scaling: 1000, integrator: {psi_per_s: 0.1}", "direct.h5");
+  const auto scaled = history("mass_scaling: 1000", "scaled.h5");
+  const auto modal = history("mass_scaling: 1000, integrator: {damping_mass: modal}", "modal.h5", &err_modal);
+  EXPECT_EQ(real.first, direct.first);
+  EXPECT_EQ(real.second, 0.1);
+  EXPECT_EQ(scaled.second, 100);
+  EXPECT_NE(real.first, scaled.first);
+  EXPECT_NEAR(modal.second, 100 / std::sqrt(1000.0), 1e-12);
+  EXPECT_NE(modal.first, scaled.first);
+  EXPECT_NE(err_real.find("psi 100 1/s on the real masses (0.1 1/s on the masses scaled by 1000)"), std::string::npos)
+      << err_real;
+  EXPECT_NE(err_modal.find("psi 100 1/s as the real masses' modal damping ratios (3.16228 1/s"), std::string::npos)
+      << err_modal;
+  // procedure.relax_damping_mass: the relaxation's own (here the scaled masses'): every row
+  // before the relaxation as the all-real run, the relaxation's rows not; a restart in the
+  // relaxation damps as the run it continues (bitwise)
+  std::string err_rs;
+  const std::string real_rs = "mass_scaling: 1000, integrator: {damping_mass: real}";
+  const auto rs = history(real_rs, "rs.h5", &err_rs, ", relax_damping_mass: scaled");
+  EXPECT_EQ(rs.second, 0.1);
+  const auto phase = braid::H5Reader(at("rs.h5")).doubles("/history/phase");
+  ASSERT_EQ(phase.size(), rs.first.size());
+  ASSERT_EQ(phase.size(), real.first.size());
+  size_t first_relax = 0;
+  while (first_relax < phase.size() && phase[first_relax] < 3) ++first_relax;
+  ASSERT_GT(first_relax, 10u);
+  ASSERT_LT(first_relax + 5, phase.size());
+  EXPECT_EQ(std::vector<double>(rs.first.begin(), rs.first.begin() + first_relax),
+            std::vector<double>(real.first.begin(), real.first.begin() + first_relax));
+  EXPECT_NE(rs.first.back(), real.first.back());
+  EXPECT_EQ(braid::H5Reader(at("rs.h5")).attr_double("/", "psi_on_scaled_masses_relax"), 100);
+  EXPECT_EQ(braid::H5Reader(at("real.h5")).attr_double("/", "psi_on_scaled_masses_relax"), 0.1);
+  EXPECT_NE(err_rs.find("relaxation damping on the scaled masses"), std::string::npos) << err_rs;
+  ASSERT_LT(braid::H5Reader(at("rs.h5")).doubles("/history/steps")[first_relax], 8500);  // the stop below is in it
+  const std::string sc = scene("", ", relax_damping_mass: scaled", real_rs);
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("rs2.h5") + " --threads 1 --stop-after-steps 8500").code, 1);
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("rs2.h5") + " --threads 1 --restart").code, 0);
+  EXPECT_EQ(braid::H5Reader(at("rs2.h5")).doubles("/history/kinetic"), rs.first);
+
+  const auto bad = run(kBin + "/braid-sim " + scene("", "", "integrator: {damping_mass: lumped}") + " -o " + at("bad.h5"));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("damping_mass"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("scaled"), std::string::npos) << bad.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("bad.h5")));
 }
 
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {

@@ -28,7 +28,7 @@ struct Cantilever {
 
 // Cantilever along x of length L, N elements, clamped at node 0; optional initial
 // deflection in y with the first mode shape (amplitude A at the tip).
-Cantilever cantilever(Real L, int N, Real sphere_radius, Real A = 0) {
+Cantilever cantilever(Real L, int N, Real sphere_radius, Real A = 0, Real mass_scaling = 1) {
   Cantilever c;
   WireInput w;
   w.reference = straight_wire(Vec3::Zero(), Vec3::UnitX(), L, N);
@@ -47,6 +47,7 @@ Cantilever cantilever(Real L, int N, Real sphere_radius, Real A = 0) {
   }
   MassOptions mo;
   mo.sphere_radius = sphere_radius;
+  mo.mass_scaling = mass_scaling;
   c.model = rod_model({paper_wire()}, {w}, mo, c.state);
   NodeDriver d;
   d.node = 0;
@@ -94,6 +95,64 @@ TEST(Integrator, CantileverFrequencyAndEnergyDrift) {
                 int(mode), 1 / period, f_exact, err, drift, integ.steps(), integ.stable_dt());
     EXPECT_LT(err, 0.01);
     EXPECT_LT(drift, 1e-3);
+  }
+}
+
+// IntegratorSettings::damping_mass on the cantilever's first mode, masses scaled by a = 16
+// against a = 1: the period grows by sqrt(a) = 4, and the logarithmic decrement per period
+// (psi / 2 times the period, on the masses the integrator is given) is
+//   scaled: psi on the scaled masses, 4 x the real mass's (sqrt(a));
+//   real:   psi / a on the scaled masses, 1/4 of it (1 / sqrt(a));
+//   modal:  psi / sqrt(a), the real mass's: the damping ratio kept.
+// Tolerance 3 %: the damped period differs from the undamped one by 0.7 % at the largest
+// damping ratio here (0.11).
+TEST(Integrator, DampingMassKeepsTheChosenDampingAcrossMassScaling) {
+  const Real L = 5e-3;
+  const int N = 10;
+  struct Measured { Real period = 0, decrement = 0; };
+  auto measure = [&](Real a, IntegratorSettings::DampingMass dm) {
+    Cantilever c = cantilever(L, N, 0.5 * L / N, 1e-3 * L, a);
+    IntegratorSettings s;
+    s.psi = 400;
+    s.damping_mass = dm;
+    s.dt = 1.0;
+    s.dt_max = 1.0;
+    Integrator integ(c.model, c.state, s.for_mass_scaling(a));
+    integ.set_kinematics(c.clamp.get());
+    std::vector<Real> peaks, times;
+    Real y0 = c.state.x[N].y(), y1 = y0;
+    while (peaks.size() < 4) {
+      integ.step();
+      const Real y2 = c.state.x[N].y();
+      if (y1 > y0 && y1 >= y2 && y1 > 0) {  // a maximum of the tip deflection
+        peaks.push_back(y1);
+        times.push_back(c.state.time);
+      }
+      y0 = y1;
+      y1 = y2;
+      if (c.state.time > 0.1) break;
+    }
+    EXPECT_EQ(peaks.size(), 4u);
+    Measured m;
+    if (peaks.size() == 4) {
+      m.period = (times[3] - times[0]) / 3;
+      m.decrement = std::log(peaks[0] / peaks[3]) / 3;
+    }
+    return m;
+  };
+  using DM = IntegratorSettings::DampingMass;
+  const Measured ref = measure(1, DM::kScaled);
+  EXPECT_NEAR(ref.decrement, 0.5 * 400 * ref.period, 0.03 * ref.decrement);
+  for (DM dm : {DM::kScaled, DM::kReal, DM::kModal}) {
+    IntegratorSettings s;
+    s.damping_mass = dm;
+    EXPECT_EQ(s.psi_for(1), s.psi);  // at the real mass all three are one run
+    const Measured m = measure(16, dm);
+    const Real expected = dm == DM::kScaled ? 4 * ref.decrement : dm == DM::kReal ? ref.decrement / 4 : ref.decrement;
+    std::printf("[measured] damping_mass %d, a = 16: period %.4g s (a = 1: %.4g), decrement %.4f (a = 1: %.4f, "
+                "expected %.4f)\n", int(dm), m.period, ref.period, m.decrement, ref.decrement, expected);
+    EXPECT_NEAR(m.period / ref.period, 4, 0.03 * 4);
+    EXPECT_NEAR(m.decrement, expected, 0.03 * expected);
   }
 }
 

@@ -329,3 +329,31 @@ TEST(Catheter, FlareNormalIsTheGradientOfTheDistance) {
   // the steepest flare slope is 1.5 (2.5 - 0.35) / 1 = 3.2: n_z = 3.2 / sqrt(1 + 3.2^2)
   EXPECT_NEAR(largest_axial, 3.225 / std::sqrt(1 + 3.225 * 3.225), 0.01);
 }
+
+// count_inside: a point is inside when its closest centerline point is at or behind the
+// tip and it is not outside the tube (sample()'s test), on the straight and the bent path.
+TEST(Catheter, CountInsideCountsThePointsWithinTheTubeBehindTheTip) {
+  for (Real kappa : {0.0, 50.0}) {
+    const Centerline c = arc_line(kappa);
+    CatheterWall w(CatheterPath(c, 0), schedule());
+    w.update(2.5);  // tip at s = 0, crimped radius 0.35 mm, flare over s in [-1, 0] mm
+    auto at = [&](Real s, Real rho) {  // the point at arc length s, rho off the centerline
+      const auto p = c.project_near(Vec3(kappa > 0 ? (1 - std::cos(kappa * s)) / kappa : 0, 0,
+                                         kappa > 0 ? std::sin(kappa * s) / kappa : s));
+      const Vec3 t = c.tangent_on(p.s, p.segment), off = t.unitOrthogonal();
+      return Vec3(p.point + rho * off);
+    };
+    const std::vector<Vec3> inside = {at(-5e-3, 0), at(-5e-3, 0.3e-3), at(-0.5e-3, 0.5e-3), at(-1e-6, 0.1e-3)};
+    const std::vector<Vec3> outside = {at(1e-4, 0), at(5e-3, 0.2e-3),          // beyond the tip
+                                       at(-5e-3, 0.35e-3 + 0.1e-3),             // outside the tube wall
+                                       at(-8e-3, 2e-3)};                        // in the artery, expanded
+    EXPECT_EQ(w.count_inside(inside), 4) << kappa;
+    EXPECT_EQ(w.count_inside(outside), 0) << kappa;
+    std::vector<Vec3> all = inside;
+    all.insert(all.end(), outside.begin(), outside.end());
+    EXPECT_EQ(w.count_inside(all), 4) << kappa;
+    // the tip withdrawn behind every point: none inside
+    w.update(3);
+    EXPECT_EQ(w.count_inside(inside), 0) << kappa;
+  }
+}
