@@ -14,7 +14,7 @@ procedure:                      # choice (not in the paper); quasi-static check:
   crimp_duration_s: 0.04
   bend_duration_s: 0.03
   deploy_duration_s: 0.05
-  relax_max_s: 0.1               # ends earlier at the criterion below: kappa = 0.094 needed 0.004-0.045 s (docs/performance.md §24.1, §24.5)
+  relax_max_s: 0.2               # a bound: the runs end at the criterion below, with damping_mass real after 0.055-0.094 s (quick), 0.080 s (paper, kappa 0.094) (docs/performance.md §24.1, §25)
   relax_real_kinetic_ratio: 1.0e-6  # kinetic energy at the real masses / strain energy
 contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01,   # paper
@@ -30,6 +30,9 @@ solver:
     mode: adaptive
     tolerance: 1.0e-3
     psi_per_s: 100              # paper
+    damping_mass: real          # the paper's C = psi M on the real masses (psi / mass_scaling on the scaled
+                                #   ones): against the real mass, bending energy -2.2 / -4.2 % at kappa 0.094 / 0
+                                #   instead of +9.3 / -13.6 % with psi on the scaled masses (docs/performance.md §25)
 output:
   frames_at_deployment_percent: [0, 25, 50, 75, 100]
   history_every_steps: 1000

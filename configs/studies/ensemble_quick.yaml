@@ -5,9 +5,10 @@
 # five times, with stability factors 0.78 ... 0.82 (every step scaled by at most 2.5 %,
 # a perturbation, not a change of the physics), and the settings' MEANS are compared,
 # with their standard errors: `analysis/scripts/ensemble.py`.
-# Case names <group>_<setting>-<member>: the setting is the mass scaling (ms100 = the
-# default scene's; ms10; ms1 = the real mass, the reference), the member the stability
-# factor (sf0p80 = the default's own).
+# Case names <group>_<setting>-<member>: the setting is the mass scaling (ms100, ms10;
+# ms1 = the real mass, the reference) with psi on the scaled masses (damping_mass:
+# scaled, set below for every case: the default scene's until session 23, which now damps
+# the real masses), the member the stability factor (sf0p80 = the default's own).
 # Every case holds the stent with the pusher (procedure.pusher: true, docs/deployment.md
 # "The pusher"): with the paper's free ends the real mass's stent is carried away by the
 # catheter (26 mm at kappa = 0, section 24.4): only the mass-proportional damping, an
@@ -94,7 +95,8 @@ sdf:
   source_user: mesh
 scene: configs/scenes/deploy_quick.yaml
 scene_overrides:
-  procedure: {pusher: true}
+  procedure: {pusher: true, relax_max_s: 0.1}   # 0.1: the scene's bound when these ran (now 0.2)
+  solver: {integrator: {damping_mass: scaled}}   # the scene's default until session 23 (§25): ms100 = that default
 post:
   station_spacing_mm: 0.5
   bin_mm: 0.5

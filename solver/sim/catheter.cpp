@@ -97,10 +97,11 @@ int CatheterWall::released_bounds() const {
   return k;
 }
 
-int CatheterWall::count_inside(const std::vector<Vec3>& x) const {
+int CatheterWall::count_touching(const std::vector<Vec3>& x, const std::vector<Real>& radius) const {
   int k = 0;
   WallSample ws;
-  for (const Vec3& p : x) k += sample_at(p, current_.project_near(p), 0, ws);
+  for (size_t i = 0; i < x.size(); ++i)
+    k += sample_at(x[i], current_.project_near(x[i]), 0, ws) && ws.distance < radius[i];
   return k;
 }
 

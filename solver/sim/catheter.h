@@ -80,11 +80,12 @@ class CatheterWall : public Wall {
   Real outside_tolerance = 40e-6; ///< [m]
   /// Number of bound nodes that hold a release bound now (see the file comment).
   int released_bounds() const;
-  /// Number of the points x that lie inside the catheter at the current time: their
-  /// closest centerline point is at or behind the tip and they are not outside the tube
-  /// (the test of sample()).  At the end of the withdrawal a correct deployment has none;
-  /// more mean the stent was carried along with the catheter.
-  int count_inside(const std::vector<Vec3>& x) const;
+  /// Number of the points x (wire nodes of radius `radius`) the catheter touches at the
+  /// current time: their closest centerline point is at or behind the tip, they are not
+  /// outside the tube, and their distance to its wall is below their radius, so that the
+  /// wall contact acts on them.  At the end of the withdrawal a clean deployment has none;
+  /// more mean the catheter still holds part of the stent (carried along with it).
+  int count_touching(const std::vector<Vec3>& x, const std::vector<Real>& radius) const;
   /// Switch the release bounds off (for the benchmark's baseline); on by default.
   void set_release_bounds(bool on) { use_release_ = on; }
 

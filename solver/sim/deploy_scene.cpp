@@ -571,7 +571,7 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
   for (const auto& r : rows_) forces.insert(forces.end(), {r.catheter_force, r.pusher_force});
   w.write("/history_forces", forces, {rows_.size(), 2});
   w.write("/history_forces_tally", forces_.save());
-  w.attr("/", "nodes_in_catheter_at_withdrawal_end", int64_t(inside_at_withdrawal_end_));
+  w.attr("/", "nodes_touching_catheter_at_withdrawal_end", int64_t(inside_at_withdrawal_end_));
   for (size_t k = 0; k < frames_.size(); ++k) {
     const FrameRecord& f = frames_[k];
     const std::string g = "/frames/" + std::to_string(k);
@@ -633,8 +633,8 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
   }
   max_ratio_phase_ = sc[7];
   // absent from the checkpoints of older binaries (then measured again if still ahead)
-  inside_at_withdrawal_end_ = r.has_attr("/", "nodes_in_catheter_at_withdrawal_end")
-                                  ? static_cast<int>(r.attr_int("/", "nodes_in_catheter_at_withdrawal_end"))
+  inside_at_withdrawal_end_ = r.has_attr("/", "nodes_touching_catheter_at_withdrawal_end")
+                                  ? static_cast<int>(r.attr_int("/", "nodes_touching_catheter_at_withdrawal_end"))
                                   : -1;
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
@@ -807,14 +807,16 @@ int Deployment::run() {
     }
     if (!march_to(sched_.deploy_end)) return kExitRuntime;
     record_history();
-    // A stent carried along by the catheter (a free stent at a small mass scaling,
-    // docs/deployment.md "The pusher") is still inside it now; the relaxation, without the
-    // catheter, would release it at once and the result would look like a deployment.
-    inside_at_withdrawal_end_ = catheter_->count_inside(state_.x);
+    // A stent carried along by the catheter (a free stent at a small mass scaling, or its
+    // dragged proximal end, docs/deployment.md "The pusher") still touches it now; the
+    // relaxation, without the catheter, would release it at once, and the result would
+    // look like a deployment.
+    inside_at_withdrawal_end_ = catheter_->count_touching(state_.x, model_.node_radius);
     if (inside_at_withdrawal_end_ > 0)
       std::cerr << "braid-sim: warning: " << inside_at_withdrawal_end_ << " of " << state_.x.size()
-                << " nodes are still inside the catheter at the end of its withdrawal (t = " << state_.time
-                << " s): the stent was carried along with it, not deployed (docs/deployment.md \"The pusher\")\n";
+                << " nodes still touch the catheter at the end of its withdrawal (t = " << state_.time
+                << " s): it carried them along and they are released only by its removal; a larger "
+                   "catheter.tip_margin_mm or procedure.pusher avoids it (docs/deployment.md \"The pusher\")\n";
     set_phase(3);
   }
   if (phase_ == 3) {
@@ -860,7 +862,7 @@ int Deployment::run() {
                    {"relax_real_kinetic_ratio", s_.relax_real_kinetic_ratio},
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
-                   {"nodes_in_catheter_at_withdrawal_end", double(inside_at_withdrawal_end_)},
+                   {"nodes_touching_catheter_at_withdrawal_end", double(inside_at_withdrawal_end_)},
                    {"crimp_wall_time", crimp_wall_}};
   if (integ_->energy_audit_on())  // the audit since the run (or its restart) started
     for (const auto& [name, value] : integ_->energy_audit().attributes()) numbers[name] = value;

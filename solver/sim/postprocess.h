@@ -108,8 +108,8 @@ struct PostResult {
   /// relax_converged (1: the final kinetic/strain is below relax_kinetic_ratio; 0: the
   /// run stopped at relax_max_s above it), relax_time [s], final_kinetic_strain_ratio.
   std::optional<double> relax_converged, relax_time, relax_kinetic_ratio, final_kinetic_strain_ratio;
-  /// Nodes still inside the catheter at the end of its withdrawal (0 for a deployment; more:
-  /// the stent was carried along; null in older files, -1 if the run never got there).
+  /// Nodes the catheter still touches at the end of its withdrawal (0 for a clean
+  /// deployment; more: it carried them along; null in older files, -1 if not measured).
   std::optional<double> nodes_in_catheter;
   std::string sim_path, artery_path, sim_sha256, artery_sha256;
   bool has_end_contacts = false;          ///< the end contacts were counted (stent file given)

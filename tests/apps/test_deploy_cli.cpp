@@ -228,13 +228,12 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   // free: dragged by more than 0.1 mm; held: within 10 um (the contact's penetration)
   EXPECT_LT(z_min(f, "deploy_100"), z0 - 0.1e-3);
   for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"}) EXPECT_GT(z_min(h, l), z0 - 10e-6) << l;
-  // The free stent's dragged proximal end is still inside the catheter when the withdrawal
-  // ends (measured 6 of 90 nodes): counted, and warned about; the held stent has none.
-  EXPECT_GT(f.attr_double("/", "nodes_in_catheter_at_withdrawal_end"), 0);
-  EXPECT_NE(free_run.err.find("nodes are still inside the catheter at the end of its withdrawal"), std::string::npos)
-      << free_run.err;
-  EXPECT_EQ(h.attr_double("/", "nodes_in_catheter_at_withdrawal_end"), 0);
-  EXPECT_EQ(held_run.err.find("still inside the catheter"), std::string::npos) << held_run.err;
+  // When the withdrawal ends the catheter touches no node of either stent (the free one's
+  // dragged end has left the tip), and no warning
+  EXPECT_EQ(f.attr_double("/", "nodes_touching_catheter_at_withdrawal_end"), 0);
+  EXPECT_EQ(h.attr_double("/", "nodes_touching_catheter_at_withdrawal_end"), 0);
+  EXPECT_EQ(free_run.err.find("still touch the catheter"), std::string::npos) << free_run.err;
+  EXPECT_EQ(held_run.err.find("still touch the catheter"), std::string::npos) << held_run.err;
 
   // the contact forces of the history (means over the interval since the previous row):
   // the catheter's in every deployment, the pusher's only with it, and only in the
@@ -284,16 +283,33 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_EQ(h.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
   EXPECT_EQ(fc, s.doubles("/history/catheter_force"));
   EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
-  // a free run stopped in the relaxation keeps its count through the checkpoint
-  sc = scene(rough);
-  const auto part = run(kBin + "/braid-sim " + sc + " -o " + at("free2.h5") + " --threads 1 --stop-after-steps 8500");
+  // At mass scaling 100 the rough catheter carries the free stent's proximal part along:
+  // when the withdrawal ends it still touches 16 of the 90 nodes (measured): counted and
+  // warned about, and the count survives a checkpoint in the relaxation
+  sc = scene(rough, "", "mass_scaling: 100");
+  const auto carried = run(kBin + "/braid-sim " + sc + " -o " + at("carried.h5") + " --threads 1");
+  ASSERT_EQ(carried.code, 0) << carried.err;
+  EXPECT_NE(carried.err.find("nodes still touch the catheter at the end of its withdrawal"), std::string::npos)
+      << carried.err;
+  braid::H5Reader c1(at("carried.h5"));
+  const double touching = c1.attr_double("/", "nodes_touching_catheter_at_withdrawal_end");
+  EXPECT_GE(touching, 5);
+  EXPECT_LT(touching, 90);
+  const auto cphase = c1.doubles("/history/phase"), csteps = c1.doubles("/history/steps");
+  size_t relax_row = 0;
+  while (relax_row < cphase.size() && cphase[relax_row] < 3) ++relax_row;
+  ASSERT_LT(relax_row + 2, cphase.size());
+  const long stop = static_cast<long>(csteps[relax_row + 1]);  // a step in the relaxation
+  const auto part = run(kBin + "/braid-sim " + sc + " -o " + at("carried2.h5") + " --threads 1 --stop-after-steps " +
+                        std::to_string(stop));
   ASSERT_EQ(part.code, 1) << part.err;
-  EXPECT_NE(part.err.find("still inside the catheter"), std::string::npos) << part.err;
-  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("free2.h5") + " --threads 1 --restart").code, 0);
-  braid::H5Reader f2(at("free2.h5"));
-  ASSERT_EQ(f2.doubles("/history/phase"), f.doubles("/history/phase"));
-  EXPECT_EQ(f2.attr_double("/", "nodes_in_catheter_at_withdrawal_end"),
-            f.attr_double("/", "nodes_in_catheter_at_withdrawal_end"));
+  EXPECT_NE(part.err.find("still touch the catheter"), std::string::npos) << part.err;
+  const auto resumed = run(kBin + "/braid-sim " + sc + " -o " + at("carried2.h5") + " --threads 1 --restart");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("still touch the catheter"), std::string::npos) << resumed.err;  // said once
+  braid::H5Reader c2(at("carried2.h5"));
+  EXPECT_EQ(c2.doubles("/history/kinetic"), c1.doubles("/history/kinetic"));
+  EXPECT_EQ(c2.attr_double("/", "nodes_touching_catheter_at_withdrawal_end"), touching);
 
   // the pusher's contact keys without the pusher: exit 2, naming the key
   scene("contact: {pusher: {mu_stick: 0.1}}\n");

@@ -330,9 +330,10 @@ TEST(Catheter, FlareNormalIsTheGradientOfTheDistance) {
   EXPECT_NEAR(largest_axial, 3.225 / std::sqrt(1 + 3.225 * 3.225), 0.01);
 }
 
-// count_inside: a point is inside when its closest centerline point is at or behind the
-// tip and it is not outside the tube (sample()'s test), on the straight and the bent path.
-TEST(Catheter, CountInsideCountsThePointsWithinTheTubeBehindTheTip) {
+// count_touching: a point counts when its closest centerline point is at or behind the
+// tip, it is not outside the tube, and it is within its radius of the wall (the wall
+// contact acts on it), on the straight and the bent path.
+TEST(Catheter, CountTouchingCountsThePointsInContactBehindTheTip) {
   for (Real kappa : {0.0, 50.0}) {
     const Centerline c = arc_line(kappa);
     CatheterWall w(CatheterPath(c, 0), schedule());
@@ -343,17 +344,25 @@ TEST(Catheter, CountInsideCountsThePointsWithinTheTubeBehindTheTip) {
       const Vec3 t = c.tangent_on(p.s, p.segment), off = t.unitOrthogonal();
       return Vec3(p.point + rho * off);
     };
-    const std::vector<Vec3> inside = {at(-5e-3, 0), at(-5e-3, 0.3e-3), at(-0.5e-3, 0.5e-3), at(-1e-6, 0.1e-3)};
-    const std::vector<Vec3> outside = {at(1e-4, 0), at(5e-3, 0.2e-3),          // beyond the tip
-                                       at(-5e-3, 0.35e-3 + 0.1e-3),             // outside the tube wall
-                                       at(-8e-3, 2e-3)};                        // in the artery, expanded
-    EXPECT_EQ(w.count_inside(inside), 4) << kappa;
-    EXPECT_EQ(w.count_inside(outside), 0) << kappa;
-    std::vector<Vec3> all = inside;
-    all.insert(all.end(), outside.begin(), outside.end());
-    EXPECT_EQ(w.count_inside(all), 4) << kappa;
-    // the tip withdrawn behind every point: none inside
+    const Real r = 20e-6;  // the wire radius
+    // on the straight part 10 um inside the wall, 5 um into it; in the flare (u = 0.5:
+    // R = 1.425 mm) 10 um inside its wall
+    const std::vector<Vec3> touching = {at(-5e-3, 0.34e-3), at(-5e-3, 0.355e-3), at(-0.5e-3, 1.415e-3)};
+    const std::vector<Vec3> free = {at(-5e-3, 0), at(-5e-3, 0.3e-3),            // in the lumen
+                                    at(-0.5e-3, 0.5e-3),                         // in the flare's mouth
+                                    at(1e-4, 0.34e-3), at(5e-3, 0.2e-3),         // beyond the tip
+                                    at(-5e-3, 0.35e-3 + 0.1e-3),                 // outside the tube wall
+                                    at(-8e-3, 2e-3)};                            // in the artery, expanded
+    const std::vector<Real> rt(touching.size(), r), rf(free.size(), r);
+    EXPECT_EQ(w.count_touching(touching, rt), 3) << kappa;
+    EXPECT_EQ(w.count_touching(free, rf), 0) << kappa;
+    std::vector<Vec3> all = touching;
+    all.insert(all.end(), free.begin(), free.end());
+    EXPECT_EQ(w.count_touching(all, std::vector<Real>(all.size(), r)), 3) << kappa;
+    // a thicker wire reaches the wall from further in
+    EXPECT_EQ(w.count_touching({at(-5e-3, 0.3e-3)}, {60e-6}), 1) << kappa;
+    // the tip withdrawn behind every point: none
     w.update(3);
-    EXPECT_EQ(w.count_inside(inside), 0) << kappa;
+    EXPECT_EQ(w.count_touching(touching, rt), 0) << kappa;
   }
 }

@@ -48,8 +48,8 @@ def check_summary(s, curvature_per_mm=None):
     if s.get("crimp_wall_time_s") is not None:  # absent in a bench or rods file
         in_range("crimp_wall_time_s", s.get("crimp_wall_time_s"), 0, 1e7)
     in_range("max_kinetic_strain_ratio", s.get("max_kinetic_strain_ratio"), 0, 1e6)
-    if s.get("nodes_in_catheter_at_withdrawal_end") is not None:  # a deployment's; -1: not measured
-        in_range("nodes_in_catheter_at_withdrawal_end", s["nodes_in_catheter_at_withdrawal_end"], -1, 1e7)
+    if s.get("nodes_touching_catheter_at_withdrawal_end") is not None:  # a deployment's; -1: not measured
+        in_range("nodes_touching_catheter_at_withdrawal_end", s["nodes_touching_catheter_at_withdrawal_end"], -1, 1e7)
 
     phi = s.get("final_phi")
     dia = s.get("final_diameter_mm")

@@ -95,7 +95,7 @@ KEY_QUANTITIES = (
     ("max_kinetic_strain_ratio", "max kinetic/strain energy"),
     ("relaxation.converged", "relaxed (final kinetic/strain below the criterion)"),
     ("relaxation.final_kinetic_strain_ratio", "final kinetic/strain energy"),
-    ("nodes_in_catheter_at_withdrawal_end", "nodes still in the catheter when it is withdrawn (0: deployed)"),
+    ("nodes_touching_catheter_at_withdrawal_end", "nodes still in the catheter when it is withdrawn (0: deployed)"),
 )
 
 
