@@ -292,7 +292,7 @@ class Deployment {
   long last_history_step_ = -1, last_frame_step_ = 0;
   Real max_ratio_phase_ = 0;
   std::array<Real, 4> max_ratio_{{0, 0, 0, 0}};  // per phase, from the history rows
-  int inside_at_withdrawal_end_ = -1;  // nodes still in the catheter at deploy_end (-1: not yet there)
+  int touching_at_withdrawal_end_ = -1;  // nodes the catheter touches at deploy_end (-1: not yet there)
   std::vector<HistoryRow> rows_;
   std::vector<FrameRecord> frames_;
   bool warned_ = false;
@@ -571,7 +571,7 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
   for (const auto& r : rows_) forces.insert(forces.end(), {r.catheter_force, r.pusher_force});
   w.write("/history_forces", forces, {rows_.size(), 2});
   w.write("/history_forces_tally", forces_.save());
-  w.attr("/", "nodes_touching_catheter_at_withdrawal_end", int64_t(inside_at_withdrawal_end_));
+  w.attr("/", "nodes_touching_catheter_at_withdrawal_end", int64_t(touching_at_withdrawal_end_));
   for (size_t k = 0; k < frames_.size(); ++k) {
     const FrameRecord& f = frames_[k];
     const std::string g = "/frames/" + std::to_string(k);
@@ -633,7 +633,7 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
   }
   max_ratio_phase_ = sc[7];
   // absent from the checkpoints of older binaries (then measured again if still ahead)
-  inside_at_withdrawal_end_ = r.has_attr("/", "nodes_touching_catheter_at_withdrawal_end")
+  touching_at_withdrawal_end_ = r.has_attr("/", "nodes_touching_catheter_at_withdrawal_end")
                                   ? static_cast<int>(r.attr_int("/", "nodes_touching_catheter_at_withdrawal_end"))
                                   : -1;
   sched_.tip_start = sc[8];
@@ -811,9 +811,9 @@ int Deployment::run() {
     // dragged proximal end, docs/deployment.md "The pusher") still touches it now; the
     // relaxation, without the catheter, would release it at once, and the result would
     // look like a deployment.
-    inside_at_withdrawal_end_ = catheter_->count_touching(state_.x, model_.node_radius);
-    if (inside_at_withdrawal_end_ > 0)
-      std::cerr << "braid-sim: warning: " << inside_at_withdrawal_end_ << " of " << state_.x.size()
+    touching_at_withdrawal_end_ = catheter_->count_touching(state_.x, model_.node_radius);
+    if (touching_at_withdrawal_end_ > 0)
+      std::cerr << "braid-sim: warning: " << touching_at_withdrawal_end_ << " of " << state_.x.size()
                 << " nodes still touch the catheter at the end of its withdrawal (t = " << state_.time
                 << " s): it carried them along and they are released only by its removal; a larger "
                    "catheter.tip_margin_mm or procedure.pusher avoids it (docs/deployment.md \"The pusher\")\n";
@@ -862,7 +862,7 @@ int Deployment::run() {
                    {"relax_real_kinetic_ratio", s_.relax_real_kinetic_ratio},
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
-                   {"nodes_touching_catheter_at_withdrawal_end", double(inside_at_withdrawal_end_)},
+                   {"nodes_touching_catheter_at_withdrawal_end", double(touching_at_withdrawal_end_)},
                    {"crimp_wall_time", crimp_wall_}};
   if (integ_->energy_audit_on())  // the audit since the run (or its restart) started
     for (const auto& [name, value] : integ_->energy_audit().attributes()) numbers[name] = value;

@@ -110,7 +110,7 @@ struct PostResult {
   std::optional<double> relax_converged, relax_time, relax_kinetic_ratio, final_kinetic_strain_ratio;
   /// Nodes the catheter still touches at the end of its withdrawal (0 for a clean
   /// deployment; more: it carried them along; null in older files, -1 if not measured).
-  std::optional<double> nodes_in_catheter;
+  std::optional<double> nodes_touching_catheter;
   std::string sim_path, artery_path, sim_sha256, artery_sha256;
   bool has_end_contacts = false;          ///< the end contacts were counted (stent file given)
   std::string stent_path, stent_sha256;   ///< empty without the stent file

@@ -3,7 +3,9 @@
 // stent expands towards the wall, stored energy falls during release, a run stopped
 // mid-way and restarted from its checkpoint ends bitwise identical to an uninterrupted
 // run (and refuses a checkpoint once the scene was edited), a crimp shared by two
-// curvatures gives each the run it would have had alone, and bad scenes exit 2 naming
+// curvatures gives each the run it would have had alone, the damping multiplies the
+// masses the scene says (scaled, real or modal; the relaxation's own), a catheter that
+// still touches nodes when its withdrawal ends is reported, and bad scenes exit 2 naming
 // the key with no output left behind.
 #include <gtest/gtest.h>
 

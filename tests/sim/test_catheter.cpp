@@ -1,5 +1,5 @@
 // The catheter wall: crimp radius schedule, the smooth tip flare, no wall beyond the tip,
-// the straight-to-artery bend, and the wall velocities.
+// the straight-to-artery bend, the wall velocities, and the count of the nodes it touches.
 #include <gtest/gtest.h>
 
 #include <cmath>
