@@ -112,10 +112,8 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
               "(old value / solver.mass_scaling: 1.0e-6 for the old 1.0e-4 at mass scaling 100)");
   s.relax_real_kinetic_ratio = proc.positive_or("relax_real_kinetic_ratio", s.relax_real_kinetic_ratio);
   s.pusher = proc.get_or<bool>("pusher", false);
-  if (proc.has("relax_damping_mass")) {
-    s.relax_damping_set = true;
-    s.relax_damping_mass = damping_mass_from_name(proc.choice("relax_damping_mass", {"scaled", "real", "modal"}));
-  }
+  if (proc.has("relax_damping_mass"))
+    s.relax_damping_mass = read_damping_mass(proc, "relax_damping_mass", s.integrator.damping_mass);
 
   if (cfg.has("contact")) {
     const Config c = cfg.child("contact");
@@ -178,7 +176,7 @@ std::string describe(const DeploySettings& s) {
      << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until real-mass kinetic/strain < "
      << s.relax_real_kinetic_ratio << ", scaled-mass " << s.relax_kinetic_ratio() << ")"
      << (s.pusher ? ", pusher held behind the proximal end during deployment" : "")
-     << (s.relax_damping_set ? std::string(", relaxation damping on the ") + damping_mass_name(s.relax_damping_mass) +
+     << (s.relax_damping_mass ? std::string(", relaxation damping on the ") + damping_mass_name(*s.relax_damping_mass) +
                                    " masses (psi " + std::to_string(s.relax_psi()) + " 1/s on the scaled)"
                              : std::string())
      << "\n"
@@ -403,7 +401,7 @@ void Deployment::set_phase(int phase, bool ended) {
   artery_term_->enabled = phase >= 2;
   if (pusher_term_) pusher_term_->enabled = phase == 2;
   // the relaxation's damping (procedure.relax_damping_mass), also on a restart in it
-  if (integ_ && phase >= 3 && s_.relax_damping_set) {
+  if (integ_ && phase >= 3 && s_.relax_damping_mass) {
     IntegratorSettings is = integ_->settings();
     is.psi = s_.relax_psi();
     integ_->set_settings(is);

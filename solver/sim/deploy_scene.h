@@ -13,6 +13,7 @@
 // (`--restart` continues from the last one, bitwise at the same thread count).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,12 +44,11 @@ struct DeploySettings {
   /// procedure.relax_damping_mass: the masses psi multiplies in the relaxation (a numerical
   /// device to reach the deployed stent's rest state, not part of the procedure); absent:
   /// the solver's solver.integrator.damping_mass throughout (docs/performance.md §25).
-  bool relax_damping_set = false;
-  IntegratorSettings::DampingMass relax_damping_mass = IntegratorSettings::DampingMass::kScaled;
-  /// psi on the scaled masses in the relaxation / before it [1/s].
+  std::optional<IntegratorSettings::DampingMass> relax_damping_mass;
+  /// psi on the scaled masses in the relaxation [1/s].
   Real relax_psi() const {
     IntegratorSettings s = integrator;
-    if (relax_damping_set) s.damping_mass = relax_damping_mass;
+    s.damping_mass = relax_damping_mass.value_or(integrator.damping_mass);
     return s.psi_for(mass_scaling);
   }
   /// A pusher held behind the stent's proximal end during the pull-back (sim/catheter.h;

@@ -121,8 +121,7 @@ void read_integrator_settings(const Config& c, IntegratorSettings& s) {
   s.growth_max = c.in_range_or("growth_max", 1.0, 10.0, s.growth_max);
   s.stability_factor = c.in_range_or("stability_factor", 0.01, 10.0, s.stability_factor);
   s.psi = c.non_negative_or("psi_per_s", s.psi);
-  s.damping_mass =
-      damping_mass_from_name(c.choice_or("damping_mass", {"scaled", "real", "modal"}, damping_mass_name(s.damping_mass)));
+  s.damping_mass = read_damping_mass(c, "damping_mass", s.damping_mass);
   s.allow_unstable = c.get_or<bool>("allow_unstable", false);
   s.term_velocity = c.choice_or("term_velocity", {"predictor", "midpoint"}, term_velocity_name(s.term_velocity)) ==
                             "midpoint"
@@ -144,10 +143,13 @@ std::string describe_damping(const IntegratorSettings& s, Real mass_scaling) {
   return os.str();
 }
 
-IntegratorSettings::DampingMass damping_mass_from_name(const std::string& name) {
-  return name == "real"    ? IntegratorSettings::DampingMass::kReal
-         : name == "modal" ? IntegratorSettings::DampingMass::kModal
-                           : IntegratorSettings::DampingMass::kScaled;
+IntegratorSettings::DampingMass read_damping_mass(const Config& c, const std::string& key,
+                                                  IntegratorSettings::DampingMass fallback) {
+  using DM = IntegratorSettings::DampingMass;
+  const std::string name = c.choice_or(key, {"scaled", "real", "modal"}, damping_mass_name(fallback));
+  for (DM d : {DM::kScaled, DM::kReal, DM::kModal})
+    if (name == damping_mass_name(d)) return d;
+  return fallback;  // not reached: choice_or accepts only the three names
 }
 
 const char* damping_mass_name(IntegratorSettings::DampingMass d) {

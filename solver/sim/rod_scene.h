@@ -51,8 +51,10 @@ void read_integrator_settings(const Config& c, IntegratorSettings& s);
 
 /// "scaled", "real" or "modal" (the `damping_mass` key's values).
 const char* damping_mass_name(IntegratorSettings::DampingMass d);
-/// The inverse of damping_mass_name for a validated value.
-IntegratorSettings::DampingMass damping_mass_from_name(const std::string& name);
+/// The `key` of `c` as a damping_mass value ("scaled", "real" or "modal"; anything else
+/// is an input error naming the key), `fallback` when absent.
+IntegratorSettings::DampingMass read_damping_mass(const Config& c, const std::string& key,
+                                                  IntegratorSettings::DampingMass fallback);
 
 /// "psi 100 1/s on the scaled masses", or on the real ones with the value it gives the
 /// scaled masses: the damping line of the scenes' descriptions.
