@@ -10,6 +10,7 @@
 #   make pusher-paper-study  the same for the paper stent, 40 deployments (results/pusher_paper/)
 #   make wp-free-study     the first work-precision study, free ends (results/wp_quick/)
 #   make ensemble-study    five-run ensembles per mass scaling, their means compared (results/ensemble_quick/)
+#   make relaxation-study  the relaxation criterion: each looser one's QoIs on the same trajectory (results/relax_{quick,paper}/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
 #   make fuzz     libFuzzer on the YAML, mesh and HDF5 readers (FUZZ_SECONDS each, build-fuzz/)
@@ -27,7 +28,7 @@ SNAKE   := $(PY) -m snakemake
 # omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study relaxation-study bench-tests stress fuzz clean
 
 all: quick
 
@@ -159,6 +160,18 @@ ensemble-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_quick.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/ensemble.py results/ensemble_quick --reference ms1
+
+# The relaxation criterion (docs/performance.md §26): the default scenes relaxed on to 1e-7
+# with frames at 1e-5, 3e-6 and 1e-6 (each bitwise the final frame of the run with that
+# criterion), compared with the final frame: the quick stent at three curvatures (and
+# κ = 0.094 on to 1e-8), the paper stent at κ = 0.094 (~25 min on one core).
+relaxation-study: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/relaxation_quick.yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/relaxation.py results/relax_quick
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/relaxation_paper.yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/relaxation.py results/relax_paper
 
 bench-tests: build
 	@mkdir -p results/bench_tests

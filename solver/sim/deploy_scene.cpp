@@ -155,6 +155,19 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
         if (!(p >= 0 && p <= 100)) o.fail("frames_at_deployment_percent", "values must lie in [0, 100]");
       std::sort(s.frame_percent.begin(), s.frame_percent.end());
     }
+    if (o.has("frames_at_relax_kinetic_ratio")) {
+      s.relax_frame_ratios = o.numbers("frames_at_relax_kinetic_ratio");
+      for (Real r : s.relax_frame_ratios)
+        if (!(r > s.relax_real_kinetic_ratio) || !std::isfinite(r)) {
+          std::ostringstream m;
+          m << "values must be larger than procedure.relax_real_kinetic_ratio (" << s.relax_real_kinetic_ratio
+            << "): the relaxation ends before a smaller one is reached; got " << r;
+          o.fail("frames_at_relax_kinetic_ratio", m.str());
+        }
+      std::sort(s.relax_frame_ratios.begin(), s.relax_frame_ratios.end(), std::greater<Real>());
+      s.relax_frame_ratios.erase(std::unique(s.relax_frame_ratios.begin(), s.relax_frame_ratios.end()),
+                                 s.relax_frame_ratios.end());
+    }
     s.frame_every_steps = o.get_or<int>("frame_every_steps", 0);
     s.history_every_steps = o.get_or<int>("history_every_steps", 200);
     s.checkpoint_every_wall_s = o.positive_or("checkpoint_every_wall_s", 300.0);
@@ -199,6 +212,10 @@ std::string describe(const DeploySettings& s) {
      << term_velocity_name(s.integrator.term_velocity) << "\n"
      << "  output: frames at deployment %";
   for (Real p : s.frame_percent) os << " " << p;
+  if (!s.relax_frame_ratios.empty()) {
+    os << ", in the relaxation at real-mass kinetic/strain";
+    for (Real r : s.relax_frame_ratios) os << " " << r;
+  }
   os << ", history every " << s.history_every_steps << " steps, checkpoint every " << s.checkpoint_every_wall_s
      << " s wall" << (s.energy_audit ? ", energy audit" : "") << "\n";
   return os.str();
@@ -244,8 +261,16 @@ class Deployment {
   /// The relaxation's end criterion: kinetic (scaled masses) < relax_real_kinetic_ratio x
   /// mass_scaling x strain energy, i.e. the real masses' kinetic energy below
   /// relax_real_kinetic_ratio x strain.
-  bool relaxed(const EnergyTally& e) const {
-    return e.strain() > 0 && e.kinetic < s_.relax_kinetic_ratio() * e.strain();
+  bool relaxed(const EnergyTally& e) const { return relaxed_to(e, s_.relax_real_kinetic_ratio); }
+  /// The same test for another real-mass ratio (the relaxation frames').
+  bool relaxed_to(const EnergyTally& e, Real real_ratio) const {
+    return e.strain() > 0 && e.kinetic < real_ratio * s_.mass_scaling * e.strain();
+  }
+  /// The label of the relaxation frame for `real_ratio`: "relax_1e-05".
+  static std::string relax_frame_label(Real real_ratio) {
+    char lab[32];
+    std::snprintf(lab, sizeof lab, "relax_%.3g", real_ratio);
+    return lab;
   }
   void monitor();
   void status();
@@ -819,11 +844,24 @@ int Deployment::run() {
   }
   if (phase_ == 3) {
     const Real t_end = sched_.deploy_end + s_.relax_max;
+    // the relaxation frames written before a restart
+    size_t next_relax_frame = 0;
+    while (next_relax_frame < s_.relax_frame_ratios.size() &&
+           std::any_of(frames_.begin(), frames_.end(), [&](const FrameRecord& f) {
+             return f.label == relax_frame_label(s_.relax_frame_ratios[next_relax_frame]);
+           }))
+      ++next_relax_frame;
     while (state_.time < t_end) {
       tally_forces(integ_->step(t_end - state_.time));
       periodic();
       if (interrupted()) return kExitRuntime;
-      if (integ_->steps() == last_history_step_ && relaxed(rows_.back().energy)) break;
+      if (integ_->steps() != last_history_step_) continue;
+      // the state a run with relax_real_kinetic_ratio = r would have ended in
+      for (; next_relax_frame < s_.relax_frame_ratios.size() &&
+             relaxed_to(rows_.back().energy, s_.relax_frame_ratios[next_relax_frame]);
+           ++next_relax_frame)
+        write_frame(100, relax_frame_label(s_.relax_frame_ratios[next_relax_frame]));
+      if (relaxed(rows_.back().energy)) break;
     }
     record_history();
     write_frame(100, "final");

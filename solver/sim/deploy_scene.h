@@ -78,6 +78,12 @@ struct DeploySettings {
   Real energy_bound_factor = 1000;
   // output
   std::vector<Real> frame_percent{0, 25, 50, 75, 100};
+  /// output.frames_at_relax_kinetic_ratio: a frame (label "relax_<ratio>") at the first
+  /// history row of the relaxation whose real-mass kinetic/strain ratio is below each of
+  /// these, in descending order; each larger than relax_real_kinetic_ratio.  Such a frame is
+  /// bitwise the final frame of the same run with that relax_real_kinetic_ratio, so one run
+  /// measures what a looser criterion would cost in accuracy (docs/performance.md §26).
+  std::vector<Real> relax_frame_ratios;
   long frame_every_steps = 0;        ///< 0: only the deployment frames
   long history_every_steps = 200;
   Real checkpoint_every_wall_s = 300;///< wall-clock interval between checkpoints [s]

@@ -167,6 +167,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   r.relax_converged = sim.root_number("relax_converged");
   r.relax_time = sim.root_number("relax_time");
   r.relax_kinetic_ratio = sim.root_number("relax_kinetic_ratio");
+  r.relax_real_kinetic_ratio = sim.root_number("relax_real_kinetic_ratio");
   r.final_kinetic_strain_ratio = sim.root_number("final_kinetic_strain_ratio");
   r.nodes_touching_catheter = sim.root_number("nodes_touching_catheter_at_withdrawal_end");
   r.history = sim.history();
@@ -612,7 +613,8 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << "  \"relaxation\": {\"converged\": "
     << (r.relax_converged ? std::string(*r.relax_converged != 0 ? "true" : "false") : std::string("null"))
     << ", \"duration_s\": " << O(r.relax_time) << ", \"final_kinetic_strain_ratio\": "
-    << O(r.final_kinetic_strain_ratio) << ", \"criterion\": " << O(r.relax_kinetic_ratio) << "},\n"
+    << O(r.final_kinetic_strain_ratio) << ", \"criterion\": " << O(r.relax_kinetic_ratio)
+    << ", \"real_criterion\": " << O(r.relax_real_kinetic_ratio) << "},\n"
     << "  \"nodes_touching_catheter_at_withdrawal_end\": " << O(r.nodes_touching_catheter) << ",\n"
     << "  \"settings\": {\"station_spacing_mm\": " << J(1e3 * ps.station_spacing)
     << ", \"bin_mm\": " << J(1e3 * ps.bin_width) << ", \"min_points\": " << ps.min_points

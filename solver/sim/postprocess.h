@@ -108,6 +108,9 @@ struct PostResult {
   /// relax_converged (1: the final kinetic/strain is below relax_kinetic_ratio; 0: the
   /// run stopped at relax_max_s above it), relax_time [s], final_kinetic_strain_ratio.
   std::optional<double> relax_converged, relax_time, relax_kinetic_ratio, final_kinetic_strain_ratio;
+  /// procedure.relax_real_kinetic_ratio: the criterion on the real masses' kinetic/strain
+  /// (absent from files older than session 14).
+  std::optional<double> relax_real_kinetic_ratio;
   /// Nodes the catheter still touches at the end of its withdrawal (0 for a clean
   /// deployment; more: it carried them along; null in older files, -1 if not measured).
   std::optional<double> nodes_touching_catheter;

@@ -6,10 +6,13 @@
 // curvatures gives each the run it would have had alone, the damping multiplies the
 // masses the scene says (scaled, real or modal; the relaxation's own), a catheter that
 // still touches nodes when its withdrawal ends is reported, and bad scenes exit 2 naming
-// the key with no output left behind.
+// the key with no output left behind; frames in the relaxation are the states a looser
+// relaxation criterion would have ended in.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "cli_util.h"
 #include "io/h5.h"
@@ -432,6 +435,91 @@ TEST_F(DeployCli, DampingMassChoosesTheMassesPsiMultiplies) {
   EXPECT_FALSE(braid_test::fs::exists(at("bad.h5")));
 }
 
+// output.frames_at_relax_kinetic_ratio: a frame at the first relaxation row below each
+// ratio, which is bitwise the final frame of the run with that ratio as its criterion;
+// the frames change nothing else, and a restart between them writes each once.
+TEST_F(DeployCli, RelaxationFramesAreTheLooserCriteriasFinalFrames) {
+  make_inputs();
+  // the tiny stent is nearly undamped with psi on its real masses: its ratio rises after
+  // the release and falls again, so the thresholds below are crossed at later rows
+  const std::string solver = "mass_scaling: 1000, integrator: {damping_mass: real}";
+  auto sc = [&](const std::string& criterion, const std::string& frames) {
+    return write("relax.yaml", "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
+                               "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
+                               "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015, "
+                               "relax_max_s: 0.03, relax_real_kinetic_ratio: " + criterion + "}\n"
+                               "solver: {" + solver + "}\noutput: {history_every_steps: 50" + frames + "}\n");
+  };
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc("1.0e-15", "") + " -o " + at("a0.h5") + " --threads 1").code, 0);
+  braid::H5Reader a0(at("a0.h5"));
+  const auto kin = a0.doubles("/history/kinetic"), st = a0.doubles("/history/stretch"),
+             be = a0.doubles("/history/bend"), tw = a0.doubles("/history/twist"),
+             phase = a0.doubles("/history/phase"), steps = a0.doubles("/history/steps");
+  std::vector<double> ratio, row_step;  // the relaxation's rows, real masses' kinetic / strain
+  for (size_t k = 0; k < kin.size(); ++k)
+    if (phase[k] == 3) ratio.push_back(kin[k] / 1000 / (st[k] + be[k] + tw[k])), row_step.push_back(steps[k]);
+  ASSERT_GT(ratio.size(), 20u);
+  // two thresholds (3 digits, as the labels print them), each first crossed after the
+  // previous one's row; `first_below` is the relax loop's test
+  auto three_digits = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return std::string(b);
+  };
+  auto first_below = [&](double r) {
+    for (size_t k = 0; k < ratio.size(); ++k)
+      if (ratio[k] < r) return k;
+    return ratio.size();
+  };
+  std::vector<std::string> r_text;
+  size_t from = 5;
+  for (int i = 0; i < 2; ++i) {
+    const double lo = *std::min_element(ratio.begin(), ratio.begin() + from);
+    r_text.push_back(three_digits(0.99 * lo));
+    from = first_below(std::stod(r_text.back())) + 1;  // the crossing row included: the next one is later
+    ASSERT_LT(from, ratio.size()) << "threshold " << r_text.back() << " never crossed";
+  }
+  const size_t row1 = first_below(std::stod(r_text[0])), row2 = first_below(std::stod(r_text[1]));
+  ASSERT_GE(row1, 5u);
+  ASSERT_GT(row2, row1);
+
+  const std::string frames = ", frames_at_relax_kinetic_ratio: [" + r_text[1] + ", " + r_text[0] + "]";
+  const auto ra = run(kBin + "/braid-sim " + sc("1.0e-15", frames) + " -o " + at("a.h5") + " --threads 1");
+  ASSERT_EQ(ra.code, 0) << ra.err;
+  EXPECT_NE(ra.err.find("in the relaxation at real-mass kinetic/strain " + r_text[0] + " " + r_text[1]),
+            std::string::npos) << ra.err;
+  braid::H5Reader a(at("a.h5"));
+  EXPECT_EQ(a.doubles("/history/kinetic"), kin);  // the frames change nothing else
+  EXPECT_EQ(a.members("/frames").size(), a0.members("/frames").size() + 2);
+  for (int i = 0; i < 2; ++i) {
+    const std::string f = frame_with_label(a, "relax_" + r_text[i]);
+    ASSERT_FALSE(f.empty()) << r_text[i];
+    EXPECT_EQ(a.attr_int("/frames/" + f, "step"), int64_t(row_step[i == 0 ? row1 : row2]));
+    // the run that stops at this ratio ends in this state
+    const std::string out = "b" + std::to_string(i) + ".h5";
+    ASSERT_EQ(run(kBin + "/braid-sim " + sc(r_text[i], "") + " -o " + at(out) + " --threads 1").code, 0);
+    braid::H5Reader b(at(out));
+    const std::string fb = frame_with_label(b, "final");
+    ASSERT_FALSE(fb.empty());
+    EXPECT_EQ(b.attr_double("/", "relax_converged"), 1.0);
+    EXPECT_EQ(b.attr_int("/frames/" + fb, "step"), a.attr_int("/frames/" + f, "step"));
+    for (const char* d : {"position", "triad", "energy_bend", "energy_twist", "energy_stretch"})
+      EXPECT_EQ(b.doubles("/frames/" + fb + "/" + d), a.doubles("/frames/" + f + "/" + d)) << d;
+  }
+  // stopped between the two frames and restarted: each frame once, the same run
+  const long stop = long(0.5 * (row_step[row1] + row_step[row2]));
+  const std::string s2 = sc("1.0e-15", frames);
+  ASSERT_EQ(run(kBin + "/braid-sim " + s2 + " -o " + at("c.h5") + " --threads 1 --stop-after-steps " +
+                std::to_string(stop)).code, 1);
+  ASSERT_EQ(run(kBin + "/braid-sim " + s2 + " -o " + at("c.h5") + " --threads 1 --restart").code, 0);
+  braid::H5Reader c(at("c.h5"));
+  ASSERT_EQ(c.members("/frames"), a.members("/frames"));
+  for (const auto& f : a.members("/frames")) {
+    EXPECT_EQ(c.attr_string("/frames/" + f, "label"), a.attr_string("/frames/" + f, "label"));
+    EXPECT_EQ(c.doubles("/frames/" + f + "/position"), a.doubles("/frames/" + f + "/position")) << f;
+  }
+}
+
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
   make_inputs();
   struct Case {
@@ -439,7 +527,9 @@ TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
   } cases[] = {{"typo_key: 1\n", "typo_key"},
                {"contact: {wire_wire: {mu_stick: -1}}\n", "mu_stick"},
                {"contact: {artery: {restitution: 2}}\n", "restitution"},
-               {"output: {frames_at_deployment_percent: [0, 150]}\n", "frames_at_deployment_percent"}};
+               {"output: {frames_at_deployment_percent: [0, 150]}\n", "frames_at_deployment_percent"},
+               // below the relaxation's criterion (default 1e-6): never reached
+               {"output: {frames_at_relax_kinetic_ratio: [1.0e-5, 1.0e-7]}\n", "frames_at_relax_kinetic_ratio"}};
   for (const auto& c : cases) {
     const auto r = run(kBin + "/braid-sim " + scene(c.extra) + " -o " + at("bad.h5"));
     EXPECT_EQ(r.code, 2) << c.extra << r.err;

@@ -111,6 +111,7 @@ void write_sim(const std::string& path, const std::string& skip = "") {
     w.attr("/", "relax_converged", 0.0);  // a deployment's relaxation, stopped at relax_max_s
     w.attr("/", "relax_time", 0.02);
     w.attr("/", "relax_kinetic_ratio", 1e-4);
+    w.attr("/", "relax_real_kinetic_ratio", 1e-6);
     w.attr("/", "final_kinetic_strain_ratio", 4.5e-4);
   }
   w.attr("/", "steps", static_cast<int64_t>(20));
@@ -232,7 +233,7 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
                           "\"crimp_wall_time_s\": 0.75",
                           "\"contact_forces_N\": {\"catheter_max\": 0.8, \"pusher_max\": 0.04, \"pusher_mean_deploy\": 0.03}",
                           "\"relaxation\": {\"converged\": false, \"duration_s\": 0.02, "
-                          "\"final_kinetic_strain_ratio\": 0.00045, \"criterion\": 0.0001}"})
+                          "\"final_kinetic_strain_ratio\": 0.00045, \"criterion\": 0.0001, \"real_criterion\": 1e-06}"})
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
   // without the force columns and the relaxation attributes (a rod scene, or a deployment
   // before they existed): null
@@ -243,7 +244,7 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
   EXPECT_NE(nf.find("\"contact_forces_N\": {\"catheter_max\": null, \"pusher_max\": null, \"pusher_mean_deploy\": null}"),
             std::string::npos) << nf;
   EXPECT_NE(nf.find("\"relaxation\": {\"converged\": null, \"duration_s\": null, "
-                    "\"final_kinetic_strain_ratio\": null, \"criterion\": null}"),
+                    "\"final_kinetic_strain_ratio\": null, \"criterion\": null, \"real_criterion\": null}"),
             std::string::npos) << nf;
   // The energy balance needs every energy column: null without the contact and
   // dissipation columns; with them, stored 14 -> 18.5 J, external work 10 J, dissipated

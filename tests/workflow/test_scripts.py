@@ -124,6 +124,19 @@ def test_report_flatten_lists_and_nested_keys():
     assert flat == {"a.b": 1, "phi (max)": 0.2, "phi (min)": 0.1, "phi (n)": 2, "frames (n)": 1}
 
 
+def test_report_relaxation_section_shows_the_table_or_the_note(tmp_path):
+    assert report.relaxation_html(None, str(tmp_path)) == ""
+    d = tmp_path / "relaxation"
+    d.mkdir()
+    (d / "relaxation_quick.md").write_text("No relaxation frames: results/quick/cases: none.\n")
+    html = report.relaxation_html(str(d), str(tmp_path))
+    assert "<h2>Relaxation criterion</h2>" in html and "No relaxation frames" in html and "<table>" not in html
+    (d / "relaxation_quick.csv").write_text("case,label,err_phi_max\nk0,relax_1e-05,0.002\n")
+    html = report.relaxation_html(str(d), str(tmp_path))
+    assert "<th>err_phi_max</th>" in html and "<td>relax_1e-05</td>" in html
+    assert "No PNG figures" in html  # the figure is shown when there is one
+
+
 def test_lint_check_allows_only_the_conda_advice(tmp_path):
     conda = {"title": lint_check.ALLOWED[0]}
     other = {"title": "No log directive defined"}

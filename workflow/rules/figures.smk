@@ -36,3 +36,19 @@ rule figures:
         "mkdir -p {output} && if grep -q '\"post\"' {input.sweep}; then"
         f" PYTHONPATH={ANALYSIS} {PY} {{input.script}} --sweep {{input.sweep}} -o {{output}};"
         " else echo 'no case with a curvature: no sweep figures'; fi > {log} 2>&1"
+
+
+# The relaxation criterion's errors (docs/performance.md §26): each case's relaxation
+# frames (output.frames_at_relax_kinetic_ratio, the states a looser criterion would have
+# ended in) against its final frame; a sweep whose scene writes none gets a note only.
+rule relaxation:
+    input:
+        summaries=case_files("summary.json"),
+        tables=case_files("tables"),
+        script=analysis_script("relaxation.py"),
+    output:
+        directory(f"{OUT}/relaxation"),
+    log:
+        f"{LOGS}/relaxation.log",
+    shell:
+        f"PYTHONPATH={ANALYSIS} {PY} {{input.script}} {OUT} --out {{output}} --none-ok > {{log}} 2>&1"

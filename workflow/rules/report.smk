@@ -7,6 +7,7 @@ rule report:
     input:
         manifest=f"{OUT}/manifest.json",
         figures=f"{OUT}/figures",
+        relaxation=f"{OUT}/relaxation",
         bench_figures=[f"{OUT}/bench/figures"] if BENCH_TESTS else [],
         summaries=case_files("summary.json"),
         paraview=case_files("paraview"),

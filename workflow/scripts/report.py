@@ -199,6 +199,29 @@ def bench_html(bench_dir, out_dir):
     )
 
 
+def relaxation_html(relax_dir, out_dir):
+    """The relaxation criterion's errors (analysis/scripts/relaxation.py): its figure and
+    table, or its note when no case wrote relaxation frames."""
+    if not relax_dir:
+        return ""
+    d = Path(relax_dir)
+    tables = sorted(d.glob("relaxation_*.csv"))
+    notes = sorted(d.glob("relaxation_*.md"))
+    intro = (
+        "<h2>Relaxation criterion</h2>\n<p>Each case's frames at looser relaxation criteria (the states"
+        " those criteria would have ended in, on the same trajectory) against its final frame"
+        " (docs/performance.md §26).</p>\n"
+    )
+    if not tables:
+        text = notes[0].read_text() if notes else "no output"
+        return intro + f"<p>{esc(text.strip())}</p>"
+    with open(tables[0], newline="") as f:
+        rows = list(csv.reader(f))
+    head = "".join(f"<th>{esc(k)}</th>" for k in rows[0])
+    body = "".join("<tr>" + "".join(f"<td>{esc(v)}</td>" for v in r) + "</tr>" for r in rows[1:])
+    return intro + f"{figures_html(relax_dir, out_dir)}\n<table><tr>{head}</tr>{body}</table>"
+
+
 def paraview_html(cases, out_dir):
     items = []
     for case in cases:
@@ -251,7 +274,7 @@ def kv_table(d):
     return f"<table>{rows}</table>"
 
 
-def report(manifest, fig_dir, bench_files, exes, config, configfiles, repo, bench_dir=None):
+def report(manifest, fig_dir, bench_files, exes, config, configfiles, repo, bench_dir=None, relax_dir=None):
     out_dir = manifest["out_dir"]
     cases = manifest["cases"]
     prov = provenance(exes, repo)
@@ -273,6 +296,7 @@ Outputs in <code>{esc(out_dir)}/</code>.</p>
 <h2>Figures</h2>
 {figures_html(fig_dir, out_dir)}
 {bench_html(bench_dir, out_dir)}
+{relaxation_html(relax_dir, out_dir)}
 <h2>Results</h2>
 {key_table(load_flat(cases))}
 <h2>Summary (summary.json of each case)</h2>
@@ -307,6 +331,7 @@ def main(smk):
         [str(c) for c in smk.params.configfiles],
         smk.params.repo,
         bench_dir=smk.input.bench_figures[0] if len(smk.input.bench_figures) else None,
+        relax_dir=smk.input.relaxation,
     )
     with open(smk.output.html, "w") as f:
         f.write(page)
