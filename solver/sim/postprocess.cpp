@@ -114,6 +114,7 @@ void PostSettings::check() const {
     throw InputError("--min-wire-fraction must be in [0, 1]");
   if (!(search_radius_factor > 0)) throw InputError("--search-radius-factor must be > 0");
   if (!(end_length > 0)) throw InputError("--end-length-mm must be > 0");
+  if (end_samples < 1) throw InputError("--end-samples must be >= 1");
   if (!(mid_fraction > 0 && mid_fraction <= 1)) throw InputError("--mid-fraction must be in (0, 1]");
   if (!(contact_end_length > 0)) throw InputError("--contact-end-mm must be > 0");
 }
@@ -245,9 +246,8 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     // wires a station must see (min_wire_fraction of all, rounded up; 1e-9 against
     // rounding of fraction x count)
     const long need = static_cast<long>(std::ceil(ps.min_wire_fraction * span.size() - 1e-9));
-#pragma omp parallel for schedule(dynamic)
-    for (long k = 0; k < nk; ++k) {
-      const Real sk = r.station_s[k];
+    // The section at s (plane through the centerline point, normal to its tangent).
+    auto section_at = [&](Real sk, const Vec3& point, const Vec3& tangent, Real radius) {
       long spanning = 0;
       for (const auto& ws : span)
         if (ws.second.first < sk - kSpanTol && ws.second.second > sk + kSpanTol) ++spanning;
@@ -256,19 +256,49 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
       for (size_t e = 0; e < ne; ++e)
         if (el_span[e].first < sk - kSpanTol && el_span[e].second > sk + kSpanTol)
           els.push_back(topo.elements[e]);
-      const auto pts = plane_crossings(fr.position, els, r.station_point[k],
-                                       r.station_tangent[k], r.station_search_radius[k]);
-      fp.stations[k] = section_shape(pts, r.station_tangent[k], ps.min_points);
-      if (spanning < need) {  // absent, as for too few crossings (count and centroid kept)
-        SectionShape& st = fp.stations[k];
-        st.a = st.b = st.phi = st.diameter = kNaN;
-      }
-    }
+      SectionShape st = section_shape(plane_crossings(fr.position, els, point, tangent, radius), tangent,
+                                      ps.min_points);
+      if (spanning < need) st.a = st.b = st.phi = st.diameter = kNaN;  // absent (count and centroid kept)
+      return st;
+    };
+#pragma omp parallel for schedule(dynamic)
+    for (long k = 0; k < nk; ++k)
+      fp.stations[k] = section_at(r.station_s[k], r.station_point[k], r.station_tangent[k],
+                                  r.station_search_radius[k]);
     const Real s0 = r.bin_edges.front();
     fp.bin_stretch = binned_sum(fp.element_s, fr.energy_stretch, s0, w, nbins);
     fp.bin_bend = binned_sum(fp.element_s, fr.energy_bend, s0, w, nbins);
     fp.bin_twist = binned_sum(fp.element_s, fr.energy_twist, s0, w, nbins);
     fp.fish_mouth = fish_mouth(r.station_s, fp.stations, fp.s_min, fp.s_max, ps);
+    if (ps.end_anchor == PostSettings::EndAnchor::kWireEnds) {
+      // The end sections' anchors: where the need-th wire begins (proximal) and where the
+      // need-th wire from the other side ends (distal), i.e. from/up to where `need`
+      // wires span.  Sampled off the station grid, so nothing jumps when a wire end
+      // crosses a station.
+      std::vector<Real> begins, finishes;
+      for (const auto& ws : span) begins.push_back(ws.second.first), finishes.push_back(ws.second.second);
+      std::sort(begins.begin(), begins.end());
+      std::sort(finishes.begin(), finishes.end(), std::greater<Real>());
+      const size_t at = static_cast<size_t>(std::max<long>(need, 1)) - 1;
+      fp.end_s_proximal = begins[std::min(at, begins.size() - 1)];
+      fp.end_s_distal = finishes[std::min(at, finishes.size() - 1)];
+      auto end_mean = [&](Real from, Real dir) {
+        Real sum = 0;
+        int n = 0;
+        for (int j = 0; j < ps.end_samples; ++j) {
+          const Real sj = from + dir * (j + Real(0.5)) / ps.end_samples * ps.end_length;
+          const SectionShape st = section_at(sj, cl.point(sj), cl.tangent(sj),
+                                             ps.search_radius_factor * artery.radius_at(sj));
+          if (st.valid()) sum += st.diameter, ++n;
+        }
+        return n ? sum / n : kNaN;
+      };
+      FishMouth& m = fp.fish_mouth;
+      m.proximal_diameter = end_mean(fp.end_s_proximal, 1);
+      m.distal_diameter = end_mean(fp.end_s_distal, -1);
+      m.proximal_ratio = m.proximal_diameter / m.mid_diameter;  // NaN propagates
+      m.distal_ratio = m.distal_diameter / m.mid_diameter;
+    }
     if (ends) fp.end_contacts = count_end_contacts(fr.position, *ends);
     fp.phi_max = kNaN;
     fp.phi_max_s = kNaN;
@@ -305,7 +335,7 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   for (const auto& [name, col] : r.history) w.write("/history/" + name, col);
 
   std::vector<std::string> names, labels;
-  std::vector<double> time, dep, step, es, eb, et, phimax, pr, dr, md, pd, dd, smin, smax;
+  std::vector<double> time, dep, step, es, eb, et, phimax, pr, dr, md, pd, dd, smin, smax, eps, eds;
   std::vector<int64_t> cp, cps, cd, cds;
   for (const auto& f : r.frames) {
     const std::string g = "/frames/" + f.info.name;
@@ -347,6 +377,8 @@ void write_post_h5(const std::string& path, const PostResult& r) {
     w.attr(g, "mid_diameter", f.fish_mouth.mid_diameter);
     w.attr(g, "proximal_ratio", f.fish_mouth.proximal_ratio);
     w.attr(g, "distal_ratio", f.fish_mouth.distal_ratio);
+    w.attr(g, "end_s_proximal", f.end_s_proximal);
+    w.attr(g, "end_s_distal", f.end_s_distal);
     const EndContacts& ec = f.end_contacts;
     w.attr(g, "contacts_proximal", ec.proximal);
     w.attr(g, "same_hand_proximal", ec.proximal_same_hand);
@@ -372,6 +404,8 @@ void write_post_h5(const std::string& path, const PostResult& r) {
     dd.push_back(f.fish_mouth.distal_diameter);
     smin.push_back(f.s_min);
     smax.push_back(f.s_max);
+    eps.push_back(f.end_s_proximal);
+    eds.push_back(f.end_s_distal);
   }
   w.write_strings("/frame_table/name", names);
   w.write_strings("/frame_table/label", labels);
@@ -389,6 +423,8 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   w.write("/frame_table/distal_diameter", dd);
   w.write("/frame_table/s_min", smin);
   w.write("/frame_table/s_max", smax);
+  w.write("/frame_table/end_s_proximal", eps);
+  w.write("/frame_table/end_s_distal", eds);
   w.write("/frame_table/contacts_proximal", cp);
   w.write("/frame_table/same_hand_proximal", cps);
   w.write("/frame_table/contacts_distal", cd);
@@ -403,6 +439,8 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   w.attr("/", "min_wire_fraction", ps.min_wire_fraction);
   w.attr("/", "search_radius_factor", ps.search_radius_factor);
   w.attr("/", "end_length", ps.end_length);
+  w.attr("/", "end_anchor", std::string(ps.end_anchor == PostSettings::EndAnchor::kStations ? "stations" : "wire-ends"));
+  w.attr("/", "end_samples", static_cast<int64_t>(ps.end_samples));
   w.attr("/", "mid_fraction", ps.mid_fraction);
   w.attr("/", "contact_end_length", ps.contact_end_length);
   w.attr("/", "stent_file", r.stent_path);
@@ -436,7 +474,7 @@ void write_post_csv(const std::string& dir, const PostResult& r) {
   fr << "frame,label,time_s,deployment_pct,step,energy_stretch_J,energy_bend_J,energy_twist_J,"
         "s_min_mm,s_max_mm,phi_max,phi_max_s_mm,proximal_diameter_mm,distal_diameter_mm,"
         "mid_diameter_mm,proximal_ratio,distal_ratio,contacts_proximal,same_hand_proximal,"
-        "contacts_distal,same_hand_distal\n";
+        "contacts_distal,same_hand_distal,end_s_proximal_mm,end_s_distal_mm\n";
   for (const auto& f : r.frames) {
     const auto& m = f.fish_mouth;
     fr << f.info.name << ',' << f.info.label << ',' << N(f.info.time) << ',' << N(f.info.deployment)
@@ -446,7 +484,8 @@ void write_post_csv(const std::string& dir, const PostResult& r) {
        << N(1e3 * m.distal_diameter) << ',' << N(1e3 * m.mid_diameter) << ',' << N(m.proximal_ratio)
        << ',' << N(m.distal_ratio) << ',' << f.end_contacts.proximal << ','
        << f.end_contacts.proximal_same_hand << ',' << f.end_contacts.distal << ','
-       << f.end_contacts.distal_same_hand << '\n';
+       << f.end_contacts.distal_same_hand << ',' << N(1e3 * f.end_s_proximal) << ',' << N(1e3 * f.end_s_distal)
+       << '\n';
   }
   write("frames.csv", fr.str());
   const Real w = r.settings.bin_width;
@@ -620,7 +659,9 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << ", \"bin_mm\": " << J(1e3 * ps.bin_width) << ", \"min_points\": " << ps.min_points
     << ", \"min_wire_fraction\": " << J(ps.min_wire_fraction)
     << ", \"search_radius_factor\": " << J(ps.search_radius_factor)
-    << ", \"end_length_mm\": " << J(1e3 * ps.end_length) << ", \"mid_fraction\": "
+    << ", \"end_length_mm\": " << J(1e3 * ps.end_length) << ", \"end_anchor\": "
+    << json_escape(ps.end_anchor == PostSettings::EndAnchor::kStations ? "stations" : "wire-ends")
+    << ", \"end_samples\": " << ps.end_samples << ", \"mid_fraction\": "
     << J(ps.mid_fraction) << ", \"contact_end_mm\": " << J(1e3 * ps.contact_end_length) << "},\n"
     << "  \"frames\": [";
   for (size_t f = 0; f < r.frames.size(); ++f) {
@@ -642,7 +683,8 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << "  \"fish_mouth\": {\"proximal_diameter_mm\": " << J(1e3 * m.proximal_diameter)
     << ", \"distal_diameter_mm\": " << J(1e3 * m.distal_diameter) << ", \"mid_diameter_mm\": "
     << J(1e3 * m.mid_diameter) << ", \"proximal_ratio\": " << J(m.proximal_ratio)
-    << ", \"distal_ratio\": " << J(m.distal_ratio) << "},\n"
+    << ", \"distal_ratio\": " << J(m.distal_ratio) << ", \"proximal_end_s_mm\": " << J(1e3 * fin.end_s_proximal)
+    << ", \"distal_end_s_mm\": " << J(1e3 * fin.end_s_distal) << "},\n"
     << "  \"final_end_contacts\": " << end_contacts << ",\n"
     << "  \"contact_forces_N\": " << forces << ",\n"
     << "  \"energy_source\": " << json_escape(hist ? "history" : "frames") << ",\n"

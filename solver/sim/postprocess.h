@@ -17,10 +17,17 @@
 //  * Energy bins: [j·w, (j+1)·w) in s (w = bin_width) covering every element's s, so
 //    the bins of a frame sum exactly to its totals.  Sums in J; density = sum / w.
 //  * Stent extent of a frame: [s_min, s_max] = range of its node s.
-//    End sections: valid stations in [s_first, s_first + end_length) (proximal) and
-//    (s_last − end_length, s_last] (distal), s_first/s_last the outermost valid
-//    stations (the measured stent; until 2026-12-17 the window started at the extreme
-//    node, s_min/s_max, and took partial sections there).  Mid-section: valid stations with
+//    End sections (end_anchor kWireEnds, the default): [s_p, s_p + end_length] and
+//    [s_d − end_length, s_d], s_p the s from which the required wires (min_wire_fraction)
+//    have all begun and s_d the s up to which they all continue, each sampled by
+//    end_samples sections at the midpoints of equal parts (off the station grid).  Both
+//    anchors move continuously with the wires, so the end diameters do too.  (end_anchor
+//    kStations, the definition until 2026-12-21: valid grid stations in [s_first,
+//    s_first + end_length) and (s_last − end_length, s_last], s_first/s_last the outermost
+//    valid stations; it jumps by the diameter change over one station spacing, 20 % at a
+//    flattened stent's conical end, when one wire end crosses a station: docs/performance.md
+//    §26.2.  Until 2026-12-17 the window started at the extreme node and took partial
+//    sections there.)  Mid-section: valid stations with
 //    |s − s_c| ≤ mid_fraction·(s_max − s_min)/2, s_c = (s_min + s_max)/2.
 //    Fish-mouth ratio = mean end-section diameter / mean mid-section diameter
 //    (< 1: the end is under-expanded).  NaN if a section has no valid station.
@@ -30,6 +37,7 @@
 //  * Final frame: the frame labelled "final", else the last frame.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -50,6 +58,10 @@ struct PostSettings {
   Real min_wire_fraction = 1.0;      ///< fewer of the wires span the station -> absent [-]
   Real search_radius_factor = 1.5;   ///< crossing search radius / lumen radius [-]
   Real end_length = 1.0e-3;          ///< length of each end section [m]
+  /// Where the end sections start: at the wires' ends (continuous in the geometry) or
+  /// at the outermost valid grid stations (the former definition; see above).
+  enum class EndAnchor { kWireEnds, kStations } end_anchor = EndAnchor::kWireEnds;
+  int end_samples = 5;               ///< sections per end section (kWireEnds)
   Real mid_fraction = 1.0 / 3.0;     ///< mid-section length / stent length [-]
   Real contact_end_length = 1.0e-3;  ///< arc length from each wire end for the end contacts [m]
   /// InputError if a value is out of range.
@@ -72,6 +84,8 @@ struct FramePost {
   std::vector<Real> bin_stretch, bin_bend, bin_twist;  ///< #B sums [J]
   Real total_stretch = 0, total_bend = 0, total_twist = 0;  ///< [J]
   Real s_min = 0, s_max = 0;           ///< stent extent along s [m]
+  /// the end sections' anchors (end_anchor kWireEnds; NaN otherwise) [m]
+  Real end_s_proximal = std::numeric_limits<Real>::quiet_NaN(), end_s_distal = std::numeric_limits<Real>::quiet_NaN();
   FishMouth fish_mouth{};
   Real phi_max = 0;                    ///< max φ over valid stations (NaN if none)
   Real phi_max_s = 0;                  ///< its s [m]

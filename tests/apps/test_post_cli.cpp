@@ -227,7 +227,11 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
   const std::string js = slurp(d / "summary.json");
   for (const char* key : {"\"curvature_per_mm\"", "\"mesh\"", "\"wires\": 24", "\"steps\": 20",
                           "\"wall_time_s\": 1.5", "\"final_phi\"", "\"final_phi_max\"",
-                          "\"final_diameter_mm\"", "\"fish_mouth\"", "\"proximal_ratio\": 1,",
+                          "\"final_diameter_mm\"", "\"fish_mouth\"",
+                          // the end sections' off-grid samples cut the wires' chords (0.0625 rad
+                          // apart on the circle), the grid stations pass through nodes
+                          "\"proximal_ratio\": 0.99968", "\"proximal_end_s_mm\": -5,",
+                          "\"end_anchor\": \"wire-ends\", \"end_samples\": 5",
                           "\"energy_initial_J\"", "\"energy_final_J\"", "\"bend\": 6",
                           "\"contact\": null", "\"max_kinetic_strain_ratio\": 0.002",
                           "\"crimp_wall_time_s\": 0.75",
@@ -235,6 +239,14 @@ TEST(BraidPostCli, GoodInputWritesAllOutputs) {
                           "\"relaxation\": {\"converged\": false, \"duration_s\": 0.02, "
                           "\"final_kinetic_strain_ratio\": 0.00045, \"criterion\": 0.0001, \"real_criterion\": 1e-06}"})
     EXPECT_NE(js.find(key), std::string::npos) << key << "\n" << js;
+  // the former end sections, anchored at the outermost valid stations (through nodes here)
+  ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post_st.h5" + " --summary " +
+                d / "summary_st.json" + " --end-anchor stations -q", &err), 0) << err;
+  const std::string sst = slurp(d / "summary_st.json");
+  EXPECT_NE(sst.find("\"proximal_ratio\": 1,"), std::string::npos) << sst;
+  EXPECT_NE(sst.find("\"proximal_end_s_mm\": null"), std::string::npos) << sst;
+  EXPECT_NE(sst.find("\"end_anchor\": \"stations\""), std::string::npos) << sst;
+  EXPECT_EQ(H5Reader(d / "post_st.h5").attr_string("/", "end_anchor"), "stations");
   // without the force columns and the relaxation attributes (a rod scene, or a deployment
   // before they existed): null
   write_sim(d / "sim_nf.h5", "forces");
@@ -317,6 +329,8 @@ TEST(BraidPostCli, UsageErrorsExit2AndHelpShowsExamples) {
   EXPECT_NE(err.find("two inputs"), std::string::npos) << err;
   EXPECT_EQ(run("a.h5 b.h5 -o x.h5 --station-spacing-mm -1", &err), 2);
   EXPECT_EQ(run("--bogus", &err), 2);
+  EXPECT_EQ(run("a.h5 b.h5 -o x.h5 --end-anchor middle", &err), 2);
+  EXPECT_NE(err.find("--end-anchor"), std::string::npos) << err;
   const std::string helpf = "cli_post_help_" + std::to_string(::getpid()) + ".txt";
   const std::string cmd = kBin + " --help > " + helpf;
   ASSERT_EQ(std::system(cmd.c_str()), 0);
@@ -361,9 +375,10 @@ TEST(BraidPostCli, WithTheStentFileCountsTheEndContactsOfEveryFrame) {
   EXPECT_NE(js.find("\"contact_end_mm\": 0.5"), std::string::npos) << js;
   EXPECT_NE(js.find("\"stent_file\": \"" + d / "stent.h5" + "\""), std::string::npos) << js;
   const std::string fr = slurp(d / "tables/frames.csv");
-  EXPECT_NE(fr.find(",contacts_proximal,same_hand_proximal,contacts_distal,same_hand_distal\n"), std::string::npos) << fr;
+  EXPECT_NE(fr.find(",contacts_proximal,same_hand_proximal,contacts_distal,same_hand_distal,end_s_proximal_mm,"
+                    "end_s_distal_mm\n"), std::string::npos) << fr;
   EXPECT_NE(fr.find("," + std::to_string(c0.proximal) + "," + std::to_string(c0.proximal_same_hand) + "," +
-                    std::to_string(c0.distal) + "," + std::to_string(c0.distal_same_hand) + "\n"),
+                    std::to_string(c0.distal) + "," + std::to_string(c0.distal_same_hand) + ",-5,5\n"),
             std::string::npos) << fr;
   // Without the stent file: -1 in the tables, null in the summary.
   ASSERT_EQ(run(d / "sim.h5" + " " + d / "artery.h5" + " -o " + d / "post_ns.h5" + " --summary " +

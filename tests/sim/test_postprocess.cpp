@@ -1,7 +1,9 @@
 // Postprocessing of synthetic simulation files written to docs/formats.md:
 // a braid on a straight (elliptic) cylinder, whose stations pass through nodes so that
-// a, b, φ and the fish-mouth ratio are known exactly, and a braid on a strongly
-// curved torus, where the search radius must keep far wires out of a station.
+// a, b, φ and the fish-mouth ratio are known exactly (the end sections' off-grid samples
+// cut the wires' chords, whose radius is known too), staggered wire ends, a conical end
+// whose diameter must not jump when one wire end crosses a station, and a braid on a
+// strongly curved torus, where the search radius must keep far wires out of a station.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -142,12 +144,33 @@ TEST(Postprocess, StraightBraidGivesExactShapesBinsAndFishMouth) {
     ASSERT_EQ(f.node_s.size(), 24u * kN);
     EXPECT_NEAR(f.node_s[5], zi(5), 1e-15);
   }
-  // Fish-mouth: the last 1.1 mm at each end is 0.8 of the mid-section.
+  // Fish-mouth: the last 1.1 mm at each end is 0.8 of the mid-section.  The end sections
+  // start where every wire has begun (here the extreme nodes, ±10 mm) and are sampled at
+  // the midpoints of five 0.2 mm parts (9.9, 9.7, ... 9.1 mm from the centre), which cut
+  // each wire's chord between two nodes at the fraction t of its 0.125 mm: radius
+  // r sqrt(1 - 2 t (1 - t)(1 - cos dθ)), dθ = 0.125 mm / R on the circular frame.
   const FishMouth& m = r.frames[2].fish_mouth;
+  EXPECT_NEAR(r.frames[2].end_s_proximal, -10e-3, 1e-15);
+  EXPECT_NEAR(r.frames[2].end_s_distal, 10e-3, 1e-15);
   EXPECT_NEAR(m.mid_diameter, a + b, 1e-12);
-  EXPECT_NEAR(m.proximal_ratio, 0.8, 1e-9);
-  EXPECT_NEAR(m.distal_ratio, 0.8, 1e-9);
-  EXPECT_NEAR(r.frames[1].fish_mouth.proximal_ratio, 1.0, 1e-9);
+  double chord = 0;
+  for (double t : {0.8, 0.4, 0.0, 0.6, 0.2}) chord += std::sqrt(1 - 2 * t * (1 - t) * (1 - std::cos(kDz / R))) / 5;
+  EXPECT_NEAR(r.frames[1].fish_mouth.proximal_ratio, chord, 1e-9);
+  EXPECT_NEAR(r.frames[1].fish_mouth.distal_ratio, chord, 1e-9);
+  EXPECT_NEAR(m.proximal_ratio, 0.8, 1e-3);  // the ellipse's chords: within 1e-3
+  EXPECT_NEAR(m.distal_ratio, 0.8, 1e-3);
+  // the former anchor, the outermost valid stations (through nodes): exactly 0.8
+  PostSettings grid;
+  grid.end_anchor = PostSettings::EndAnchor::kStations;
+  const PostResult rg = [&] {
+    write_sim("test_post_straight.h5", kN, {{"final", 100, 1.0, ellipse(a, b, true)}});
+    const PostResult out = postprocess(SimReader("test_post_straight.h5"), straight_artery(), grid);
+    std::remove("test_post_straight.h5");
+    return out;
+  }();
+  EXPECT_NEAR(rg.frames[0].fish_mouth.proximal_ratio, 0.8, 1e-9);
+  EXPECT_NEAR(rg.frames[0].fish_mouth.distal_ratio, 0.8, 1e-9);
+  EXPECT_TRUE(std::isnan(rg.frames[0].end_s_proximal));
   EXPECT_NEAR(r.frames[2].phi_max, (a - b) / (a + b), 1e-9);
   EXPECT_EQ(r.steps.value_or(-1), 1234);
   EXPECT_FALSE(r.max_kinetic_strain_ratio.has_value());
@@ -170,7 +193,6 @@ TEST(Postprocess, StationsPastSomeWireEndsAreAbsent) {
   PostSettings half;
   half.min_wire_fraction = 0.5;
   const PostResult some = postprocess(sim, straight_artery(), half);
-  std::remove("test_post_stagger.h5");
   ASSERT_EQ(all.station_s.size(), 41u);
   for (int k : {1, 39}) {  // s = -9.5 and 9.5 mm
     EXPECT_NEAR(std::abs(all.station_s[k]), 9.5e-3, 1e-15);
@@ -184,15 +206,63 @@ TEST(Postprocess, StationsPastSomeWireEndsAreAbsent) {
     ASSERT_TRUE(all.frames[0].stations[k].valid()) << k;
     EXPECT_EQ(all.frames[0].stations[k].count, 24) << k;
   }
-  // the end sections are the first and last millimetre of the stations every wire spans
-  // (8.5 and 9 mm distally), not of the extreme node (10 mm: no station there)
-  const auto& st = all.frames[0].stations;
-  EXPECT_NEAR(all.frames[0].fish_mouth.distal_diameter, 0.5 * (st[37].diameter + st[38].diameter), 1e-15);
-  EXPECT_NEAR(all.frames[0].fish_mouth.proximal_diameter, 0.5 * (st[2].diameter + st[3].diameter), 1e-15);
-  EXPECT_TRUE(std::isfinite(all.frames[0].fish_mouth.distal_diameter));
+  // the end sections start where every wire spans (9.2 mm), not at the extreme node (10 mm)
+  EXPECT_NEAR(all.frames[0].end_s_proximal, -9.2e-3, 1e-15);
+  EXPECT_NEAR(all.frames[0].end_s_distal, 9.2e-3, 1e-15);
+  EXPECT_NEAR(all.frames[0].fish_mouth.distal_diameter, 2 * R, 1e-3 * R);  // on the circle, up to chords
+  EXPECT_NEAR(all.frames[0].fish_mouth.proximal_diameter, 2 * R, 1e-3 * R);
+  // with min_wire_fraction 0.5, from where 12 wires span: the extreme nodes
+  EXPECT_NEAR(some.frames[0].end_s_proximal, -10e-3, 1e-15);
+  EXPECT_NEAR(some.frames[0].end_s_distal, 10e-3, 1e-15);
+  // the former anchor: the first and last millimetre of the stations every wire spans
+  // (8.5 and 9 mm distally)
+  PostSettings grid;
+  grid.end_anchor = PostSettings::EndAnchor::kStations;
+  const PostResult g = postprocess(SimReader("test_post_stagger.h5"), straight_artery(), grid);
+  std::remove("test_post_stagger.h5");
+  const auto& st = g.frames[0].stations;
+  EXPECT_NEAR(g.frames[0].fish_mouth.distal_diameter, 0.5 * (st[37].diameter + st[38].diameter), 1e-15);
+  EXPECT_NEAR(g.frames[0].fish_mouth.proximal_diameter, 0.5 * (st[2].diameter + st[3].diameter), 1e-15);
   PostSettings bad;
   bad.min_wire_fraction = 1.5;
   EXPECT_THROW(bad.check(), InputError);
+  bad = PostSettings{};
+  bad.end_samples = 0;
+  EXPECT_THROW(bad.check(), InputError);
+}
+
+// A conical end (the radius falls by 10 % per mm beyond |z| = 7 mm, as at a flattened
+// stent's closing end) with one wire ending 0.01 mm short of, then 0.01 mm beyond, the
+// station at -9.5 mm.  The former anchor (the outermost valid station) then moves by one
+// station and the proximal diameter jumps by the cone's change over 0.5 mm (6 %); anchored
+// at the wires' ends it moves with the wire end, by 0.02 mm x the slope (0.3 %).
+TEST(Postprocess, EndDiameterIsContinuousWhenAWireEndCrossesAStation) {
+  const double R = 2e-3;
+  auto cone = [=](double end_mm) {
+    return [=](int w, int hand, double th0, int i) {
+      const double z = zi(i) * (w == 0 && zi(i) < 0 ? end_mm / 10.0 : 1.0);
+      const double r = R * (1 - 0.1 * std::max(0.0, std::abs(z) * 1e3 - 7.0));
+      const double th = th0 + hand * z / R;
+      return Vec3(r * std::cos(th), r * std::sin(th), z);
+    };
+  };
+  write_sim("test_post_cone.h5", kN, {{"short", 100, 1.0, cone(9.49)}, {"final", 100, 2.0, cone(9.51)}});
+  const SimReader sim("test_post_cone.h5");
+  PostSettings grid;
+  grid.end_anchor = PostSettings::EndAnchor::kStations;
+  const PostResult ends = postprocess(sim, straight_artery(), PostSettings{});
+  const PostResult old = postprocess(sim, straight_artery(), grid);
+  std::remove("test_post_cone.h5");
+  ASSERT_EQ(ends.frames.size(), 2u);
+  const double d0 = ends.frames[0].fish_mouth.proximal_diameter, d1 = ends.frames[1].fish_mouth.proximal_diameter;
+  EXPECT_NEAR(ends.frames[0].end_s_proximal, -9.49e-3, 1e-12);
+  EXPECT_NEAR(ends.frames[1].end_s_proximal, -9.51e-3, 1e-12);
+  EXPECT_LT(std::abs(d1 / d0 - 1), 0.005) << d0 << " " << d1;
+  EXPECT_GT(d0, d1);  // the window moved 0.02 mm towards the narrow tip
+  const double g0 = old.frames[0].fish_mouth.proximal_diameter, g1 = old.frames[1].fish_mouth.proximal_diameter;
+  EXPECT_GT(std::abs(g1 / g0 - 1), 0.05) << g0 << " " << g1;
+  // the distal end, where every wire reaches 10 mm: the same in both frames
+  EXPECT_NEAR(ends.frames[0].fish_mouth.distal_diameter, ends.frames[1].fish_mouth.distal_diameter, 1e-15);
 }
 
 TEST(Postprocess, CurvedVesselStationsIgnoreFarWires) {
