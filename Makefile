@@ -76,15 +76,16 @@ test-workflow: build
 
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the work-precision studies of the quick and the
-# paper stent with the pusher, and the quick stent's ensembles (≈ 15 h on 2 cores; their
-# tables and plots are copied to results/bench/).
+# paper stent with the pusher, the quick stent's ensembles and the relaxation criterion
+# (≈ 16 h on 2 cores; their tables and plots are copied to results/bench/).
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
-	$(MAKE) pusher-study pusher-paper-study ensemble-study
+	$(MAKE) pusher-study pusher-paper-study ensemble-study relaxation-study
 	cp results/pusher_quick/work_precision_pusher_quick*.* results/pusher_paper/work_precision_pusher_paper*.* \
-	    results/ensemble_quick/ensemble_ensemble_quick*.* results/bench/
+	    results/ensemble_quick/ensemble_ensemble_quick*.* results/relax_quick/relaxation_relax_quick.* \
+	    results/relax_paper/relaxation_relax_paper.* results/bench/
 
 # The first work-precision study (docs/performance.md section 4): the paper's free ends,
 # against a reference at mass scaling 10 that is not converged (section 12.1).

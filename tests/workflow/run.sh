@@ -341,6 +341,21 @@ for c in ("k0", "k0.05", "k0.094"):
     assert fin["proximal_same_hand"] == py[1][-1], (c, fin)
     print(f"ok: {c}: end contacts of {len(rows)} frames agree; final {[col[-1] for col in py]}")
 PYEOF
+    # the relaxation frames of the quick scene (output.frames_at_relax_kinetic_ratio): every
+    # case's looser criteria stop earlier, on the same trajectory, with finite errors
+    grep -q '<h2>Relaxation criterion</h2>' "$dir/results/quick/report.html" || fail "real quick: report has no relaxation section"
+    "$PY" - "$dir/results/quick/relaxation/relaxation_quick.csv" <<'PYEOF' || fail "real quick: relaxation table"
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+for c in ("k0", "k0.05", "k0.094"):
+    rs = [r for r in rows if r["case"] == c]
+    assert len(rs) >= 2 and rs[-1]["label"] == "final", (c, rs)
+    steps = [int(r["steps"]) for r in rs]
+    assert steps == sorted(steps), (c, steps)
+    for r in rs[:-1]:
+        assert all(math.isfinite(float(r[k])) for k in r if k.startswith("err_")), r
+print(f"ok: relaxation table: {len(rows)} rows; {', '.join(r['case'] + ' ' + r['label'] + ' ' + r['steps'] for r in rows)}")
+PYEOF
   else
     tail -30 "$TMP/real.txt"
     for l in "$dir"/results/quick/logs/*/*.log; do [ -s "$l" ] && { echo "--- $l"; tail -5 "$l"; }; done 2>/dev/null | tail -40
