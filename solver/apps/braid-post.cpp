@@ -44,12 +44,14 @@ int main(int argc, char** argv) {
   cli.app.add_option("--search-radius-factor", ps.search_radius_factor,
                      "crossings farther than this x lumen radius from the station point are ignored")->capture_default_str();
   cli.app.add_option("--end-length-mm", end_mm, "length of each end section (fish-mouth) [mm]")->capture_default_str();
-  std::string end_anchor = "wire-ends";
+  std::string end_anchor = PostSettings::end_anchor_name(ps.end_anchor);
   cli.app.add_option("--end-anchor", end_anchor,
                      "where the end sections start: wire-ends (where every wire has begun / still continues; "
                      "continuous in the geometry) or stations (the outermost valid stations, the definition "
                      "until 2026-12-21)")
-      ->check(CLI::IsMember({"wire-ends", "stations"}))->capture_default_str();
+      ->check(CLI::IsMember({PostSettings::end_anchor_name(PostSettings::EndAnchor::kWireEnds),
+                             PostSettings::end_anchor_name(PostSettings::EndAnchor::kStations)}))
+      ->capture_default_str();
   cli.app.add_option("--end-samples", ps.end_samples, "sections per end section (--end-anchor wire-ends)")
       ->capture_default_str();
   cli.app.add_option("--mid-fraction", ps.mid_fraction, "mid-section length / stent length")->capture_default_str();
@@ -65,7 +67,9 @@ int main(int argc, char** argv) {
     ps.station_spacing = 1e-3 * spacing_mm;
     ps.bin_width = 1e-3 * bin_mm;
     ps.end_length = 1e-3 * end_mm;
-    ps.end_anchor = end_anchor == "stations" ? PostSettings::EndAnchor::kStations : PostSettings::EndAnchor::kWireEnds;
+    ps.end_anchor = end_anchor == PostSettings::end_anchor_name(PostSettings::EndAnchor::kStations)
+                        ? PostSettings::EndAnchor::kStations
+                        : PostSettings::EndAnchor::kWireEnds;
     ps.contact_end_length = 1e-3 * contact_end_mm;
     ps.check();
     // 2. Read and check the inputs.

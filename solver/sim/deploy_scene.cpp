@@ -167,6 +167,11 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
       std::sort(s.relax_frame_ratios.begin(), s.relax_frame_ratios.end(), std::greater<Real>());
       s.relax_frame_ratios.erase(std::unique(s.relax_frame_ratios.begin(), s.relax_frame_ratios.end()),
                                  s.relax_frame_ratios.end());
+      // the frames are told apart (and found again after a restart) by their labels
+      for (size_t k = 1; k < s.relax_frame_ratios.size(); ++k)
+        if (relax_frame_label(s.relax_frame_ratios[k]) == relax_frame_label(s.relax_frame_ratios[k - 1]))
+          o.fail("frames_at_relax_kinetic_ratio", "values must differ in their first three significant digits; got " +
+                                                      relax_frame_label(s.relax_frame_ratios[k]) + " twice");
     }
     s.frame_every_steps = o.get_or<int>("frame_every_steps", 0);
     s.history_every_steps = o.get_or<int>("history_every_steps", 200);
@@ -177,6 +182,12 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
   }
   cfg.check_unused();
   return s;
+}
+
+std::string relax_frame_label(Real real_ratio) {
+  char lab[32];
+  std::snprintf(lab, sizeof lab, "relax_%.3g", real_ratio);
+  return lab;
 }
 
 std::string describe(const DeploySettings& s) {
@@ -265,12 +276,6 @@ class Deployment {
   /// The same test for another real-mass ratio (the relaxation frames').
   bool relaxed_to(const EnergyTally& e, Real real_ratio) const {
     return e.strain() > 0 && e.kinetic < real_ratio * s_.mass_scaling * e.strain();
-  }
-  /// The label of the relaxation frame for `real_ratio`: "relax_1e-05".
-  static std::string relax_frame_label(Real real_ratio) {
-    char lab[32];
-    std::snprintf(lab, sizeof lab, "relax_%.3g", real_ratio);
-    return lab;
   }
   void monitor();
   void status();

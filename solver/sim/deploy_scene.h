@@ -99,6 +99,10 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
                                     const std::string& artery_override,
                                     const std::string& sdf_override);
 
+/// The label of the relaxation frame for a real-mass kinetic/strain ratio: "relax_1e-05"
+/// (three significant digits; output.frames_at_relax_kinetic_ratio).
+std::string relax_frame_label(Real real_ratio);
+
 /// The effective parameters, one per line.
 std::string describe(const DeploySettings& s);
 

@@ -439,7 +439,7 @@ void write_post_h5(const std::string& path, const PostResult& r) {
   w.attr("/", "min_wire_fraction", ps.min_wire_fraction);
   w.attr("/", "search_radius_factor", ps.search_radius_factor);
   w.attr("/", "end_length", ps.end_length);
-  w.attr("/", "end_anchor", std::string(ps.end_anchor == PostSettings::EndAnchor::kStations ? "stations" : "wire-ends"));
+  w.attr("/", "end_anchor", std::string(PostSettings::end_anchor_name(ps.end_anchor)));
   w.attr("/", "end_samples", static_cast<int64_t>(ps.end_samples));
   w.attr("/", "mid_fraction", ps.mid_fraction);
   w.attr("/", "contact_end_length", ps.contact_end_length);
@@ -660,7 +660,7 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << ", \"min_wire_fraction\": " << J(ps.min_wire_fraction)
     << ", \"search_radius_factor\": " << J(ps.search_radius_factor)
     << ", \"end_length_mm\": " << J(1e3 * ps.end_length) << ", \"end_anchor\": "
-    << json_escape(ps.end_anchor == PostSettings::EndAnchor::kStations ? "stations" : "wire-ends")
+    << json_escape(PostSettings::end_anchor_name(ps.end_anchor))
     << ", \"end_samples\": " << ps.end_samples << ", \"mid_fraction\": "
     << J(ps.mid_fraction) << ", \"contact_end_mm\": " << J(1e3 * ps.contact_end_length) << "},\n"
     << "  \"frames\": [";

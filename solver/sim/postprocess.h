@@ -61,6 +61,8 @@ struct PostSettings {
   /// Where the end sections start: at the wires' ends (continuous in the geometry) or
   /// at the outermost valid grid stations (the former definition; see above).
   enum class EndAnchor { kWireEnds, kStations } end_anchor = EndAnchor::kWireEnds;
+  /// "wire-ends" / "stations" (braid-post's --end-anchor, post.h5 and summary.json).
+  static const char* end_anchor_name(EndAnchor a) { return a == EndAnchor::kStations ? "stations" : "wire-ends"; }
   int end_samples = 5;               ///< sections per end section (kWireEnds)
   Real mid_fraction = 1.0 / 3.0;     ///< mid-section length / stent length [-]
   Real contact_end_length = 1.0e-3;  ///< arc length from each wire end for the end contacts [m]

@@ -529,7 +529,9 @@ TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
                {"contact: {artery: {restitution: 2}}\n", "restitution"},
                {"output: {frames_at_deployment_percent: [0, 150]}\n", "frames_at_deployment_percent"},
                // below the relaxation's criterion (default 1e-6): never reached
-               {"output: {frames_at_relax_kinetic_ratio: [1.0e-5, 1.0e-7]}\n", "frames_at_relax_kinetic_ratio"}};
+               {"output: {frames_at_relax_kinetic_ratio: [1.0e-5, 1.0e-7]}\n", "frames_at_relax_kinetic_ratio"},
+               // two ratios whose labels would be the same
+               {"output: {frames_at_relax_kinetic_ratio: [1.0e-5, 1.0001e-5]}\n", "first three significant digits"}};
   for (const auto& c : cases) {
     const auto r = run(kBin + "/braid-sim " + scene(c.extra) + " -o " + at("bad.h5"));
     EXPECT_EQ(r.code, 2) << c.extra << r.err;
