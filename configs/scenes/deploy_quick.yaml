@@ -15,7 +15,8 @@ procedure:                      # choice (not in the paper); quasi-static check:
   bend_duration_s: 0.03
   deploy_duration_s: 0.05
   relax_max_s: 0.2               # a bound: the runs end at the criterion below, with damping_mass real after 0.055-0.094 s (quick), 0.080 s (paper, kappa 0.094) (docs/performance.md §24.1, §25)
-  relax_real_kinetic_ratio: 1.0e-6  # kinetic energy at the real masses / strain energy
+  relax_real_kinetic_ratio: 1.0e-6  # kinetic energy at the real masses / strain energy; within 0.5 % of 1e-7 (paper,
+                                    #   kappa 0.094) and 1.1 % (quick): docs/performance.md §26.3
 contact:
   wire_wire: {mu_stick: 0.8, restitution: 0.1, stiffness_fraction: 0.01}   # paper
   artery: {mu_stick: 0.1, restitution: 0.1, stiffness_fraction: 0.01}      # paper
@@ -33,5 +34,6 @@ solver:
                                 #   instead of +9.3 / -13.6 % with psi on the scaled masses (docs/performance.md §25)
 output:
   frames_at_deployment_percent: [0, 25, 50, 75, 100]
+  frames_at_relax_kinetic_ratio: [1.0e-5, 3.0e-6]   # where those criteria would have stopped: results/<sweep>/relaxation/
   history_every_steps: 500
   checkpoint_every_wall_s: 120
