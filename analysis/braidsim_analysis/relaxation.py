@@ -9,7 +9,8 @@ One run therefore gives, exactly and without a second run's scatter, the quantit
 interest a looser criterion would have ended with, and the steps it would have saved.
 
 For every case with such frames: the steps each looser criterion would have taken (all
-steps from the start, the crimp's included, and the relaxation's alone) and the errors
+steps from the start, the crimp's included, and those since the frame deploy_100, i.e.
+the rest of the withdrawal and the relaxation) and the errors
 of its quantities of interest against the run's own final frame (work_precision's
 definitions: |Δφ_max|, RMS Δφ(s), the larger end's |ΔD|/D, mid |ΔD|/D, |ΔE|/E of bending
 and torsion).  A ratio the run never reached (it ended at relax_max_s above it) has no
@@ -42,7 +43,7 @@ class Snapshot:
     label: str                 # frame label: "relax_1e-05" or "final"
     ratio: float               # the real-mass criterion it stands for [-]
     step: int                  # steps from the start at that frame
-    relax_steps: int           # steps since the end of the deployment
+    relax_steps: int           # steps since the frame deploy_100 (the tip past the stent's proximal end)
     errors: Dict[str, float] = field(default_factory=dict)
     met: bool = True           # the frame met its criterion (a final frame at relax_max_s: not)
 
@@ -112,7 +113,7 @@ def load_sweep(sweep_dir) -> List[Snapshot]:
 
 
 def write_tables(snaps: Sequence[Snapshot], csv_path, md_path) -> None:
-    cols = ["case", "label", "real_kinetic_ratio", "met", "steps", "relax_steps", "steps_saved_pct"] + \
+    cols = ["case", "label", "real_kinetic_ratio", "met", "steps", "steps_since_deploy_100", "steps_saved_pct"] + \
         [f"err_{k}" for k in QOIS]
     finals = {s.case: s for s in snaps if s.label == "final"}
 
@@ -129,7 +130,7 @@ def write_tables(snaps: Sequence[Snapshot], csv_path, md_path) -> None:
     with open(md_path, "w") as f:
         f.write("Relaxation criterion: each looser ratio's quantities of interest against the run's final "
                 "frame (the same trajectory, stopped earlier).\n\n")
-        f.write("| case | criterion (real-mass kinetic/strain) | steps | relaxation steps | steps saved | "
+        f.write("| case | criterion (real-mass kinetic/strain) | steps | steps since deploy_100 | steps saved | "
                 + " | ".join(f"err {k}" for k in QOIS) + " |\n")
         f.write("|---" * (5 + len(QOIS)) + "|\n")
         for s in snaps:

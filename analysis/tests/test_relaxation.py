@@ -48,7 +48,7 @@ def test_each_looser_criterion_against_the_final_frame(tmp_path):
     assert [s.label for s in snaps] == ["relax_1e-05", "relax_3e-06", "final"]
     s1, s3, fin = snaps
     assert s1.ratio == pytest.approx(1e-5) and s3.ratio == pytest.approx(3e-6) and fin.ratio == 1e-6
-    assert (s1.step, s1.relax_steps) == (700, 100)       # from the deployment's end (deploy_100)
+    assert (s1.step, s1.relax_steps) == (700, 100)       # from the frame deploy_100
     assert (fin.step, fin.relax_steps) == (1000, 400)
     assert s1.errors["phi_max"] == pytest.approx(0.02)
     assert s1.errors["end_diameter"] == pytest.approx(0.05)   # proximal 2.1 vs 2.0 beats distal 0.98 vs 1.0
