@@ -163,7 +163,7 @@ def plot(snaps: Sequence[Snapshot], stem, study: str = "") -> List[Path]:
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.axhline(0.03, color="0.5", ls=":", lw=0.8)
-            ax.set_xlabel("relaxation criterion (real-mass kinetic/strain)")
+            ax.set_xlabel("criterion: real kinetic / strain")
             ax.set_ylabel(QOI_LABELS[k].replace("final ", ""))
         handles, labels = axes.flat[0].get_legend_handles_labels()
         fig.legend(handles, labels, loc="lower center", ncol=max(1, min(len(cases), 7)), fontsize=7)
