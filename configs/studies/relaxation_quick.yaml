@@ -15,7 +15,8 @@ stent: configs/stents/quick.yaml
 artery: configs/arteries/curved.yaml
 curvatures_per_mm: [0.0, 0.05, 0.094]
 cases:
-# the flattened case relaxed on to 1e-8 (its proximal end moves between 1e-6 and 1e-7)
+# the flattened case relaxed on to 1e-8: how far 1e-7 itself is (the end-diameter jump this study first
+# showed between 1e-6 and 1e-7 was the former end-section definition's, docs/performance.md §26.2)
 - {name: k0p094_to1e-8, curvature_per_mm: 0.094, scene_overrides: {procedure: {relax_real_kinetic_ratio: 1.0e-8},
    output: {frames_at_relax_kinetic_ratio: [1.0e-5, 3.0e-6, 1.0e-6, 1.0e-7]}}}
 scene_overrides:
