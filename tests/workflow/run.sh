@@ -206,7 +206,7 @@ if (cd "$dir" && snake --configfile configs/quick.yaml --config "${MOCK_CONFIG[@
   printf 'post:\n  bin_mm: 1.0\n' >"$TMP/post.yaml"
   (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/post.yaml" --config "${MOCK_CONFIG[@]}" -n >"$TMP/re1.txt" 2>&1) || true
   jobs=$(awk '/^job +count/{f=1;next} f&&/^total/{f=0} f&&NF==4{print $1}' "$TMP/re1.txt" | grep -v -- '---' | sort -u | tr '\n' ' ' || true)
-  [ "$jobs" = "all bench_figures figures manifest paraview post report " ] && ok "rerun after a post setting: $jobs" || fail "rerun after a post setting ran: $jobs"
+  [ "$jobs" = "all bench_figures figures manifest paraview post relaxation report " ] && ok "rerun after a post setting: $jobs" || fail "rerun after a post setting ran: $jobs"
   # one more curvature: only that case (and the sweep-level rules)
   printf 'curvatures_per_mm: [0.0, 0.05, 0.094, 0.07]\n' >"$TMP/k.yaml"
   (cd "$dir" && snake --configfile configs/quick.yaml "$TMP/k.yaml" --config "${MOCK_CONFIG[@]}" -n >"$TMP/re2.txt" 2>&1) || true
