@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "io/h5.h"
 #include "io/version.h"
@@ -39,15 +40,27 @@ Real mean_diameter(const std::vector<Real>& s, const std::vector<SectionShape>& 
   return n ? sum / n : kNaN;
 }
 
-FishMouth fish_mouth(const std::vector<Real>& s, const std::vector<SectionShape>& st, Real s_min,
-                     Real s_max, const PostSettings& ps) {
-  FishMouth f;
+/// The fish-mouth of the end and mid-section diameters (a ratio is NaN where either is).
+FishMouth fish_mouth(Real proximal, Real distal, Real mid) {
+  return FishMouth{proximal, distal, mid, proximal / mid, distal / mid};
+}
+
+/// The mid-section's mean diameter: valid stations within mid_fraction / 2 of the stent
+/// extent's centre.
+Real mid_section_diameter(const std::vector<Real>& s, const std::vector<SectionShape>& st, Real s_min,
+                          Real s_max, const PostSettings& ps) {
   const Real sc = 0.5 * (s_min + s_max);
   const Real half_mid = 0.5 * ps.mid_fraction * (s_max - s_min);
-  // End sections: the first and last end_length of the measured stent, i.e. from its
-  // outermost valid stations (the wire ends are staggered, so the extreme node can lie a
-  // millimetre or more beyond the last station that every wire spans).  Half-open
-  // (1e-9 m against rounding), so a window holds end_length / spacing stations.
+  return mean_diameter(s, st, sc - half_mid, sc + half_mid);
+}
+
+/// The end sections of end_anchor kStations (the definition until 2026-12-21): the first
+/// and last end_length of the measured stent, i.e. from its outermost valid stations (the
+/// wire ends are staggered, so the extreme node can lie a millimetre or more beyond the
+/// last station that every wire spans).  Half-open (1e-9 m against rounding), so a window
+/// holds end_length / spacing stations.  (proximal, distal) mean diameters.
+std::pair<Real, Real> station_end_diameters(const std::vector<Real>& s, const std::vector<SectionShape>& st,
+                                            const PostSettings& ps) {
   Real first = kNaN, last = kNaN;
   for (size_t k = 0; k < s.size(); ++k)
     if (st[k].valid()) {
@@ -55,12 +68,8 @@ FishMouth fish_mouth(const std::vector<Real>& s, const std::vector<SectionShape>
       last = s[k];
     }
   const Real tol = 1e-9;
-  f.proximal_diameter = mean_diameter(s, st, first, first + ps.end_length - tol);
-  f.distal_diameter = mean_diameter(s, st, last - ps.end_length + tol, last);
-  f.mid_diameter = mean_diameter(s, st, sc - half_mid, sc + half_mid);
-  f.proximal_ratio = f.proximal_diameter / f.mid_diameter;  // NaN propagates
-  f.distal_ratio = f.distal_diameter / f.mid_diameter;
-  return f;
+  return {mean_diameter(s, st, first, first + ps.end_length - tol),
+          mean_diameter(s, st, last - ps.end_length + tol, last)};
 }
 
 std::string atomic_tmp(const std::string& path) { return path + ".part"; }
@@ -269,8 +278,11 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
     fp.bin_stretch = binned_sum(fp.element_s, fr.energy_stretch, s0, w, nbins);
     fp.bin_bend = binned_sum(fp.element_s, fr.energy_bend, s0, w, nbins);
     fp.bin_twist = binned_sum(fp.element_s, fr.energy_twist, s0, w, nbins);
-    fp.fish_mouth = fish_mouth(r.station_s, fp.stations, fp.s_min, fp.s_max, ps);
-    if (ps.end_anchor == PostSettings::EndAnchor::kWireEnds) {
+    const Real mid = mid_section_diameter(r.station_s, fp.stations, fp.s_min, fp.s_max, ps);
+    if (ps.end_anchor == PostSettings::EndAnchor::kStations) {
+      const auto [prox, dist] = station_end_diameters(r.station_s, fp.stations, ps);
+      fp.fish_mouth = fish_mouth(prox, dist, mid);
+    } else {
       // The end sections' anchors: where the need-th wire begins (proximal) and where the
       // need-th wire from the other side ends (distal), i.e. from/up to where `need`
       // wires span.  Sampled off the station grid, so nothing jumps when a wire end
@@ -293,11 +305,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
         }
         return n ? sum / n : kNaN;
       };
-      FishMouth& m = fp.fish_mouth;
-      m.proximal_diameter = end_mean(fp.end_s_proximal, 1);
-      m.distal_diameter = end_mean(fp.end_s_distal, -1);
-      m.proximal_ratio = m.proximal_diameter / m.mid_diameter;  // NaN propagates
-      m.distal_ratio = m.distal_diameter / m.mid_diameter;
+      fp.fish_mouth = fish_mouth(end_mean(fp.end_s_proximal, 1), end_mean(fp.end_s_distal, -1), mid);
     }
     if (ends) fp.end_contacts = count_end_contacts(fr.position, *ends);
     fp.phi_max = kNaN;
