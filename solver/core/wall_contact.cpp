@@ -56,61 +56,69 @@ int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams&
 }
 
 void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalForces& out) {
-  scratch_.resize(4 * size_t(n_));
+  // The sums over the nodes run over fixed blocks of kSumBlock nodes, each block's sum on
+  // the thread that computed its nodes, then over the blocks in order: the same
+  // operations at any thread count, and no thread reads another's per-node records (a
+  // serial sum over the nodes made the first thread read the second's half of them every
+  // step; docs/performance.md §27).
+  const int nblocks = (n_ + kSumBlock - 1) / kSumBlock;
+  block_sums_.resize(nblocks);
   for (Entry& w : walls_) {
     const bool fric = w.params.has_friction();
     const Vec3 zero = Vec3::Zero();
 #pragma omp parallel for schedule(static) if (n_ > 2048)
-    for (int i = 0; i < n_; ++i) {
-      Real* sc = &scratch_[4 * size_t(i)];
-      sc[0] = sc[1] = sc[2] = sc[3] = 0;
-      w.fn_staged[i] = 0;
-      w.fd_staged[i] = 0;
-      w.f_staged[i].setZero();
-      if (fric) w.ft_staged[i].setZero();
-      WallSample ws;
-      const bool acts = w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws);
-      const Real delta = acts ? radius_[i] - ws.distance : -1;
-      if (!(delta > 0)) {
-        if (fric) {
-          // Leaving the wall releases the spring: its energy is lost to friction.
-          sc[2] = 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * w.xi[i].squaredNorm();
-          w.xi_staged[i].setZero();
+    for (int b = 0; b < nblocks; ++b) {
+      Sums sum;
+      for (int i = b * kSumBlock; i < std::min(n_, (b + 1) * kSumBlock); ++i) {
+        w.fn_staged[i] = 0;
+        w.fd_staged[i] = 0;
+        w.f_staged[i].setZero();
+        if (fric) w.ft_staged[i].setZero();
+        WallSample ws;
+        const bool acts = w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws);
+        const Real delta = acts ? radius_[i] - ws.distance : -1;
+        if (!(delta > 0)) {
+          if (fric) {
+            // Leaving the wall releases the spring: its energy is lost to friction.
+            sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * w.xi[i].squaredNorm();
+            w.xi_staged[i].setZero();
+          }
+          continue;
         }
-        continue;
+        const ContactCoefficients c = contact_coefficients(w.params, w.k_n[i], mass_[i], w.zeta);
+        ContactResult r;
+        const Vec3 v_rel = s.v[i] - ws.velocity;
+        contact_force(c, ws.normal, delta, v_rel, fric ? w.xi[i] : zero, fric, dt, r, ws.gradient_norm);
+        trapezoid_dissipation(ws.normal, v_rel, dt, w.fd[i], fric ? w.ft[i] : zero, r);
+        out.f[i] += r.force;
+        if (fric) {
+          w.xi_staged[i] = r.xi;
+          w.ft_staged[i] = r.f_t;
+        }
+        w.fn_staged[i] = r.f_n;
+        w.fd_staged[i] = r.f_damp;
+        w.f_staged[i] = r.force;
+        sum.elastic += r.elastic_energy;
+        sum.damping += r.damping_work;
+        sum.friction += r.friction_work;
+        sum.external += Real(0.5) * (w.f[i] + r.force).dot(ws.velocity) * dt;
+        sum.fn += r.f_n;
       }
-      const ContactCoefficients c = contact_coefficients(w.params, w.k_n[i], mass_[i], w.zeta);
-      ContactResult r;
-      const Vec3 v_rel = s.v[i] - ws.velocity;
-      contact_force(c, ws.normal, delta, v_rel, fric ? w.xi[i] : zero, fric, dt, r, ws.gradient_norm);
-      trapezoid_dissipation(ws.normal, v_rel, dt, w.fd[i], fric ? w.ft[i] : zero, r);
-      out.f[i] += r.force;
-      if (fric) {
-        w.xi_staged[i] = r.xi;
-        w.ft_staged[i] = r.f_t;
-      }
-      w.fn_staged[i] = r.f_n;
-      w.fd_staged[i] = r.f_damp;
-      w.f_staged[i] = r.force;
-      sc[0] = r.elastic_energy;
-      sc[1] = r.damping_work;
-      sc[2] = r.friction_work;
-      sc[3] = Real(0.5) * (w.f[i] + r.force).dot(ws.velocity) * dt;
+      block_sums_[b] = sum;
     }
-    Real el = 0, dd = 0, df = 0, de = 0, fn = 0;
-    for (int i = 0; i < n_; ++i) {
-      const Real* sc = &scratch_[4 * size_t(i)];
-      el += sc[0];
-      dd += sc[1];
-      df += sc[2];
-      de += sc[3];
-      fn += w.fn_staged[i];
+    Sums total;
+    for (const Sums& b : block_sums_) {
+      total.elastic += b.elastic;
+      total.damping += b.damping;
+      total.friction += b.friction;
+      total.external += b.external;
+      total.fn += b.fn;
     }
-    w.fn_sum_staged = fn;
-    w.elastic_staged = el;
-    w.d_damping = dd;
-    w.d_friction = df;
-    w.d_external = de;
+    w.fn_sum_staged = total.fn;
+    w.elastic_staged = total.elastic;
+    w.d_damping = total.damping;
+    w.d_friction = total.friction;
+    w.d_external = total.external;
     w.staged = true;
   }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <omp.h>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -12,6 +13,13 @@
 namespace braid {
 
 namespace {
+// From this many nodes on the gather runs on every thread, each over its own nodes: the
+// integrator's threshold for its node loops (Integrator::kParallelNodes), below which the
+// node loops are serial and there is no partition to follow.
+constexpr int kParallelGatherNodes = 2048;
+// From this many pairs in contact on, commit() writes the pair records in parallel.
+constexpr int kParallelCommitPairs = 1024;
+
 BroadPhaseParams broad_params(const RodModel& m, const WireContactParams& p) {
   BroadPhaseParams b;
   b.exclude_neighbours = p.exclude_neighbours;
@@ -312,23 +320,45 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     n_in += active_[k];
   }
   in_contact_.resize(n_in);
-  // Ordered gather.
+  // Ordered gather, by node range: every thread runs through the pairs in contact in
+  // increasing k and adds only to the nodes of its own range, the range the node loops'
+  // static schedule gives it (integrator, internal forces, walls).  Each node's sum is
+  // then formed in the order of the serial gather (bitwise the same at any thread
+  // count), and no thread writes forces another thread's node loops own: the serial
+  // gather wrote the second thread's half of the forces from the first thread's core,
+  // and those cache lines crossed between the cores twice per step
+  // (docs/performance.md §27).  The first thread also sums the energies, in the same order.
+  const int nn = static_cast<int>(out.f.size());
   Real el = 0, dd = 0, df = 0, dw = 0;
-  for (const int k : in_contact_) {
-    const Slot& sl = slots_[k];
-    const Vec3& F = sl.force;
-    out.f[sl.nodes[0]] += (1 - sl.s) * F;
-    out.f[sl.nodes[1]] += sl.s * F;
-    out.f[sl.nodes[2]] -= (1 - sl.t) * F;
-    out.f[sl.nodes[3]] -= sl.t * F;
-    if (sl.corrected) {
-      const Correction& co = corrections_[k];
-      for (int j = 0; j < co.n; ++j) out.f[co.node[j]] += co.f[j];
+  const int n_pairs = n_in;
+#pragma omp parallel if (nn >= kParallelGatherNodes && n_pairs > 0)
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const int q = nn / nt, r = nn % nt;  // libgomp's static split: the first r threads one more
+    const int lo = t * q + std::min(t, r), hi = lo + q + (t < r ? 1 : 0);
+    auto put = [&out, lo, hi](int i, const Vec3& v) {
+      if (i >= lo && i < hi) out.f[i] += v;
+    };
+    for (const int k : in_contact_) {
+      const Slot& sl = slots_[k];
+      const Vec3& F = sl.force;
+      put(sl.nodes[0], (1 - sl.s) * F);
+      put(sl.nodes[1], sl.s * F);
+      put(sl.nodes[2], -((1 - sl.t) * F));
+      put(sl.nodes[3], -(sl.t * F));
+      if (sl.corrected) {
+        const Correction& co = corrections_[k];
+        for (int j = 0; j < co.n; ++j) put(co.node[j], co.f[j]);
+      }
     }
-    el += sl.elastic;
-    dd += sl.damping;
-    df += sl.friction;
-    dw += sl.nonconservative_work;
+    if (t == 0)
+      for (const int k : in_contact_) {
+        const Slot& sl = slots_[k];
+        el += sl.elastic;
+        dd += sl.damping;
+        df += sl.friction;
+        dw += sl.nonconservative_work;
+      }
   }
   elastic_staged_ = el;
   d_damping_ = dd;
@@ -346,13 +376,17 @@ void WireContact::commit() {
     const std::vector<ElementPair>& pairs = bp_.pairs();
     if (pairs.size() != active_.size()) throw std::logic_error("wire contact: commit without a matching accumulate");
     std::vector<Hist>& next = next_;
-    next.clear();
+    const int n_in = static_cast<int>(in_contact_.size());
+    next.resize(n_in);
     std::fill(hist_of_.begin(), hist_of_.end(), -1);
-    for (const int k : in_contact_) {
+    // in the order of the pairs (increasing key), each record from its own slot
+#pragma omp parallel for schedule(static) if (n_in >= kParallelCommitPairs)
+    for (int j = 0; j < n_in; ++j) {
+      const int k = in_contact_[j];
       const Slot& sl = slots_[k];
-      hist_of_[k] = static_cast<int>(next.size());
-      next.push_back(
-          Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t, sl.s, sl.t, sl.g_s, sl.g_t, sl.paid});
+      hist_of_[k] = j;
+      next[j] = Hist{key(pairs[k].first, pairs[k].second), sl.xi, sl.e_t, sl.w, sl.delta, sl.f_damp, sl.f_t,
+                     sl.s, sl.t, sl.g_s, sl.g_t, sl.paid};
     }
     // Pairs that left: their friction spring's energy is dissipated (0 without friction),
     // and their weight goes to 0 at their last penetration (wire_contact.h).

@@ -364,11 +364,11 @@ TEST(WireContact, HistoryStagedKeptAndDroppedOnSeparation) {
 
 namespace {
 // Random crossing wires in a small box with some penetrations, random velocities.
-Scene jumble(unsigned seed) {
+Scene jumble(unsigned seed, int wires = 48) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<Real> u(0, 1), d(-1, 1);
   Scene sc;
-  for (int w = 0; w < 48; ++w) {
+  for (int w = 0; w < wires; ++w) {
     std::vector<Vec3> pts{Vec3(u(rng), u(rng), u(rng)) * 6e-4};
     Vec3 dir = Vec3(d(rng), d(rng), d(rng)).normalized();
     for (int i = 0; i < 12; ++i) {
@@ -420,6 +420,64 @@ TEST(WireContact, BitwiseIndependentOfThreadsAndCandidateList) {
   EXPECT_EQ(std::vector<Vec3>(a.begin(), a.end() - 1), std::vector<Vec3>(c.begin(), c.end() - 1));
   EXPECT_NE(c.back().x(), a.back().x());  // c really had a different candidate list
   EXPECT_GT(c.back().x(), 512);           // and took the threaded path
+}
+
+// From 2048 nodes on, every thread gathers the forces of its own range of nodes, each
+// running through all pairs in contact in order, and commit() writes the pair records in
+// parallel from 1024 pairs in contact on: the same sums as the serial gather, bitwise,
+// with and without the kink shares' gradient (which adds to the neighbours' nodes too).
+TEST(WireContact, ThreadedGatherIsBitwiseTheSerialOne) {
+  const int n0 = omp_get_max_threads();
+  auto run = [](int threads, bool gradient, int* nodes, size_t* in_contact, Real* boundary_force) {
+    omp_set_num_threads(threads);
+    Scene sc = jumble(7, 301);  // 3913 nodes: an odd count, unequal ranges
+    *nodes = sc.model.num_nodes();
+    // The wire of the node where two threads' ranges meet (1956 | 1957) moved to the
+    // middle of the jumble, so that both nodes are in contact.
+    const int mid = *nodes / 2;
+    for (const braid::Wire& w : sc.model.wires)
+      if (mid >= w.first_node && mid < w.first_node + w.node_count) {
+        const Vec3 shift = Vec3(3e-4, 3e-4, 3e-4) - sc.state.x[mid];
+        for (int i = w.first_node; i < w.first_node + w.node_count; ++i) sc.state.x[i] += shift;
+      }
+    WireContactParams wp;
+    wp.share_gradient = gradient;
+    WireContact wc(sc.model, wp);
+    wc.record_contacts(true);
+    NodalForces f;
+    std::vector<Vec3> all;
+    for (int s = 0; s < 5; ++s) {
+      f.reset(sc.model.num_nodes());
+      wc.accumulate(sc.model, sc.state, 1e-8, f);
+      *in_contact = wc.contacts().size();
+      wc.commit();
+      all.insert(all.end(), f.f.begin(), f.f.end());
+      for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e-8 * sc.state.v[i];
+    }
+    *boundary_force = std::min(f.f[mid].norm(), f.f[mid + 1].norm());  // last step's contact forces
+    EnergyTally t;
+    wc.add_energies(t);
+    all.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
+    all.push_back(Vec3(t.nonconservative_work, 0, 0));
+    std::vector<Real> st;
+    wc.save_state(st);
+    for (Real v : st) all.push_back(Vec3(v, 0, 0));
+    return all;
+  };
+  int nodes = 0;
+  size_t in_contact = 0;
+  Real boundary = 0;
+  const auto a = run(1, false, &nodes, &in_contact, &boundary);
+  ASSERT_GE(nodes, 2048);        // the threaded gather
+  ASSERT_GE(in_contact, 1024u);  // and the threaded commit
+  ASSERT_GT(boundary, 0);        // both nodes at the ranges' boundary are in contact
+  const auto b = run(2, false, &nodes, &in_contact, &boundary);
+  const auto ga = run(1, true, &nodes, &in_contact, &boundary);
+  const auto gb = run(2, true, &nodes, &in_contact, &boundary);
+  omp_set_num_threads(n0);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(ga, gb);
+  EXPECT_NE(a, ga);  // the gradient's corrections were gathered
 }
 
 // Friction springs are looked up by their index in the candidate list; a rebuild of the
