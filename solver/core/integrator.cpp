@@ -424,25 +424,28 @@ Real Integrator::step(Real dt_limit) {
     trial_.time = state_.time + h;
     const Real h2 = Real(0.5) * h * h;
     const Real hv = settings_.term_velocity == IntegratorSettings::TermVelocity::kMidpoint ? Real(0.5) * h : h;
+    const int nblocks = node_blocks(n);  // the threads' node ranges (node_partition.h)
 #pragma omp parallel for schedule(static) if (n >= kParallelNodes)
-    for (int i = 0; i < n; ++i) {
-      if (!fixed_x_[i]) {
-        trial_.x[i] = state_.x[i] + h * state_.v[i] + h2 * a_[i];
-        trial_.v[i] = state_.v[i] + hv * a_[i];
-      } else {
-        trial_.x[i] = state_.x[i];
-        trial_.v[i] = state_.v[i];
-      }
-      if (!fixed_r_[i]) {
-        trial_.q[i] = rotate_spatial(state_.q[i], h * state_.w[i] + h2 * alpha_[i]);
-        trial_.w[i] = state_.w[i] + hv * alpha_[i];
-      } else {
-        trial_.q[i] = state_.q[i];
-        trial_.w[i] = state_.w[i];
+    for (int b = 0; b < nblocks; ++b) {
+      for (int i = b * kNodeBlock; i < std::min(n, (b + 1) * kNodeBlock); ++i) {
+        if (!fixed_x_[i]) {
+          trial_.x[i] = state_.x[i] + h * state_.v[i] + h2 * a_[i];
+          trial_.v[i] = state_.v[i] + hv * a_[i];
+        } else {
+          trial_.x[i] = state_.x[i];
+          trial_.v[i] = state_.v[i];
+        }
+        if (!fixed_r_[i]) {
+          trial_.q[i] = rotate_spatial(state_.q[i], h * state_.w[i] + h2 * alpha_[i]);
+          trial_.w[i] = state_.w[i] + hv * alpha_[i];
+        } else {
+          trial_.q[i] = state_.q[i];
+          trial_.w[i] = state_.w[i];
+        }
       }
     }
     evaluate(trial_, h, trial_force_, trial_energies_, false, audit_on_ ? &trial_term_force_ : nullptr);
-    // One pass over the nodes, in fixed blocks of kReduceBlock: the corrector, the error
+    // One pass over the nodes, in the blocks of the predictor: the corrector, the error
     // estimate (squared: one square root, for the largest), the finiteness checks of the
     // forces and of the new state, and each node's damping work or the support work of its
     // prescribed DOFs (for an accepted step; rejections are rare).  The largest error
@@ -451,13 +454,12 @@ Real Integrator::step(Real dt_limit) {
     // bitwise reproducible.
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
     if (stretch_) solve_stretch_inertia(trial_, trial_force_.f, stretch_fm_);
-    const int nblocks = (n + kReduceBlock - 1) / kReduceBlock;
     block_.resize(nblocks);
     int bad = n, bad_force = n;
 #pragma omp parallel for schedule(static) reduction(min : bad, bad_force) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       BlockSum r;
-      for (int i = b * kReduceBlock; i < std::min(n, (b + 1) * kReduceBlock); ++i) {
+      for (int i = b * kNodeBlock; i < std::min(n, (b + 1) * kNodeBlock); ++i) {
         if (!finite(trial_force_.f[i]) || !finite(trial_force_.m[i])) bad_force = std::min(bad_force, i);
         Real e = 0;
         if (!fixed_x_[i]) {

@@ -45,6 +45,7 @@
 #include "core/energy.h"
 #include "core/force_term.h"
 #include "core/internal_forces.h"
+#include "core/node_partition.h"
 #include "core/rod_model.h"
 
 namespace braid {
@@ -260,13 +261,12 @@ class Integrator {
   ElementEnergies element_energies_, trial_energies_;
   InternalForceWorkspace workspace_;
   RodState trial_;
-  // Per-node scratch of the parallel node loops (reduced in node order afterwards).
+  // Per block of nodes (node_partition.h) in the corrector, reduced in block order afterwards.
   struct BlockSum {
     Real eta = 0;
     int worst = -1;
     Real dissipated = 0, support = 0;
   };
-  static constexpr int kReduceBlock = 256;
   std::vector<BlockSum> block_;
   /// Node loops run on several threads from this many nodes (below it the fork costs more).
   static constexpr int kParallelNodes = 2048;

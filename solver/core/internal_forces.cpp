@@ -1,5 +1,11 @@
 #include "core/internal_forces.h"
 
+#include <omp.h>
+
+#include <algorithm>
+
+#include "core/node_partition.h"
+
 namespace braid {
 
 void InternalForceWorkspace::prepare(const RodModel& model) {
@@ -13,6 +19,8 @@ void InternalForceWorkspace::prepare(const RodModel& model) {
     ++node_begin[e.nodes[1] + 1];
   }
   for (int i = 0; i < nn; ++i) node_begin[i + 1] += node_begin[i];
+  ordered = true;  // elements in order of their first node (every wire of the builders)
+  for (int e = 1; e < ne; ++e) ordered = ordered && model.elements[e].nodes[0] >= model.elements[e - 1].nodes[0];
   node_slot.assign(2 * ne, 0);
   std::vector<int> fill(node_begin.begin(), node_begin.end() - 1);
   for (int e = 0; e < ne; ++e)  // increasing e, so every node's list is sorted
@@ -38,10 +46,30 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
   const bool quad = beam_forces_quad_vectorized();
 #pragma omp parallel if (ne >= 512)
   {
+    // The threads' shares follow the node partition (node_partition.h): each node's matrix
+    // and force on the thread of its block, each element on the thread of its first node's
+    // block (groups of lanes elements: the group of its first element).
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const int lanes = quad ? 4 : 2;
+    const int ngroups = ne / lanes;
+    auto first_group = [&](int thread) {  // the first group of `thread`'s share
+      if (thread == 0) return 0;
+      if (thread == nt) return ngroups;
+      if (!w.ordered) {  // no node order to follow: the static split of the groups
+        const int q = ngroups / nt, r = ngroups % nt;
+        return thread * q + std::min(thread, r);
+      }
+      const int node = thread_nodes(nn, thread, nt).lo;
+      const Element* e = std::partition_point(el, el + ne, [node](const Element& x) { return x.nodes[0] < node; });
+      return std::min(ngroups, static_cast<int>((e - el + lanes - 1) / lanes));
+    };
+    const int g_lo = first_group(t), g_hi = first_group(t + 1);
+    const int nblocks = node_blocks(nn);
     // Each node's matrix once (an interior node is the end of two elements); the same
     // conversion the kernel would do, so the forces are bitwise those of the quaternion call.
 #pragma omp for schedule(static)
-    for (int n = 0; n < nn; ++n) R[n] = s.q[n].toRotationMatrix();
+    for (int b = 0; b < nblocks; ++b)
+      for (int n = b * kNodeBlock; n < std::min(nn, (b + 1) * kNodeBlock); ++n) R[n] = s.q[n].toRotationMatrix();
     // Four elements per kernel call with AVX, else two (the lanes of a vector register;
     // bitwise the same as one at a time), the rest of the division alone.
     auto input = [&](int e) {
@@ -49,10 +77,7 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
       const int a = E.nodes[0], b = E.nodes[1];
       return BeamPairInput{&model.sections[E.section], &E, &s.x[a], &s.x[b], &R[a], &R[b]};
     };
-    const int lanes = quad ? 4 : 2;
-    const int ngroups = ne / lanes;
-#pragma omp for schedule(static)
-    for (int g = 0; g < ngroups; ++g) {
+    for (int g = g_lo; g < g_hi; ++g) {
       const int e0 = lanes * g;
       if (quad) {
         const BeamPairInput in[4] = {input(e0), input(e0 + 1), input(e0 + 2), input(e0 + 3)};
@@ -63,36 +88,36 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
         beam_forces_pair(input(e0), input(e0 + 1), buf[e0], buf[e0 + 1]);
       }
     }
-#pragma omp single
-    for (int e = lanes * ngroups; e < ne; ++e) {
-      const BeamPairInput in = input(e);
-      beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, buf[e]);
-    }
-#pragma omp for schedule(static)
-    for (int n = 0; n < nn; ++n) {
-      Vec3 f = Vec3::Zero(), m = Vec3::Zero();
-      for (int k = w.node_begin[n]; k < w.node_begin[n + 1]; ++k) {
-        const int slot = w.node_slot[k];
-        const ElementForces& r = buf[slot >> 1];
-        if (slot & 1) {
-          f += r.f_b;
-          m += r.m_b;
-        } else {
-          f += r.f_a;
-          m += r.m_a;
-        }
+    if (t == nt - 1)
+      for (int e = lanes * ngroups; e < ne; ++e) {
+        const BeamPairInput in = input(e);
+        beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, buf[e]);
       }
-      out.f[n] = f;
-      out.m[n] = m;
-    }
-    if (energies) {
+#pragma omp barrier
 #pragma omp for schedule(static)
-      for (int e = 0; e < ne; ++e) {
+    for (int b = 0; b < nblocks; ++b)
+      for (int n = b * kNodeBlock; n < std::min(nn, (b + 1) * kNodeBlock); ++n) {
+        Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+        for (int k = w.node_begin[n]; k < w.node_begin[n + 1]; ++k) {
+          const int slot = w.node_slot[k];
+          const ElementForces& r = buf[slot >> 1];
+          if (slot & 1) {
+            f += r.f_b;
+            m += r.m_b;
+          } else {
+            f += r.f_a;
+            m += r.m_a;
+          }
+        }
+        out.f[n] = f;
+        out.m[n] = m;
+      }
+    if (energies)  // by the kernel's shares (no barrier needed before: each its own elements)
+      for (int e = lanes * g_lo; e < (t == nt - 1 ? ne : lanes * g_hi); ++e) {
         energies->stretch[e] = buf[e].stretch;
         energies->bend[e] = buf[e].bend;
         energies->twist[e] = buf[e].twist;
       }
-    }
   }
 }
 

@@ -2,7 +2,8 @@
 // the corotational element kernel (beam_element.h).
 //
 // Threading: elements are evaluated in parallel (OpenMP) into a per-element buffer, then
-// each node gathers its element ends in increasing element order.  There are no atomics
+// each node gathers its element ends in increasing element order; nodes and elements go
+// to the threads by the node partition of node_partition.h.  There are no atomics
 // and no reductions across threads, so the result is bitwise identical for any thread
 // count.
 #pragma once
@@ -27,6 +28,7 @@ struct InternalForceWorkspace {
   std::vector<int> node_begin;         ///< #N+1 offsets into node_slot
   std::vector<int> node_slot;          ///< 2 e + end, increasing e for every node
   std::vector<Mat3> rotation;          ///< #N: every node's triad as a matrix, per call
+  bool ordered = true;                 ///< elements in nondecreasing order of their first node
   void prepare(const RodModel& model);
 };
 

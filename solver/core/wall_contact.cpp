@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/node_partition.h"
 
 namespace braid {
 
@@ -56,12 +57,11 @@ int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams&
 }
 
 void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalForces& out) {
-  // The sums over the nodes run over fixed blocks of kSumBlock nodes, each block's sum on
-  // the thread that computed its nodes, then over the blocks in order: the same
-  // operations at any thread count, and no thread reads another's per-node records (a
-  // serial sum over the nodes made the first thread read the second's half of them every
-  // step; docs/performance.md §27).
-  const int nblocks = (n_ + kSumBlock - 1) / kSumBlock;
+  // Over the blocks of the node partition (node_partition.h): each block's sums on the
+  // thread that computed its nodes, then over the blocks in order (the same operations at
+  // any thread count; no thread reads another's per-node records: a serial sum over the
+  // nodes made the first thread read the second's half of them every step).
+  const int nblocks = node_blocks(n_);
   block_sums_.resize(nblocks);
   for (Entry& w : walls_) {
     const bool fric = w.params.has_friction();
@@ -69,7 +69,7 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
 #pragma omp parallel for schedule(static) if (n_ > 2048)
     for (int b = 0; b < nblocks; ++b) {
       Sums sum;
-      for (int i = b * kSumBlock; i < std::min(n_, (b + 1) * kSumBlock); ++i) {
+      for (int i = b * kNodeBlock; i < std::min(n_, (b + 1) * kNodeBlock); ++i) {
         w.fn_staged[i] = 0;
         w.fd_staged[i] = 0;
         w.f_staged[i].setZero();

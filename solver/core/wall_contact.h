@@ -67,7 +67,7 @@ class WallContact : public ForceTerm {
     std::vector<Real> fd, fd_staged;       // [N]
     std::vector<Vec3> ft, ft_staged;       // [N] (friction only)
     std::vector<Vec3> f, f_staged;         // [N]
-    Real fn_sum_staged = 0;                // their sum (in blocks of nodes, accumulate()) [N]
+    Real fn_sum_staged = 0;                // their sum (over the node blocks, accumulate()) [N]
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;
     Real d_damping = 0, d_friction = 0, d_external = 0, elastic_staged = 0;
@@ -83,7 +83,6 @@ class WallContact : public ForceTerm {
   struct Sums {
     Real elastic = 0, damping = 0, friction = 0, external = 0, fn = 0;
   };
-  static constexpr int kSumBlock = 256;
   std::vector<Sums> block_sums_;
 };
 

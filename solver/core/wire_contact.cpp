@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/node_partition.h"
 #include "core/segment_distance.h"
 #include "core/walls.h"
 
@@ -321,21 +322,18 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   }
   in_contact_.resize(n_in);
   // Ordered gather, by node range: every thread runs through the pairs in contact in
-  // increasing k and adds only to the nodes of its own range, the range the node loops'
-  // static schedule gives it (integrator, internal forces, walls).  Each node's sum is
-  // then formed in the order of the serial gather (bitwise the same at any thread
-  // count), and no thread writes forces another thread's node loops own: the serial
-  // gather wrote the second thread's half of the forces from the first thread's core,
-  // and those cache lines crossed between the cores twice per step
-  // (docs/performance.md §27).  The first thread also sums the energies, in the same order.
+  // increasing k and adds only to the nodes of its own range (node_partition.h).  Each
+  // node's sum is then formed in the order of the serial gather (bitwise the same at any
+  // thread count), and no thread writes forces of another thread's nodes: the serial
+  // gather wrote the second thread's half of the forces from the first thread's core.
+  // The first thread also sums the energies, in the same order.
   const int nn = static_cast<int>(out.f.size());
   Real el = 0, dd = 0, df = 0, dw = 0;
   const int n_pairs = n_in;
 #pragma omp parallel if (nn >= kParallelGatherNodes && n_pairs > 0)
   {
-    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-    const int q = nn / nt, r = nn % nt;  // libgomp's static split: the first r threads one more
-    const int lo = t * q + std::min(t, r), hi = lo + q + (t < r ? 1 : 0);
+    const NodeRange own = thread_nodes(nn, omp_get_thread_num(), omp_get_num_threads());
+    const int lo = own.lo, hi = own.hi, t = omp_get_thread_num();
     auto put = [&out, lo, hi](int i, const Vec3& v) {
       if (i >= lo && i < hi) out.f[i] += v;
     };
