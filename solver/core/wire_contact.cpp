@@ -187,7 +187,10 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   active_.resize(P);
   const Real ps = p_.parallel_sin;
   const Real min_sin = std::max(2 * ps, Real(0.1));  // a share's neighbour pair is a crossing (the gradient's guard)
-#pragma omp parallel for schedule(dynamic, 64) if (P > 512)
+  // A contiguous range of the candidates per thread (static): with the node partition,
+  // 4-10 % less time per step on two threads than a dynamic schedule's chunks wherever
+  // they fall (docs/performance.md §27); the results do not depend on the schedule.
+#pragma omp parallel for schedule(static) if (P > 512)
   for (int k = 0; k < P; ++k) {
     active_[k] = 0;
     const int a = pairs[k].first, b = pairs[k].second;
