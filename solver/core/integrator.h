@@ -30,9 +30,10 @@
 // reactions do external work  -1/2 (F_n + F_n+1) . dx  (and moments . dtheta).
 //
 // Threading: internal_forces() (deterministic), the force terms, and the node loops here
-// from kParallelNodes nodes on.  Every sum over nodes runs over fixed blocks of nodes and
-// then the blocks in order, so runs are bitwise reproducible for any thread count when
-// the terms are.
+// from kParallelNodes nodes on, over the blocks of node_partition.h (the partition the
+// internal forces and the contacts follow too).  Every sum over nodes runs over those
+// fixed blocks and then the blocks in order, so runs are bitwise reproducible for any
+// thread count when the terms are.
 #pragma once
 
 #include <cmath>

@@ -4,11 +4,12 @@
 // split as OpenMP's static schedule splits a loop over them (libgomp: the first
 // nblocks % T threads get one block more).  Every per-node loop of a step follows this
 // partition (the integrator's predictor and corrector, the internal forces' node loops and
-// their elements, the walls, the wire-contact gather), so that a node's data stays in the
-// cache of the core that wrote it from the predictor to the corrector: on this machine a
-// cache line that moves between the two cores costs more than the arithmetic on it
-// (docs/performance.md §27).  Sums over nodes are formed per block and then over the
-// blocks in order: the same operations at any thread count.
+// their elements, the walls, the broad phase's motion check, the wire-contact gather), so
+// that a node's data stays in the cache of the core that wrote it from the predictor to
+// the corrector: in this machine's slow periods a cache line that moves between the two
+// cores costs more than the arithmetic on it (docs/performance.md §27).  Sums over nodes
+// are formed per block and then over the blocks in order: the same operations at any
+// thread count.
 #pragma once
 
 #include <algorithm>
