@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <omp.h>
 #include <stdexcept>
+
+#include <omp.h>
 
 #include "core/errors.h"
 #include "core/node_partition.h"
@@ -332,8 +333,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   // The first thread also sums the energies, in the same order.
   const int nn = static_cast<int>(out.f.size());
   Real el = 0, dd = 0, df = 0, dw = 0;
-  const int n_pairs = n_in;
-#pragma omp parallel if (nn >= kParallelGatherNodes && n_pairs > 0)
+#pragma omp parallel if (nn >= kParallelGatherNodes && n_in > 0)
   {
     const NodeRange own = thread_nodes(nn, omp_get_thread_num(), omp_get_num_threads());
     const int lo = own.lo, hi = own.hi, t = omp_get_thread_num();
