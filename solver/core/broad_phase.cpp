@@ -52,17 +52,20 @@ bool BroadPhase::update(const std::vector<Vec3>& x) {
   const int n = static_cast<int>(x.size());
   const int nblocks = node_blocks(n);  // the threads' node ranges (node_partition.h)
   if (inner_) {
-#pragma omp parallel for schedule(static) reduction(max : m2, f2) if (n >= 2048)
-    for (int b = 0; b < nblocks; ++b)
-      for (int i = b * kNodeBlock; i < std::min(n, (b + 1) * kNodeBlock); ++i) {
+#pragma omp parallel for schedule(static) reduction(max : m2, f2) if (n >= kParallelNodes)
+    for (int b = 0; b < nblocks; ++b) {
+      const NodeRange nodes = block_nodes(n, b);
+      for (int i = nodes.lo; i < nodes.hi; ++i) {
         m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
         f2 = std::max(f2, (x[i] - x_filter_[i]).squaredNorm());
       }
+    }
   } else {
-#pragma omp parallel for schedule(static) reduction(max : m2) if (n >= 2048)
-    for (int b = 0; b < nblocks; ++b)
-      for (int i = b * kNodeBlock; i < std::min(n, (b + 1) * kNodeBlock); ++i)
-        m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+#pragma omp parallel for schedule(static) reduction(max : m2) if (n >= kParallelNodes)
+    for (int b = 0; b < nblocks; ++b) {
+      const NodeRange nodes = block_nodes(n, b);
+      for (int i = nodes.lo; i < nodes.hi; ++i) m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+    }
   }
   last_max_disp_ = std::sqrt(m2);
   if (last_max_disp_ > 0.5 * params_.skin) {

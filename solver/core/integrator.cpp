@@ -427,7 +427,8 @@ Real Integrator::step(Real dt_limit) {
     const int nblocks = node_blocks(n);  // the threads' node ranges (node_partition.h)
 #pragma omp parallel for schedule(static) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
-      for (int i = b * kNodeBlock; i < std::min(n, (b + 1) * kNodeBlock); ++i) {
+      const NodeRange nodes = block_nodes(n, b);
+      for (int i = nodes.lo; i < nodes.hi; ++i) {
         if (!fixed_x_[i]) {
           trial_.x[i] = state_.x[i] + h * state_.v[i] + h2 * a_[i];
           trial_.v[i] = state_.v[i] + hv * a_[i];
@@ -459,7 +460,8 @@ Real Integrator::step(Real dt_limit) {
 #pragma omp parallel for schedule(static) reduction(min : bad, bad_force) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       BlockSum r;
-      for (int i = b * kNodeBlock; i < std::min(n, (b + 1) * kNodeBlock); ++i) {
+      const NodeRange nodes = block_nodes(n, b);
+      for (int i = nodes.lo; i < nodes.hi; ++i) {
         if (!finite(trial_force_.f[i]) || !finite(trial_force_.m[i])) bad_force = std::min(bad_force, i);
         Real e = 0;
         if (!fixed_x_[i]) {

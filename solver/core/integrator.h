@@ -30,7 +30,7 @@
 // reactions do external work  -1/2 (F_n + F_n+1) . dx  (and moments . dtheta).
 //
 // Threading: internal_forces() (deterministic), the force terms, and the node loops here
-// from kParallelNodes nodes on, over the blocks of node_partition.h (the partition the
+// from kParallelNodes (node_partition.h) nodes on, over the blocks of node_partition.h (the partition the
 // internal forces and the contacts follow too).  Every sum over nodes runs over those
 // fixed blocks and then the blocks in order, so runs are bitwise reproducible for any
 // thread count when the terms are.
@@ -269,8 +269,6 @@ class Integrator {
     Real dissipated = 0, support = 0;
   };
   std::vector<BlockSum> block_;
-  /// Node loops run on several threads from this many nodes (below it the fork costs more).
-  static constexpr int kParallelNodes = 2048;
   Real dt_ = 0, dt_stable_ = 0;
   Real damping_dissipated_ = 0, support_work_ = 0;
   long steps_ = 0, rejected_ = 0;

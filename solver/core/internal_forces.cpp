@@ -68,8 +68,10 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
     // Each node's matrix once (an interior node is the end of two elements); the same
     // conversion the kernel would do, so the forces are bitwise those of the quaternion call.
 #pragma omp for schedule(static)
-    for (int b = 0; b < nblocks; ++b)
-      for (int n = b * kNodeBlock; n < std::min(nn, (b + 1) * kNodeBlock); ++n) R[n] = s.q[n].toRotationMatrix();
+    for (int b = 0; b < nblocks; ++b) {
+      const NodeRange nodes = block_nodes(nn, b);
+      for (int n = nodes.lo; n < nodes.hi; ++n) R[n] = s.q[n].toRotationMatrix();
+    }
     // Four elements per kernel call with AVX, else two (the lanes of a vector register;
     // bitwise the same as one at a time), the rest of the division alone.
     auto input = [&](int e) {
@@ -95,8 +97,9 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
       }
 #pragma omp barrier
 #pragma omp for schedule(static)
-    for (int b = 0; b < nblocks; ++b)
-      for (int n = b * kNodeBlock; n < std::min(nn, (b + 1) * kNodeBlock); ++n) {
+    for (int b = 0; b < nblocks; ++b) {
+      const NodeRange nodes = block_nodes(nn, b);
+      for (int n = nodes.lo; n < nodes.hi; ++n) {
         Vec3 f = Vec3::Zero(), m = Vec3::Zero();
         for (int k = w.node_begin[n]; k < w.node_begin[n + 1]; ++k) {
           const int slot = w.node_slot[k];
@@ -112,6 +115,7 @@ void internal_forces(const RodModel& model, const RodState& s, NodalForces& out,
         out.f[n] = f;
         out.m[n] = m;
       }
+    }
     if (energies)  // by the kernel's shares (no barrier needed before: each its own elements)
       for (int e = lanes * g_lo; e < (t == nt - 1 ? ne : lanes * g_hi); ++e) {
         energies->stretch[e] = buf[e].stretch;

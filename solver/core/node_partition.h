@@ -18,11 +18,18 @@ namespace braid {
 
 constexpr int kNodeBlock = 32;
 
+/// The per-node loops run on several threads from this many nodes on (below it the fork
+/// costs more than it saves); the partition matters only then.
+constexpr int kParallelNodes = 2048;
+
 inline int node_blocks(int n) { return (n + kNodeBlock - 1) / kNodeBlock; }
 
 struct NodeRange {
   int lo = 0, hi = 0;  ///< [lo, hi)
 };
+
+/// The nodes of block b of n nodes.
+inline NodeRange block_nodes(int n, int b) { return {b * kNodeBlock, std::min(n, (b + 1) * kNodeBlock)}; }
 
 /// The nodes of thread t of nt: the blocks a schedule(static) loop over node_blocks(n)
 /// gives that thread.

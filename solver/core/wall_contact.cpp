@@ -66,10 +66,11 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
   for (Entry& w : walls_) {
     const bool fric = w.params.has_friction();
     const Vec3 zero = Vec3::Zero();
-#pragma omp parallel for schedule(static) if (n_ > 2048)
+#pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       Sums sum;
-      for (int i = b * kNodeBlock; i < std::min(n_, (b + 1) * kNodeBlock); ++i) {
+      const NodeRange nodes = block_nodes(n_, b);
+      for (int i = nodes.lo; i < nodes.hi; ++i) {
         w.fn_staged[i] = 0;
         w.fd_staged[i] = 0;
         w.f_staged[i].setZero();

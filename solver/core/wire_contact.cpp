@@ -15,10 +15,6 @@
 namespace braid {
 
 namespace {
-// From this many nodes on the gather runs on every thread, each over its own nodes: the
-// integrator's threshold for its node loops (Integrator::kParallelNodes), below which the
-// node loops are serial and there is no partition to follow.
-constexpr int kParallelGatherNodes = 2048;
 // From this many pairs in contact on, commit() writes the pair records in parallel.
 constexpr int kParallelCommitPairs = 1024;
 
@@ -333,7 +329,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   // The first thread also sums the energies, in the same order.
   const int nn = static_cast<int>(out.f.size());
   Real el = 0, dd = 0, df = 0, dw = 0;
-#pragma omp parallel if (nn >= kParallelGatherNodes && n_in > 0)
+#pragma omp parallel if (nn >= kParallelNodes && n_in > 0)  // the node loops' threshold
   {
     const NodeRange own = thread_nodes(nn, omp_get_thread_num(), omp_get_num_threads());
     const int lo = own.lo, hi = own.hi, t = omp_get_thread_num();
