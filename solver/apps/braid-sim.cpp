@@ -11,7 +11,8 @@
 //                      moment vs curvature (docs/bench_tests.md)
 // Output: the simulation HDF5 of docs/formats.md (a bench HDF5 plus CSV for bench
 // scenes), written as <out>.part and renamed.  Deployment and bench scenes checkpoint to
-// <out>.ckpt; --restart continues from it.
+// <out>.ckpt; --restart continues from it, --resume continues from it if it was written
+// for the same inputs (else moves it to <out>.ckpt.stale and starts from the beginning).
 //
 //   braid-sim configs/verification/end_moment.yaml -o results/verification/end_moment.h5
 //   braid-sim configs/verification/helix_relax.yaml -o /tmp/helix.h5 --threads 2
@@ -43,7 +44,7 @@ const char* kExamples =
 
 struct Options {
   std::string stent, artery, sdf;
-  bool restart = false;
+  bool restart = false, resume = false;
   long stop_after = 0;
   bool crimp_only = false;
   std::string from_crimp;
@@ -59,10 +60,11 @@ std::string file_text(const std::string& path) {
 // scene: rods
 int run_rods(const braid::Config& cfg, const braid::Cli& cli, const Options& opt) {
   using namespace braid;
-  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.stop_after ||
-      opt.crimp_only || !opt.from_crimp.empty())
+  if (!opt.stent.empty() || !opt.artery.empty() || !opt.sdf.empty() || opt.restart || opt.resume ||
+      opt.stop_after || opt.crimp_only || !opt.from_crimp.empty())
     throw InputError(
-        "--stent/--artery/--sdf/--restart/--stop-after-steps/--crimp-only/--from-crimp do not apply to 'scene: rods'");
+        "--stent/--artery/--sdf/--restart/--resume/--stop-after-steps/--crimp-only/--from-crimp do not apply to "
+        "'scene: rods'");
   // 1. build the scene (strict config), 2. print the effective parameters
   RodScene scene = read_rod_scene(cfg);
   if (!cli.quiet) std::cout << describe(scene) << std::flush;
@@ -97,7 +99,12 @@ int main(int argc, char** argv) {
   cli.app.add_option("--stent", opt.stent, "stent HDF5 (overrides the scene's)");
   cli.app.add_option("--artery", opt.artery, "artery HDF5 (overrides the scene's)");
   cli.app.add_option("--sdf", opt.sdf, "SDF grid HDF5 (overrides the scene's)");
-  cli.app.add_flag("--restart", opt.restart, "continue from the checkpoint next to the output (<out>.ckpt)");
+  auto* restart = cli.app.add_flag("--restart", opt.restart,
+                                   "continue from the checkpoint next to the output (<out>.ckpt)");
+  cli.app.add_flag("--resume", opt.resume,
+                   "continue from <out>.ckpt if it was written for these inputs; else run from the start "
+                   "(a checkpoint of other inputs is moved to <out>.ckpt.stale, with a warning)")
+      ->excludes(restart);
   cli.app.add_option("--stop-after-steps", opt.stop_after, "fault injection: checkpoint and stop (exit 1) after N steps");
   auto* crimp_only = cli.app.add_flag(
       "--crimp-only", opt.crimp_only,
@@ -113,6 +120,7 @@ int main(int argc, char** argv) {
     braid::RunOptions o;
     o.output = cli.output;
     o.restart = opt.restart;
+    o.resume = opt.resume;
     o.quiet = cli.quiet;
     o.stop_after_steps = opt.stop_after;
     o.crimp_only = opt.crimp_only;

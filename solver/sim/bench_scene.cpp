@@ -266,8 +266,9 @@ class BenchRun {
   std::function<void(const H5Reader&)> load;      ///< ... and back
   RunInputs inputs;                               ///< what the run reads (checked on restart)
 
-  /// Catch SIGINT/SIGTERM; with --restart, load the checkpoint.  Call once the scene,
-  /// its targets and its output are set up.
+  /// Catch SIGINT/SIGTERM; with --restart (or --resume and a checkpoint of these
+  /// inputs), load the checkpoint.  Call once the scene, its targets and its output are
+  /// set up.
   void start();
   /// March through the targets not reached yet; false if stopped by a signal or
   /// --stop-after-steps (checkpoint written, message printed).  An instability is
@@ -303,7 +304,7 @@ void BenchRun::save_checkpoint() {
 
 void BenchRun::start() {
   catch_stop_signals();
-  if (!opt_.restart) return;
+  if (!control_.resume_from_checkpoint(inputs)) return;
   control_.require_checkpoint();
   H5Reader r(control_.checkpoint());
   r.expect_kind("checkpoint");

@@ -1,6 +1,7 @@
 #include "sim/checkpoint.h"
 
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -33,6 +34,26 @@ double RunControl::wall() const { return wall_before + elapsed(); }
 
 void RunControl::require_checkpoint() const {
   if (!std::ifstream(checkpoint_)) throw InputError(checkpoint_ + ": no checkpoint to restart from");
+}
+
+bool RunControl::resume_from_checkpoint(const RunInputs& inputs) const {
+  if (opt_.restart) return true;
+  if (!opt_.resume || !std::ifstream(checkpoint_)) return false;
+  std::vector<std::string> changed;
+  {
+    H5Reader r(checkpoint_);  // closed before the rename
+    r.expect_kind("checkpoint");
+    if (!r.has_attr("/", "inputs")) return true;
+    changed = inputs.changed_since(r.attr_string("/", "inputs"));
+  }
+  if (changed.empty()) return true;
+  const std::string stale = checkpoint_ + ".stale";
+  std::remove(stale.c_str());
+  if (std::rename(checkpoint_.c_str(), stale.c_str()) != 0)
+    throw RuntimeError(checkpoint_ + ": cannot move the checkpoint of other inputs to " + stale);
+  std::cerr << "braid-sim: warning: " << checkpoint_ << " was written for other inputs (changed since: "
+            << inputs.describe(changed) << "); moved to " << stale << ", running from the start\n";
+  return false;
 }
 
 std::string RunControl::stop_reason(long steps) const {

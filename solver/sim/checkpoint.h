@@ -19,12 +19,16 @@ namespace braid {
 
 class H5Reader;
 class H5Writer;
+class RunInputs;
 
 /// How braid-sim runs a checkpointing scene (from the command line).
 struct RunOptions {
   std::string output;           ///< result file
   std::string checkpoint;       ///< checkpoint file ("" = output + ".ckpt")
   bool restart = false;         ///< continue from the checkpoint
+  /// Continue from the checkpoint if there is one written for this run's inputs; one
+  /// written for other inputs is moved aside (RunControl::resume_from_checkpoint).
+  bool resume = false;
   bool quiet = false;
   /// Fault injection (tests): behave as if interrupted once this many steps are done.
   long stop_after_steps = 0;
@@ -47,6 +51,13 @@ class RunControl {
   const std::string& checkpoint() const { return checkpoint_; }
   /// InputError unless there is a checkpoint to restart from.
   void require_checkpoint() const;
+  /// Whether the run continues from its checkpoint: with --restart always (the checks
+  /// of the restart follow), with --resume if the checkpoint exists and was written for
+  /// `inputs` (a checkpoint without that record counts as theirs, as on --restart).  A
+  /// checkpoint of other inputs is renamed to <checkpoint>.stale (replacing an older one),
+  /// with a warning naming what changed, and the run starts from the beginning; an
+  /// unreadable one is an error, not stale.
+  bool resume_from_checkpoint(const RunInputs& inputs) const;
   /// After a step: why the run must stop now ("--stop-after-steps", "signal 15"), or "".
   std::string stop_reason(long steps) const;
   /// The periodic checkpoint is due.

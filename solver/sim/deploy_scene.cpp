@@ -742,7 +742,7 @@ int Deployment::run() {
               << " nodes, " << model_.num_elements() << " elements; element stability bound "
               << integ_->stable_dt() << " s\n";
   }
-  if (o_.restart) {
+  if (control_->resume_from_checkpoint(inputs_)) {
     control_->require_checkpoint();
     load_state(control_->checkpoint(), "checkpoint");
     if (!o_.quiet)

@@ -329,7 +329,8 @@ TEST_F(BenchCli, RadialForceStopsAndRestartsBitwise) {
 
 // A checkpoint belongs to the inputs that wrote it: after the scene was edited, or the
 // stent regenerated, a restart exits 2 naming the checkpoint and what changed, writes no
-// output and keeps the checkpoint; with the inputs restored it continues.
+// output and keeps the checkpoint; with the inputs restored it continues.  --resume sets
+// such a checkpoint aside and runs from the start.
 TEST_F(BenchCli, RestartRefusesACheckpointOfOtherInputs) {
   make_stent();
   const std::string sc = short_radial();
@@ -362,6 +363,19 @@ TEST_F(BenchCli, RestartRefusesACheckpointOfOtherInputs) {
   const auto restored = run(kBin + "/braid-sim " + sc + " -o " + at("r.h5") + " -q --threads 1 --restart");
   EXPECT_EQ(restored.code, 0) << restored.err;
   EXPECT_TRUE(fs::exists(at("r.h5")));
+  // --resume (the workflow's): a checkpoint of the edited scene's predecessor is moved to
+  // <out>.ckpt.stale with a warning (even with -q) and the test runs from the start, to
+  // the same file as a fresh run of the edited scene
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("s.h5") + " -q --threads 1 --stop-after-steps 200").code, 1);
+  write("short_rf.yaml", original + "contact: {cylinder: {mu_stick: 0.2}}\n");
+  const auto resumed = run(kBin + "/braid-sim " + sc + " -o " + at("s.h5") + " -q --threads 1 --resume");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("s.h5.ckpt was written for other inputs (changed since: scene); moved to"),
+            std::string::npos) << resumed.err;
+  EXPECT_TRUE(fs::exists(at("s.h5.ckpt.stale")));
+  EXPECT_FALSE(fs::exists(at("s.h5.ckpt")));
+  ASSERT_EQ(run(kBin + "/braid-sim " + sc + " -o " + at("t.h5") + " -q --threads 1").code, 0);
+  expect_same_bench(at("t.h5"), at("s.h5"), {"settled_length", "settled_mean_diameter"});
 }
 
 TEST_F(BenchCli, FlexuralStopsAndRestartsBitwise) {

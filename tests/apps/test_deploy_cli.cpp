@@ -2,7 +2,8 @@
 // scaled) in a straight artery: the crimped stent lies inside the catheter, the released
 // stent expands towards the wall, stored energy falls during release, a run stopped
 // mid-way and restarted from its checkpoint ends bitwise identical to an uninterrupted
-// run (and refuses a checkpoint once the scene was edited), a crimp shared by two
+// run (and refuses a checkpoint once the scene was edited; --resume sets it aside and
+// starts again), a crimp shared by two
 // curvatures gives each the run it would have had alone, the damping multiplies the
 // masses the scene says (scaled, real or modal; the relaxation's own), a catheter that
 // still touches nodes when its withdrawal ends is reported, and bad scenes exit 2 naming
@@ -37,12 +38,13 @@ class DeployCli : public braid_test::ScratchTest {
                   at("artery.stl")).code, 0);
     ASSERT_EQ(run(kBin + "/braid-sdf " + at("artery.h5") + " -o " + at("sdf.h5") + " --cell-mm 0.5").code, 0);
   }
-  // `extra`: more top-level keys; `procedure`: more procedure keys (", key: value").
+  // `extra`: more top-level keys; `procedure`: more procedure keys (", key: value");
+  // `catheter`: more catheter keys (", key: value").
   std::string scene(const std::string& extra = "", const std::string& procedure = "",
-                    const std::string& solver = "mass_scaling: 1000") {
+                    const std::string& solver = "mass_scaling: 1000", const std::string& catheter = "") {
     return write("scene.yaml", std::string(
                  "scene: deployment\nstent: stent.h5\nartery: artery.h5\nsdf: sdf.h5\n"
-                 "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7}\n"
+                 "catheter: {initial_diameter_mm: 5.0, crimped_diameter_mm: 0.7" + catheter + "}\n"
                  "procedure: {crimp_duration_s: 0.01, bend_duration_s: 0.002, deploy_duration_s: 0.015, "
                  "relax_max_s: 0.005" + procedure + "}\n"
                  "solver: {" + solver + "}\n") +
@@ -124,6 +126,54 @@ TEST_F(DeployCli, CrimpsDeploysAndRestartsBitwise) {
     EXPECT_EQ(r.doubles("/frames/" + f + "/energy_bend"), s.doubles("/frames/" + f + "/energy_bend")) << f;
   }
   EXPECT_EQ(r.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
+}
+
+// --resume (what the workflow passes): without a checkpoint a run from the start; with a
+// checkpoint of the same inputs a restart (bitwise); with one of other inputs (the scene
+// edited) the checkpoint is moved to <out>.ckpt.stale with a warning and the run starts
+// from the beginning, bitwise a fresh run of the edited scene.
+TEST_F(DeployCli, ResumeContinuesItsOwnCheckpointAndSetsAsideAStaleOne) {
+  make_inputs();
+  const std::string sc = scene();
+  auto state = [this](const std::string& file) { return braid::H5Reader(at(file)).doubles("/integrator"); };
+  const std::string sim = kBin + "/braid-sim " + sc + " --threads 1 ";
+  // reference checkpoints: fresh runs stopped after 2,000 and 4,000 steps
+  ASSERT_EQ(run(sim + "-o " + at("ref2.h5") + " --stop-after-steps 2000").code, 1);
+  ASSERT_EQ(run(sim + "-o " + at("ref4.h5") + " --stop-after-steps 4000").code, 1);
+  // no checkpoint: --resume runs from the start
+  const auto fresh = run(sim + "-o " + at("a.h5") + " --resume --stop-after-steps 2000");
+  ASSERT_EQ(fresh.code, 1) << fresh.err;
+  EXPECT_EQ(fresh.err.find("restarted from"), std::string::npos) << fresh.err;
+  EXPECT_EQ(state("a.h5.ckpt"), state("ref2.h5.ckpt"));
+  // its own checkpoint: continued
+  const auto own = run(sim + "-o " + at("a.h5") + " --resume --stop-after-steps 4000");
+  ASSERT_EQ(own.code, 1) << own.err;
+  EXPECT_NE(own.err.find("restarted from " + at("a.h5.ckpt")), std::string::npos) << own.err;
+  const std::vector<double> at4 = state("a.h5.ckpt");
+  EXPECT_EQ(at4, state("ref4.h5.ckpt"));
+  EXPECT_FALSE(braid_test::fs::exists(at("a.h5.ckpt.stale")));
+  // the scene edited: --restart refuses, --resume sets the checkpoint aside and starts again
+  const std::string edited = scene("contact: {catheter: {mu_stick: 0.05}}\n");
+  ASSERT_EQ(edited, sc);
+  ASSERT_EQ(run(sim + "-o " + at("b.h5") + " --stop-after-steps 2000").code, 1);  // the edited scene, fresh
+  EXPECT_EQ(run(sim + "-o " + at("a.h5") + " --restart --stop-after-steps 6000").code, 2);
+  const auto stale = run(sim + "-o " + at("a.h5") + " --resume --stop-after-steps 2000");
+  ASSERT_EQ(stale.code, 1) << stale.err;
+  EXPECT_NE(stale.err.find("warning: " + at("a.h5.ckpt") + " was written for other inputs (changed since: scene"),
+            std::string::npos) << stale.err;
+  EXPECT_NE(stale.err.find("moved to " + at("a.h5.ckpt.stale") + ", running from the start"), std::string::npos)
+      << stale.err;
+  ASSERT_TRUE(braid_test::fs::exists(at("a.h5.ckpt.stale")));
+  EXPECT_EQ(state("a.h5.ckpt.stale"), at4);  // the old run's checkpoint, kept
+  EXPECT_EQ(state("a.h5.ckpt"), state("b.h5.ckpt"));
+  EXPECT_NE(state("a.h5.ckpt"), state("ref2.h5.ckpt"));  // the edit matters within 2,000 steps
+  // to the end: the output is complete and the checkpoint gone
+  const auto end = run(sim + "-o " + at("a.h5") + " --resume");
+  ASSERT_EQ(end.code, 0) << end.err;
+  EXPECT_TRUE(braid_test::fs::exists(at("a.h5")));
+  EXPECT_FALSE(braid_test::fs::exists(at("a.h5.ckpt")));
+  // --restart and --resume together: a usage error
+  EXPECT_EQ(run(sim + "-o " + at("c.h5") + " --restart --resume").code, 2);
 }
 
 // The crimp does not depend on the artery's curvature (the straight catheter is anchored

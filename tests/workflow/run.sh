@@ -144,7 +144,8 @@ study_dry() {
 }
 study_dry work-precision configs/bench/work_precision_quick.yaml summaries sim 21 \
   'k0p094_sdf2/sdf.h5 --cell-mm 2.0' 'k0p094_ref/sdf.h5 --cell-mm 0.5' 'k0p094_default/sdf.h5 --cell-mm 1.0'
-study_dry design-study configs/design/braid_quick.yaml "" bench_test 12   # 6 stents x 2
+study_dry design-study configs/design/braid_quick.yaml "" bench_test 12 \
+  '--resume > '   # 6 stents x 2; a killed job's checkpoint is continued or set aside (--resume)
 study_dry flattening-study configs/studies/flattening_quick.yaml "" sim 6
 study_dry step-sensitivity configs/studies/step_sensitivity_quick.yaml summaries sim 12
 study_dry pusher-study configs/studies/pusher_quick.yaml summaries sim 26 'k0_ref_ms1/sdf.h5 --cell-mm 0.5' \
@@ -156,7 +157,7 @@ study_dry pusher-paper-study configs/studies/pusher_paper.yaml summaries sim 40 
   'k0_ms10sdf0p5/sdf.h5 --cell-mm 0.5' 'k0_ms1sdf0p5/sdf.h5 --cell-mm 0.5' 'k0p094_sf0p81sdf0p5/sdf.h5 --cell-mm 0.5' \
   'k0_ms1sf0p79sdf0p5/sdf.h5 --cell-mm 0.5' 'k0_ms1sf0p81mu0p4sdf0p5/sdf.h5 --cell-mm 0.5' \
   '--stent results/pusher_paper/stents/paper/stent.h5 --contact-end-mm 1.0' \
-  'stents/paper_el02/stent.h5'
+  'stents/paper_el02/stent.h5' '--resume $crimp > ' '--crimp-only'
 
 # The Makefile's study targets as written: every snakemake command line of each one parses
 # and builds its DAG (dry, with the stand-in stages; PY=true skips the analysis commands).

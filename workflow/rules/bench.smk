@@ -22,11 +22,10 @@ rule bench_test:
         f"{LOGS}/bench/{{stent}}_{{test}}.log",
     benchmark:
         f"{OUT}/benchmarks/bench/{{stent}}_{{test}}.tsv"
-    # A killed run continues from its checkpoint, as rule sim does.
+    # A killed run continues from its checkpoint, as rule sim does (--resume).
     shell:
-        "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
         "{params.omp} {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
-        " --threads {threads} $restart > {log} 2>&1"
+        " --threads {threads} --resume > {log} 2>&1"
 
 
 rule bench_figures:

@@ -42,9 +42,8 @@ rule crimp:
     benchmark:
         f"{OUT}/benchmarks/crimp/{{crimp}}.tsv"
     shell:
-        "if [ -f {output.h5}.ckpt ]; then restart=--restart; else restart=; fi; "
         "{params.omp} {input.exe} {input.scene} -o {output.h5} --crimp-only --stent {input.stent}"
-        " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"
+        " --artery {input.artery} --sdf {input.sdf} --threads {threads} --resume > {log} 2>&1"
 
 
 rule sim:
@@ -65,10 +64,11 @@ rule sim:
     benchmark:
         f"{OUT}/benchmarks/sim/{{case}}.tsv"
     # A killed run continues from its checkpoint (<sim.h5>.ckpt, not a declared output, so
-    # Snakemake keeps it); otherwise a case of a crimp group starts from the shared crimp.
+    # Snakemake keeps it) if that was written for the same inputs (--resume; one of other
+    # inputs is moved to <sim.h5>.ckpt.stale); otherwise a case of a crimp group starts
+    # from the shared crimp.
     # OpenMP waiting: config omp_wait_policy (rules/common.smk; libgomp's default unless set).
     shell:
-        "if [ -f {output.h5}.ckpt ]; then restart=--restart; "
-        "elif [ -n '{input.crimp}' ]; then restart='--from-crimp {input.crimp}'; else restart=; fi; "
+        "if [ -n '{input.crimp}' ]; then crimp='--from-crimp {input.crimp}'; else crimp=; fi; "
         "{params.omp} {input.exe} {input.scene} -o {output.h5} --stent {input.stent}"
-        " --artery {input.artery} --sdf {input.sdf} --threads {threads} $restart > {log} 2>&1"
+        " --artery {input.artery} --sdf {input.sdf} --threads {threads} --resume $crimp > {log} 2>&1"
