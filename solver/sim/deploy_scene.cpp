@@ -32,6 +32,9 @@ namespace braid {
 namespace {
 
 constexpr Real kMm = 1e-3;
+/// The catheter's withdrawal beyond its planned end goes in steps of this length [m]
+/// (DeploySettings::withdrawal_extension_max): half the paper stent's element length.
+constexpr Real kWithdrawalExtensionStep = 0.1e-3;
 
 // ------------------------------------------------------------------ config
 
@@ -98,6 +101,7 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
   s.crimped_diameter = kMm * cat.positive_or("crimped_diameter_mm", 0.7);
   s.tip_flare_length = kMm * cat.positive_or("tip_flare_length_mm", 1.0);
   s.tip_margin = kMm * cat.non_negative_or("tip_margin_mm", 0.2);
+  s.withdrawal_extension_max = kMm * cat.non_negative_or("withdrawal_extension_max_mm", 2.0);
   if (s.crimped_diameter >= s.initial_diameter)
     cat.fail("crimped_diameter_mm", "must be smaller than initial_diameter_mm");
 
@@ -195,7 +199,8 @@ std::string describe(const DeploySettings& s) {
   os << "deployment scene (SI units)\n"
      << "  stent " << s.stent_file << "\n  artery " << s.artery_file << "\n  sdf " << s.sdf_file << "\n"
      << "  catheter: diameter " << s.initial_diameter << " -> " << s.crimped_diameter << " m, tip flare "
-     << s.tip_flare_length << " m, tip margin " << s.tip_margin << " m\n"
+     << s.tip_flare_length << " m, tip margin " << s.tip_margin << " m, withdrawal extension <= "
+     << s.withdrawal_extension_max << " m\n"
      << "  procedure: crimp " << s.crimp_duration << " s, bend " << s.bend_duration << " s, deploy "
      << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until real-mass kinetic/strain < "
      << s.relax_real_kinetic_ratio << ", scaled-mass " << s.relax_kinetic_ratio() << ")"
@@ -600,6 +605,7 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
   w.write("/history_forces", forces, {rows_.size(), 2});
   w.write("/history_forces_tally", forces_.save());
   w.attr("/", "nodes_touching_catheter_at_withdrawal_end", int64_t(touching_at_withdrawal_end_));
+  w.attr("/", "deploy_end", sched_.deploy_end);  // later than planned once the withdrawal was extended
   for (size_t k = 0; k < frames_.size(); ++k) {
     const FrameRecord& f = frames_[k];
     const std::string g = "/frames/" + std::to_string(k);
@@ -666,6 +672,7 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
                                   : -1;
   sched_.tip_start = sc[8];
   sched_.tip_end = sc[9];
+  if (r.has_attr("/", "deploy_end")) sched_.deploy_end = r.attr_double("/", "deploy_end");  // else as planned
   catheter_->reset(catheter_path(), sched_);
   if (phase_ == 2) place_pusher();
   const std::vector<double> rows = r.doubles("/history", std::vector<long>{-1, 14});
@@ -822,7 +829,8 @@ int Deployment::run() {
   }
   if (phase_ == 2) {
     // frames when the tip passes the requested deployment percentages
-    const Real speed = (sched_.tip_start - sched_.tip_end) / s_.deploy_duration;
+    const Real tip_end_planned = s_proximal_ - s_.tip_margin;  // sched_.tip_end unless extended (below)
+    const Real speed = (sched_.tip_start - tip_end_planned) / s_.deploy_duration;
     for (; next_frame_ < s_.frame_percent.size(); ++next_frame_) {
       const Real p = s_.frame_percent[next_frame_];
       const Real tip = s_distal_ - p / 100 * (s_distal_ - s_proximal_);
@@ -835,16 +843,43 @@ int Deployment::run() {
     }
     if (!march_to(sched_.deploy_end)) return kExitRuntime;
     record_history();
+    // The catheter is pulled until it has let go of the stent: while nodes still touch it
+    // (the stent's proximal end dragged proximally by its friction), the withdrawal goes
+    // on at the same speed, kWithdrawalExtensionStep at a time, up to
+    // catheter.withdrawal_extension_max_mm (or the centerline's start).  A restart inside
+    // it continues from the saved tip_end and deploy_end.
+    const Real extension_max =
+        std::min(s_.withdrawal_extension_max, tip_end_planned - catheter_->centerline().s_begin());
+    // the wall at this time (after a restart at this very step no force evaluation has set it)
+    auto touching_now = [&] {
+      catheter_->update(state_.time);
+      return catheter_->count_touching(state_.x, model_.node_radius);
+    };
+    int touching = touching_now();
+    while (touching > 0 && tip_end_planned - sched_.tip_end < extension_max * (1 - 1e-12)) {
+      const Real ds = std::min(kWithdrawalExtensionStep, extension_max - (tip_end_planned - sched_.tip_end));
+      sched_.tip_end -= ds;
+      sched_.deploy_end += ds / speed;
+      catheter_->reset(catheter_path(), sched_);
+      if (!march_to(sched_.deploy_end)) return kExitRuntime;
+      record_history();
+      touching = touching_now();
+    }
+    if (sched_.tip_end < tip_end_planned && !o_.quiet)
+      std::cerr << "braid-sim: the catheter was withdrawn " << (tip_end_planned - sched_.tip_end) * 1e3
+                << " mm farther than planned, until t = " << sched_.deploy_end << " s, to let go of the stent\n";
     // A stent carried along by the catheter (a free stent at a small mass scaling, or its
     // dragged proximal end, docs/deployment.md "The pusher") still touches it now; the
     // relaxation, without the catheter, would release it at once, and the result would
     // look like a deployment.
-    touching_at_withdrawal_end_ = catheter_->count_touching(state_.x, model_.node_radius);
+    touching_at_withdrawal_end_ = touching;
     if (touching_at_withdrawal_end_ > 0)
       std::cerr << "braid-sim: warning: " << touching_at_withdrawal_end_ << " of " << state_.x.size()
                 << " nodes still touch the catheter at the end of its withdrawal (t = " << state_.time
-                << " s): it carried them along and they are released only by its removal; a larger "
-                   "catheter.tip_margin_mm or procedure.pusher avoids it (docs/deployment.md \"The pusher\")\n";
+                << " s, extended by " << (tip_end_planned - sched_.tip_end) * 1e3
+                << " mm): it carried them along and they are released only by its removal; a larger "
+                   "catheter.withdrawal_extension_max_mm or procedure.pusher avoids it (docs/deployment.md \"The "
+                   "pusher\")\n";
     set_phase(3);
   }
   if (phase_ == 3) {
@@ -904,6 +939,7 @@ int Deployment::run() {
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
                    {"nodes_touching_catheter_at_withdrawal_end", double(touching_at_withdrawal_end_)},
+                   {"catheter_withdrawal_extension", s_proximal_ - s_.tip_margin - sched_.tip_end},
                    {"crimp_wall_time", crimp_wall_}};
   if (integ_->energy_audit_on())  // the audit since the run (or its restart) started
     for (const auto& [name, value] : integ_->energy_audit().attributes()) numbers[name] = value;

@@ -34,6 +34,10 @@ struct DeploySettings {
   Real crimped_diameter = 0.7e-3;
   Real tip_flare_length = 1e-3;
   Real tip_margin = 0.5e-3;          ///< tip starts this far beyond the stent's distal end
+  /// While nodes still touch the catheter when its tip reaches tip_margin behind the
+  /// stent's proximal end, the withdrawal goes on at the same speed, in steps of
+  /// kWithdrawalExtensionStep, up to this much farther (0: it stops there) [m].
+  Real withdrawal_extension_max = 2e-3;
   // procedure [s]
   Real crimp_duration = 0, bend_duration = 0, deploy_duration = 0;
   Real relax_max = 0;                ///< final relaxation, at most this long

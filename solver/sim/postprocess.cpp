@@ -180,6 +180,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   r.relax_real_kinetic_ratio = sim.root_number("relax_real_kinetic_ratio");
   r.final_kinetic_strain_ratio = sim.root_number("final_kinetic_strain_ratio");
   r.nodes_touching_catheter = sim.root_number("nodes_touching_catheter_at_withdrawal_end");
+  r.catheter_withdrawal_extension = sim.root_number("catheter_withdrawal_extension");
   r.history = sim.history();
   r.sim_path = sim.path();
   const Centerline cl = artery.centerline();
@@ -663,6 +664,8 @@ void write_summary_json(const std::string& path, const PostResult& r) {
     << O(r.final_kinetic_strain_ratio) << ", \"criterion\": " << O(r.relax_kinetic_ratio)
     << ", \"real_criterion\": " << O(r.relax_real_kinetic_ratio) << "},\n"
     << "  \"nodes_touching_catheter_at_withdrawal_end\": " << O(r.nodes_touching_catheter) << ",\n"
+    << "  \"catheter_withdrawal_extension_mm\": "
+    << (r.catheter_withdrawal_extension ? J(1e3 * *r.catheter_withdrawal_extension) : std::string("null")) << ",\n"
     << "  \"settings\": {\"station_spacing_mm\": " << J(1e3 * ps.station_spacing)
     << ", \"bin_mm\": " << J(1e3 * ps.bin_width) << ", \"min_points\": " << ps.min_points
     << ", \"min_wire_fraction\": " << J(ps.min_wire_fraction)

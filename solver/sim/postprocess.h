@@ -130,6 +130,7 @@ struct PostResult {
   /// Nodes the catheter still touches at the end of its withdrawal (0 for a clean
   /// deployment; more: it carried them along; null in older files, -1 if not measured).
   std::optional<double> nodes_touching_catheter;
+  std::optional<double> catheter_withdrawal_extension;  ///< beyond the planned end [m]; null for older files
   std::string sim_path, artery_path, sim_sha256, artery_sha256;
   bool has_end_contacts = false;          ///< the end contacts were counted (stent file given)
   std::string stent_path, stent_sha256;   ///< empty without the stent file

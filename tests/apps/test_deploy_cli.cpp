@@ -8,7 +8,7 @@
 // masses the scene says (scaled, real or modal; the relaxation's own), a catheter that
 // still touches nodes when its withdrawal ends is reported, and bad scenes exit 2 naming
 // the key with no output left behind; frames in the relaxation are the states a looser
-// relaxation criterion would have ended in.
+// relaxation criterion would have ended in; the catheter is pulled on until it lets go.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -245,6 +245,66 @@ TEST_F(DeployCli, SharedCrimpGivesEachCurvatureItsWholeRunBitwise) {
   EXPECT_NE(kind.err.find("crimp"), std::string::npos) << kind.err;
 }
 
+// The catheter is pulled until it lets go of the stent (catheter.withdrawal_extension_max_mm):
+// a very rough catheter (mu 1.0) at mass scaling 1000 still touches 3 of the 90 nodes at
+// the planned end of the withdrawal (measured); the withdrawal goes on at the same speed
+// until none does (0.6 mm farther, measured), everything before the planned end bitwise
+// the run without the extension, and a run stopped inside the extension continues bitwise.
+TEST_F(DeployCli, WithdrawalGoesOnUntilTheCatheterLetsGo) {
+  make_inputs();
+  const std::string rough = "contact: {catheter: {mu_stick: 1.0}}\n";
+  std::string sc = scene(rough, "", "mass_scaling: 1000", ", withdrawal_extension_max_mm: 0");
+  const auto fixed = run(kBin + "/braid-sim " + sc + " -o " + at("fixed.h5") + " --threads 1");
+  ASSERT_EQ(fixed.code, 0) << fixed.err;
+  EXPECT_NE(fixed.err.find("nodes still touch the catheter at the end of its withdrawal"), std::string::npos)
+      << fixed.err;
+  sc = scene(rough);
+  const auto pulled = run(kBin + "/braid-sim " + sc + " -o " + at("pulled.h5") + " --threads 1");
+  ASSERT_EQ(pulled.code, 0) << pulled.err;
+  EXPECT_NE(pulled.err.find("mm farther than planned"), std::string::npos) << pulled.err;
+  EXPECT_EQ(pulled.err.find("still touch the catheter"), std::string::npos) << pulled.err;
+  braid::H5Reader f(at("fixed.h5")), p(at("pulled.h5"));
+  EXPECT_GT(f.attr_double("/", "nodes_touching_catheter_at_withdrawal_end"), 0);
+  EXPECT_EQ(f.attr_double("/", "catheter_withdrawal_extension"), 0);
+  EXPECT_EQ(p.attr_double("/", "nodes_touching_catheter_at_withdrawal_end"), 0);
+  const double ext = p.attr_double("/", "catheter_withdrawal_extension");
+  EXPECT_GT(ext, 0.05e-3);
+  EXPECT_LT(ext, 2e-3);
+  // the rows up to the planned end (0.027 s) are the same; the extended run's deployment
+  // phase lasts ext / speed longer (speed = the pull-back's, from the planned tip travel)
+  const auto tf = f.doubles("/history/time"), tp = p.doubles("/history/time"), ph = p.doubles("/history/phase");
+  const auto kf = f.doubles("/history/kinetic"), kp = p.doubles("/history/kinetic");
+  size_t planned = 0;
+  while (planned < tf.size() && tf[planned] <= 0.027 + 1e-12) ++planned;
+  ASSERT_GT(planned, 10u);
+  ASSERT_GT(tp.size(), planned);
+  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + planned), std::vector<double>(kp.begin(), kp.begin() + planned));
+  double deploy_end = 0;
+  for (size_t k = 0; k < ph.size(); ++k)
+    if (ph[k] == 2) deploy_end = tp[k];
+  EXPECT_GT(deploy_end, 0.027 + 1e-6);
+  EXPECT_NEAR(p.attr_double("/", "relax_time"), tp.back() - deploy_end, 1e-9);  // the relaxation starts there
+  // stopped inside the extension and restarted: bitwise the whole run.  The stop is at
+  // the extension's last row before its end, the end of one of its 0.1 mm steps, where the
+  // restarted run counts the touching nodes before any force evaluation has set the wall
+  // (it counted 0 there, on a wall never updated, before that was fixed)
+  const auto steps = p.doubles("/history/steps");
+  long inside = 0;
+  for (size_t k = 0; k < ph.size(); ++k)
+    if (ph[k] == 2 && tp[k] > 0.027 + 1e-6 && tp[k] < deploy_end - 1e-6) inside = static_cast<long>(steps[k]);
+  ASSERT_GT(inside, 0);
+  const auto part = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps " +
+                        std::to_string(inside));
+  ASSERT_EQ(part.code, 1) << part.err;
+  const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  braid::H5Reader s(at("split.h5"));
+  EXPECT_EQ(s.doubles("/history/kinetic"), kp);
+  EXPECT_EQ(s.doubles("/frames/" + frame_with_label(s, "final") + "/position"),
+            p.doubles("/frames/" + frame_with_label(p, "final") + "/position"));
+  EXPECT_EQ(s.attr_double("/", "catheter_withdrawal_extension"), ext);
+}
+
 // procedure.pusher: a disc held behind the proximal end during the pull-back.  With a
 // rough catheter (mu 0.3, a test choice that makes the drag plain) the free stent's
 // proximal end is dragged proximally; with the pusher it stays where the deployment found
@@ -339,8 +399,9 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_EQ(fc, s.doubles("/history/catheter_force"));
   EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
   // At mass scaling 100 the rough catheter carries the free stent's proximal part along:
-  // when the withdrawal ends it still touches 16 of the 90 nodes (measured): counted and
-  // warned about, and the count survives a checkpoint in the relaxation
+  // when the withdrawal ends, extended by its full 2 mm, it still touches 21 of the 90
+  // nodes (measured; 16 at the planned end): counted and warned about, and the count
+  // survives a checkpoint in the relaxation
   sc = scene(rough, "", "mass_scaling: 100");
   const auto carried = run(kBin + "/braid-sim " + sc + " -o " + at("carried.h5") + " --threads 1");
   ASSERT_EQ(carried.code, 0) << carried.err;
@@ -350,6 +411,7 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   const double touching = c1.attr_double("/", "nodes_touching_catheter_at_withdrawal_end");
   EXPECT_GE(touching, 5);
   EXPECT_LT(touching, 90);
+  EXPECT_NEAR(c1.attr_double("/", "catheter_withdrawal_extension"), 2e-3, 1e-12);
   const auto cphase = c1.doubles("/history/phase"), csteps = c1.doubles("/history/steps");
   size_t relax_row = 0;
   while (relax_row < cphase.size() && cphase[relax_row] < 3) ++relax_row;

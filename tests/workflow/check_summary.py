@@ -50,6 +50,8 @@ def check_summary(s, curvature_per_mm=None):
     in_range("max_kinetic_strain_ratio", s.get("max_kinetic_strain_ratio"), 0, 1e6)
     if s.get("nodes_touching_catheter_at_withdrawal_end") is not None:  # a deployment's; -1: not measured
         in_range("nodes_touching_catheter_at_withdrawal_end", s["nodes_touching_catheter_at_withdrawal_end"], -1, 1e7)
+    if s.get("catheter_withdrawal_extension_mm") is not None:  # a deployment's (session 26 on)
+        in_range("catheter_withdrawal_extension_mm", s["catheter_withdrawal_extension_mm"], 0, 1e3)
 
     phi = s.get("final_phi")
     dia = s.get("final_diameter_mm")

@@ -96,6 +96,7 @@ KEY_QUANTITIES = (
     ("relaxation.converged", "relaxed (final kinetic/strain below the criterion)"),
     ("relaxation.final_kinetic_strain_ratio", "final kinetic/strain energy"),
     ("nodes_touching_catheter_at_withdrawal_end", "nodes still in the catheter when it is withdrawn (0: deployed)"),
+    ("catheter_withdrawal_extension_mm", "catheter withdrawn beyond its planned end to let go of the stent [mm]"),
 )
 
 
