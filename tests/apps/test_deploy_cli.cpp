@@ -278,7 +278,8 @@ TEST_F(DeployCli, WithdrawalGoesOnUntilTheCatheterLetsGo) {
   while (planned < tf.size() && tf[planned] <= 0.027 + 1e-12) ++planned;
   ASSERT_GT(planned, 10u);
   ASSERT_GT(tp.size(), planned);
-  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + planned), std::vector<double>(kp.begin(), kp.begin() + planned));
+  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + planned),
+            std::vector<double>(kp.begin(), kp.begin() + planned));
   double deploy_end = 0;
   for (size_t k = 0; k < ph.size(); ++k)
     if (ph[k] == 2) deploy_end = tp[k];
@@ -635,8 +636,9 @@ TEST_F(DeployCli, RelaxationFramesAreTheLooserCriteriasFinalFrames) {
 TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
   make_inputs();
   struct Case {
-    std::string extra, key;
+    std::string extra, key, catheter = "";
   } cases[] = {{"typo_key: 1\n", "typo_key"},
+               {"", "withdrawal_extension_max_mm", ", withdrawal_extension_max_mm: -1"},
                {"contact: {wire_wire: {mu_stick: -1}}\n", "mu_stick"},
                {"contact: {artery: {restitution: 2}}\n", "restitution"},
                {"output: {frames_at_deployment_percent: [0, 150]}\n", "frames_at_deployment_percent"},
@@ -645,8 +647,9 @@ TEST_F(DeployCli, BadSceneExits2NamingTheKey) {
                // two ratios whose labels would be the same
                {"output: {frames_at_relax_kinetic_ratio: [1.0e-5, 1.0001e-5]}\n", "first three significant digits"}};
   for (const auto& c : cases) {
-    const auto r = run(kBin + "/braid-sim " + scene(c.extra) + " -o " + at("bad.h5"));
-    EXPECT_EQ(r.code, 2) << c.extra << r.err;
+    const std::string sc = scene(c.extra, "", "mass_scaling: 1000", c.catheter);
+    const auto r = run(kBin + "/braid-sim " + sc + " -o " + at("bad.h5"));
+    EXPECT_EQ(r.code, 2) << c.extra << c.catheter << r.err;
     EXPECT_NE(r.err.find(c.key), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("scene.yaml"), std::string::npos) << r.err;
     EXPECT_FALSE(braid_test::fs::exists(at("bad.h5")));
