@@ -30,8 +30,8 @@
 // reactions do external work  -1/2 (F_n + F_n+1) . dx  (and moments . dtheta).
 //
 // Threading: internal_forces() (deterministic), the force terms, and the node loops here
-// from kParallelNodes (node_partition.h) nodes on, over the blocks of node_partition.h (the partition the
-// internal forces and the contacts follow too).  Every sum over nodes runs over those
+// from kParallelNodes nodes on, over the node blocks of node_partition.h (the partition
+// the internal forces and the contacts follow too).  Every sum over nodes runs over those
 // fixed blocks and then the blocks in order, so runs are bitwise reproducible for any
 // thread count when the terms are.
 #pragma once

@@ -265,6 +265,11 @@ class Deployment {
   /// artery and SDF enter only from the bend on.
   RunInputs crimp_inputs() const;
   Real deployment_percent(Real tip) const;
+  /// The withdrawal's planned end: tip_margin behind the stent's proximal end as it lay on
+  /// the bent catheter path at the end of the bend [m].
+  Real planned_tip_end() const { return s_proximal_ - s_.tip_margin; }
+  /// How much farther than planned the catheter has been withdrawn [m].
+  Real withdrawal_extension() const { return planned_tip_end() - sched_.tip_end; }
   /// The catheter's path, anchored at the artery's s = 0 with the file's tangent there.
   CatheterPath catheter_path() const {
     return CatheterPath(artery_.centerline(), 0.0, artery_.tangent_at(0.0));
@@ -818,7 +823,7 @@ int Deployment::run() {
       s_proximal_ = std::min(s_proximal_, sq);
     }
     sched_.tip_start = s_distal_ + s_.tip_margin + s_.tip_flare_length;
-    sched_.tip_end = s_proximal_ - s_.tip_margin;
+    sched_.tip_end = planned_tip_end();
     if (sched_.tip_end < c.s_begin())
       throw InputError(s_.artery_file + ": the centerline's proximal part is too short for the catheter: it needs "
                        "to reach s = " + std::to_string(sched_.tip_end * 1e3) + " mm");
@@ -829,8 +834,7 @@ int Deployment::run() {
   }
   if (phase_ == 2) {
     // frames when the tip passes the requested deployment percentages
-    const Real tip_end_planned = s_proximal_ - s_.tip_margin;  // sched_.tip_end unless extended (below)
-    const Real speed = (sched_.tip_start - tip_end_planned) / s_.deploy_duration;
+    const Real speed = (sched_.tip_start - planned_tip_end()) / s_.deploy_duration;  // also once extended
     for (; next_frame_ < s_.frame_percent.size(); ++next_frame_) {
       const Real p = s_.frame_percent[next_frame_];
       const Real tip = s_distal_ - p / 100 * (s_distal_ - s_proximal_);
@@ -849,15 +853,15 @@ int Deployment::run() {
     // catheter.withdrawal_extension_max_mm (or the centerline's start).  A restart inside
     // it continues from the saved tip_end and deploy_end.
     const Real extension_max =
-        std::min(s_.withdrawal_extension_max, tip_end_planned - catheter_->centerline().s_begin());
+        std::min(s_.withdrawal_extension_max, planned_tip_end() - catheter_->centerline().s_begin());
     // the wall at this time (after a restart at this very step no force evaluation has set it)
     auto touching_now = [&] {
       catheter_->update(state_.time);
       return catheter_->count_touching(state_.x, model_.node_radius);
     };
     int touching = touching_now();
-    while (touching > 0 && tip_end_planned - sched_.tip_end < extension_max * (1 - 1e-12)) {
-      const Real ds = std::min(kWithdrawalExtensionStep, extension_max - (tip_end_planned - sched_.tip_end));
+    while (touching > 0 && withdrawal_extension() < extension_max * (1 - 1e-12)) {
+      const Real ds = std::min(kWithdrawalExtensionStep, extension_max - withdrawal_extension());
       sched_.tip_end -= ds;
       sched_.deploy_end += ds / speed;
       catheter_->reset(catheter_path(), sched_);
@@ -865,8 +869,8 @@ int Deployment::run() {
       record_history();
       touching = touching_now();
     }
-    if (sched_.tip_end < tip_end_planned && !o_.quiet)
-      std::cerr << "braid-sim: the catheter was withdrawn " << (tip_end_planned - sched_.tip_end) * 1e3
+    if (withdrawal_extension() > 0 && !o_.quiet)
+      std::cerr << "braid-sim: the catheter was withdrawn " << withdrawal_extension() * 1e3
                 << " mm farther than planned, until t = " << sched_.deploy_end << " s, to let go of the stent\n";
     // A stent carried along by the catheter (a free stent at a small mass scaling, or its
     // dragged proximal end, docs/deployment.md "The pusher") still touches it now; the
@@ -876,7 +880,7 @@ int Deployment::run() {
     if (touching_at_withdrawal_end_ > 0)
       std::cerr << "braid-sim: warning: " << touching_at_withdrawal_end_ << " of " << state_.x.size()
                 << " nodes still touch the catheter at the end of its withdrawal (t = " << state_.time
-                << " s, extended by " << (tip_end_planned - sched_.tip_end) * 1e3
+                << " s, extended by " << withdrawal_extension() * 1e3
                 << " mm): it carried them along and they are released only by its removal; a larger "
                    "catheter.withdrawal_extension_max_mm or procedure.pusher avoids it (docs/deployment.md \"The "
                    "pusher\")\n";
@@ -939,7 +943,7 @@ int Deployment::run() {
                    {"relax_time", state_.time - sched_.deploy_end},
                    {"relax_converged", relaxed_at_end ? 1.0 : 0.0},
                    {"nodes_touching_catheter_at_withdrawal_end", double(touching_at_withdrawal_end_)},
-                   {"catheter_withdrawal_extension", s_proximal_ - s_.tip_margin - sched_.tip_end},
+                   {"catheter_withdrawal_extension", withdrawal_extension()},
                    {"crimp_wall_time", crimp_wall_}};
   if (integ_->energy_audit_on())  // the audit since the run (or its restart) started
     for (const auto& [name, value] : integ_->energy_audit().attributes()) numbers[name] = value;
