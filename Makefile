@@ -166,8 +166,8 @@ ensemble-study: build
 	$(PY) analysis/scripts/ensemble.py results/ensemble_quick --reference ms1
 
 # The current default (the quick scene: mass scaling 100, damping on the real masses) against
-# the real mass, both with the pusher, ten stability factors each (docs/performance.md §29;
-# 40 deployments, ≈ 80 min on 2 cores).
+# the real mass, both with the pusher, ten stability factors each, and at κ = 0 mass scaling
+# 10 (docs/performance.md §29; 50 deployments, ≈ 95 min on 2 cores).
 ensemble-default-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_default.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries

@@ -8,9 +8,10 @@
 # not a change of the physics; sf0p80 is the default's own).  ensemble_quick.yaml ran five
 # of them (0.78 ... 0.82) as its ms1 and ms100psi1 settings, before the catheter's extended
 # withdrawal (section 28.4) and the continuous end sections (section 26.2); this study
-# re-runs those and adds five more.
+# re-runs those and adds five more.  At kappa = 0 also mass scaling 10 (the scene's damping on
+# the real masses), a step between the two (section 29.3).
 # Case names <group>_<setting>-<member> (analysis/scripts/ensemble.py).
-# Run: make ensemble-default-study (40 deployments, ~80 min on 2 cores (78 min measured);
+# Run: make ensemble-default-study (50 deployments, ~95 min on 2 cores;
 # results/ensemble_default/).
 sweep: ensemble_default
 bin_dir: build/bin
@@ -60,6 +61,16 @@ cases:
 - {name: k0_ms100-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.81}}}}
 - {name: k0_ms100-sf0p815, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.815}}}}
 - {name: k0_ms100-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {integrator: {stability_factor: 0.82}}}}
+- {name: k0_ms10-sf0p775, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.775}}}}
+- {name: k0_ms10-sf0p78, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.78}}}}
+- {name: k0_ms10-sf0p785, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.785}}}}
+- {name: k0_ms10-sf0p79, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.79}}}}
+- {name: k0_ms10-sf0p795, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.795}}}}
+- {name: k0_ms10-sf0p80, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10}}}
+- {name: k0_ms10-sf0p805, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.805}}}}
+- {name: k0_ms10-sf0p81, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.81}}}}
+- {name: k0_ms10-sf0p815, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.815}}}}
+- {name: k0_ms10-sf0p82, curvature_per_mm: 0.0, scene_overrides: {solver: {mass_scaling: 10, integrator: {stability_factor: 0.82}}}}
 sdf:
   cell_mm: 1.0
   padding_mm: 3.0

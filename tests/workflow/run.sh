@@ -158,9 +158,9 @@ study_dry pusher-paper-study configs/studies/pusher_paper.yaml summaries sim 40 
   'k0_ms1sf0p79sdf0p5/sdf.h5 --cell-mm 0.5' 'k0_ms1sf0p81mu0p4sdf0p5/sdf.h5 --cell-mm 0.5' \
   '--stent results/pusher_paper/stents/paper/stent.h5 --contact-end-mm 1.0' \
   'stents/paper_el02/stent.h5' '--resume $crimp > ' '--crimp-only'
-# 40 deployments (two curvatures x mass scaling 100 / 1 x ten stability factors), no shared crimp
-study_dry ensemble-default-study configs/studies/ensemble_default.yaml summaries sim 40 count:crimp:0 \
-  'k0p094_ms1-sf0p775/sdf.h5' 'k0_ms100-sf0p82/sdf.h5'
+# 50 deployments (two curvatures x mass scaling 100 / 1, and kappa 0 at 10, x ten stability factors), no shared crimp
+study_dry ensemble-default-study configs/studies/ensemble_default.yaml summaries sim 50 count:crimp:0 \
+  'k0p094_ms1-sf0p775/sdf.h5' 'k0_ms100-sf0p82/sdf.h5' 'k0_ms10-sf0p775/sdf.h5'
 
 # The Makefile's study targets as written: every snakemake command line of each one parses
 # and builds its DAG (dry, with the stand-in stages; PY=true skips the analysis commands).
