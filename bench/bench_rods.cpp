@@ -2,7 +2,8 @@
 // full integrator step, on a stent-sized set of 24 helical wires x 200 elements (the
 // paper's wire, 0.15 mm elements), at 1 and 2 OpenMP threads; the step also for 2 to 48
 // wires (400 to 9,600 elements: cost against size, and where threads start to pay), and
-// with the stretch inertia against the lumped masses.  Reported as
+// with the stretch inertia against the lumped masses, and with the node-by-node predictor
+// and corrector against the component loops.  Reported as
 // ns_per_element (per element evaluation, or per element-step for the integrator).
 // The "naive" kernel forms the explicit 12x7 B matrix and multiplies (baseline); the
 // "pair" kernel is the one internal_forces uses, two elements per call.
@@ -161,13 +162,15 @@ void BM_InternalForces(benchmark::State& st) {
 }
 BENCHMARK(BM_InternalForces)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// Fixed steps of 1e-8 s on `s` with st.range(0) threads.
-void time_steps(benchmark::State& st, Stent s) {
+// Fixed steps of 1e-8 s on `s` with st.range(0) threads (node-by-node predictor and
+// corrector when `component_loops` is false: the baseline of BM_IntegratorStepNodeLoops).
+void time_steps(benchmark::State& st, Stent s, bool component_loops = true) {
   omp_set_num_threads(int(st.range(0)));
   IntegratorSettings set;
   set.mode = IntegratorSettings::Mode::kFixed;
   set.dt = 1e-8;
   Integrator integ(s.model, s.state, set);
+  integ.set_component_loops(component_loops);
   integ.initialize();
   for (auto _ : st) integ.step();
   per_element(st, s.model.num_elements());
@@ -187,6 +190,15 @@ void BM_IntegratorStepStretchInertia(benchmark::State& st) { time_steps(st, sten
 BENCHMARK(BM_IntegratorStepStretchInertia)
     ->ArgsProduct({{1, 2}, {0, 4}})
     ->ArgNames({"threads", "beta"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// Args: threads, component loops (1, the default; 0 = node by node, the baseline, bitwise
+// the same steps): the predictor and corrector as loops over the vector components, 24 wires.
+void BM_IntegratorStepNodeLoops(benchmark::State& st) { time_steps(st, stent(), st.range(1) != 0); }
+BENCHMARK(BM_IntegratorStepNodeLoops)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "component_loops"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

@@ -21,6 +21,10 @@ std::string at(int node, const char* what, Real t) {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
+// The components of a node array, x y z per node (Eigen's fixed-size vectors are plain arrays).
+static_assert(sizeof(Vec3) == 3 * sizeof(Real), "Vec3 must be three packed Reals");
+Real* flat(std::vector<Vec3>& v) { return reinterpret_cast<Real*>(v.data()); }
+
 }  // namespace
 
 Integrator::Integrator(const RodModel& model, RodState& state, const IntegratorSettings& settings)
@@ -50,6 +54,7 @@ Integrator::Integrator(const RodModel& model, RodState& state, const IntegratorS
     inv_inertia_[i] = 1 / model.node_inertia[i];
     inv_length2_[i] = 1 / (length_scale_[i] * length_scale_[i]);
   }
+  update_plain_blocks();
   a_.assign(n, Vec3::Zero());
   alpha_.assign(n, Vec3::Zero());
   if (!model.element_stretch_mass.empty()) {
@@ -169,7 +174,20 @@ void Integrator::set_kinematics(const Kinematics* k) {
   }
   if (stretch_)
     for (int i = 0; i < model_.num_nodes(); ++i) free_inv_mass_[i] = fixed_x_[i] ? 0 : inv_mass_[i];
+  update_plain_blocks();
   if (k) initialized_ = false;
+}
+
+void Integrator::set_component_loops(bool on) {
+  component_loops_ = on;
+  update_plain_blocks();
+}
+
+void Integrator::update_plain_blocks() {
+  const int n = model_.num_nodes();
+  plain_block_.assign(node_blocks(n), component_loops_ ? 1 : 0);
+  for (int i = 0; i < n; ++i)
+    if (fixed_x_[i] || fixed_r_[i]) plain_block_[i / kNodeBlock] = 0;
 }
 
 Real Integrator::cap() const {
@@ -425,9 +443,37 @@ Real Integrator::step(Real dt_limit) {
     const Real h2 = Real(0.5) * h * h;
     const Real hv = settings_.term_velocity == IntegratorSettings::TermVelocity::kMidpoint ? Real(0.5) * h : h;
     const int nblocks = node_blocks(n);  // the threads' node ranges (node_partition.h)
-#pragma omp parallel for schedule(static) if (n >= kParallelNodes)
+    // A block without prescribed DOFs runs the translations as loops over the components
+    // (vectorised; the same operations per component, so bitwise the per-node code's
+    // result) and checks the new positions and orientations here, where they are made:
+    // the corrector then need not read them again.  The check sums x - x over the block
+    // (0 when every value is finite, NaN otherwise) and looks for the node only then.
+    int bad_predicted = n;
+#pragma omp parallel for schedule(static) reduction(min : bad_predicted) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       const NodeRange nodes = block_nodes(n, b);
+      if (plain_block_[b]) {
+        const int k0 = 3 * nodes.lo, k1 = 3 * nodes.hi;
+        const Real *x = flat(state_.x), *v = flat(state_.v), *a = flat(a_);
+        const Real *w = flat(state_.w), *al = flat(alpha_);
+        Real *tx = flat(trial_.x), *tv = flat(trial_.v), *tw = flat(trial_.w);
+        Real check = 0;
+#pragma omp simd reduction(+ : check)
+        for (int k = k0; k < k1; ++k) {
+          tx[k] = x[k] + h * v[k] + h2 * a[k];
+          tv[k] = v[k] + hv * a[k];
+          tw[k] = w[k] + hv * al[k];
+          check += tx[k] - tx[k];
+        }
+        for (int i = nodes.lo; i < nodes.hi; ++i) {
+          trial_.q[i] = rotate_spatial(state_.q[i], h * state_.w[i] + h2 * alpha_[i]);
+          check += trial_.q[i].w() - trial_.q[i].w();
+        }
+        if (!(check == 0))
+          for (int i = nodes.lo; i < nodes.hi; ++i)
+            if (!finite(trial_.x[i]) || !std::isfinite(trial_.q[i].w())) bad_predicted = std::min(bad_predicted, i);
+        continue;
+      }
       for (int i = nodes.lo; i < nodes.hi; ++i) {
         if (!fixed_x_[i]) {
           trial_.x[i] = state_.x[i] + h * state_.v[i] + h2 * a_[i];
@@ -456,11 +502,71 @@ Real Integrator::step(Real dt_limit) {
     const Real damp = 1 / (1 + Real(0.5) * psi * h);
     if (stretch_) solve_stretch_inertia(trial_, trial_force_.f, stretch_fm_);
     block_.resize(nblocks);
-    int bad = n, bad_force = n;
+    int bad = bad_predicted, bad_force = n;
+    const Real hh = Real(0.5) * h;
 #pragma omp parallel for schedule(static) reduction(min : bad, bad_force) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       BlockSum r;
       const NodeRange nodes = block_nodes(n, b);
+      if (plain_block_[b]) {
+        // Every node free: the per-node code below as loops over the components (the
+        // same operations per component), then per node the sums of the squares and dot
+        // products in Eigen's order (x + y) + z, the maximum and the work.  The forces and
+        // the new velocities are checked as the predictor checks (a sum of x - x).
+        const int k0 = 3 * nodes.lo, m = 3 * (nodes.hi - nodes.lo);
+        const Real *F = flat(trial_force_.f) + k0, *M = flat(trial_force_.m) + k0;
+        const Real *V = flat(state_.v) + k0, *A = flat(a_) + k0, *X = flat(state_.x) + k0;
+        const Real *W = flat(state_.w) + k0, *AL = flat(alpha_) + k0, *TX = flat(trial_.x) + k0;
+        const Real* SFM = stretch_ ? flat(stretch_fm_) + k0 : nullptr;
+        Real *TV = flat(trial_.v) + k0, *TW = flat(trial_.w) + k0, *A1 = flat(a1) + k0, *AL1 = flat(al1) + k0;
+        Real fm[3 * kNodeBlock], mj[3 * kNodeBlock];  // f / m (or the stretch solve's), m / J
+        Real sq[3 * kNodeBlock], sqr[3 * kNodeBlock], sd[3 * kNodeBlock], sdr[3 * kNodeBlock];
+        for (int i = nodes.lo, j = 0; i < nodes.hi; ++i, j += 3)
+          for (int c = 0; c < 3; ++c) {
+            fm[j + c] = SFM ? SFM[j + c] : F[j + c] * inv_mass_[i];
+            mj[j + c] = M[j + c] * inv_inertia_[i];
+          }
+        Real check_force = 0, check_state = 0;
+#pragma omp simd reduction(+ : check_force, check_state)
+        for (int j = 0; j < m; ++j) {
+          check_force += (F[j] - F[j]) + (M[j] - M[j]);
+          const Real v1 = (V[j] + hh * (A[j] + fm[j])) * damp;
+          TV[j] = v1;
+          const Real an = fm[j] - psi * v1;
+          A1[j] = an;
+          const Real da = an - A[j];
+          sq[j] = da * da;
+          sd[j] = (V[j] + v1) * (TX[j] - X[j]);
+          const Real w1 = (W[j] + hh * (AL[j] + mj[j])) * damp;
+          TW[j] = w1;
+          const Real aln = mj[j] - psi * w1;
+          AL1[j] = aln;
+          const Real dal = aln - AL[j];
+          sqr[j] = dal * dal;
+          sdr[j] = (W[j] + w1) * (h * W[j] + h2 * AL[j]);
+          check_state += (v1 - v1) + (w1 - w1);
+        }
+        if (!(check_force == 0 && check_state == 0))
+          for (int i = nodes.lo; i < nodes.hi; ++i) {
+            if (!finite(trial_force_.f[i]) || !finite(trial_force_.m[i])) bad_force = std::min(bad_force, i);
+            if (!finite(trial_.v[i]) || !finite(trial_.w[i])) bad = std::min(bad, i);
+          }
+        for (int i = nodes.lo; i < nodes.hi; ++i) {
+          const int j = 3 * (i - nodes.lo);
+          const Real e = std::max(((sq[j] + sq[j + 1]) + sq[j + 2]) * inv_length2_[i], (sqr[j] + sqr[j + 1]) + sqr[j + 2]);
+          Real dissipated = 0, support = 0;
+          dissipated += psi * model_.node_mass[i] * Real(0.5) * ((sd[j] + sd[j + 1]) + sd[j + 2]);
+          dissipated += psi * model_.node_inertia[i] * Real(0.5) * ((sdr[j] + sdr[j + 1]) + sdr[j + 2]);
+          if (e > r.eta) {
+            r.eta = e;
+            r.worst = i;
+          }
+          r.dissipated += dissipated;
+          r.support += support;
+        }
+        block_[b] = r;
+        continue;
+      }
       for (int i = nodes.lo; i < nodes.hi; ++i) {
         if (!finite(trial_force_.f[i]) || !finite(trial_force_.m[i])) bad_force = std::min(bad_force, i);
         Real e = 0;

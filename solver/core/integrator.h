@@ -209,6 +209,11 @@ class Integrator {
   /// Largest |f| and |m| over free nodes at the current state.
   void residual(Real& force, Real& moment) const;
 
+  /// Blocks of nodes without prescribed DOFs run the predictor and corrector as loops over
+  /// the vector components (on, the default) or node by node (off): the same operations,
+  /// bitwise the same results; off is the baseline of tests and benchmarks.
+  void set_component_loops(bool on);
+
   Real stable_dt() const { return dt_stable_; }  ///< element stability bound (unfactored) [s]
   Real next_dt() const { return dt_; }           ///< the next trial step [s]
   long steps() const { return steps_; }
@@ -252,6 +257,12 @@ class Integrator {
   std::vector<char> fixed_x_, fixed_r_;
   std::vector<Real> length_scale_;
   std::vector<Real> inv_mass_, inv_inertia_, inv_length2_;  ///< 1/m, 1/J, 1/l^2 per node
+  /// Per node block (node_partition.h): 1 when none of its nodes has a prescribed DOF.
+  /// The predictor and corrector run such a block as loops over its vector components
+  /// (update_plain_blocks(), step()).
+  std::vector<char> plain_block_;
+  bool component_loops_ = true;
+  void update_plain_blocks();
   // Stretch inertia (RodModel::element_stretch_mass), off when the model has none: 1/mu per
   // element, the chords of the last solve, the tridiagonal solve's scratch and M^-1 f.
   bool stretch_ = false;

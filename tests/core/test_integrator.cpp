@@ -313,6 +313,42 @@ TEST(Integrator, NonFiniteForceOrMomentNamesTheNode) {
   }
 }
 
+// A finite force too large for the node's mass makes its new velocity infinite (the
+// positions predicted from the previous state stay finite): the accepted step (fixed mode, no error control to reject it) names the first such node,
+// in the component loops and node by node, at 1 and 2 threads.
+TEST(Integrator, NonFiniteVelocityNamesTheNode) {
+  struct Kick : ForceTerm {
+    int calls = 0;
+    std::string name() const override { return "kick"; }
+    void accumulate(const RodModel&, const RodState&, Real, NodalForces& out) override {
+      if (++calls == 1) return;  // not at the initial evaluation: the prediction stays finite
+      out.f[2101].y() = 1e308;
+      out.f[2400].x() = -1e308;
+    }
+  };
+  for (int threads : {1, 2})
+    for (bool component_loops : {true, false}) {
+      Cantilever c = cantilever(5e-3, 3000, 0);
+      Kick k;
+      IntegratorSettings s;
+      s.mode = IntegratorSettings::Mode::kFixed;
+      Integrator integ(c.model, c.state, s);
+      integ.set_component_loops(component_loops);
+      integ.add_term(&k);
+      const int saved = omp_get_max_threads();
+      omp_set_num_threads(threads);
+      std::string what;
+      try {
+        integ.step();
+      } catch (const InstabilityError& e) {
+        what = e.what();
+      }
+      omp_set_num_threads(saved);
+      EXPECT_NE(what.find("non-finite position/velocity at node 2101"), std::string::npos)
+          << threads << " threads, component loops " << component_loops << ": '" << what << "'";
+    }
+}
+
 // SPEC "Scales": bending with the sphere inertia of the wire radius governs at
 // ~2.2e-8 s for 0.15 mm elements; the Gershgorin bound is at most ~20 % below it.  An
 // unstable fixed step (2x the exact limit) blows up; the capped step does not.
@@ -370,6 +406,74 @@ TEST(Integrator, RunIsBitwiseIndependentOfThreadCount) {
   }
   EXPECT_GT(da, 0);
   EXPECT_EQ(da, db);
+}
+
+// The predictor and corrector of blocks without prescribed DOFs run as loops over the
+// vector components; they must give bitwise the node-by-node code's run: positions,
+// orientations, velocities, the step sizes and the damping and support work, with a
+// clamped node (its block node by node, the others not), a follower load, initial
+// velocities (damping work from the first step), the stretch inertia on and off, at one
+// and two threads.
+TEST(Integrator, ComponentLoopsAreBitwiseTheNodeLoops) {
+  for (const Real stretch : {0.0, 1.0}) {
+    for (const int threads : {1, 2}) {
+      auto run = [&](bool component_loops, EnergyTally& e, Real& next_dt) {
+        std::vector<WireInput> wires;
+        for (int k = 0; k < 12; ++k) {
+          WireInput w;
+          w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 6);
+          w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(0, 0.1, 1), 0.03, 200);
+          wires.push_back(w);
+        }
+        RodState st;
+        MassOptions mo;
+        mo.stretch_inertia_factor = stretch;
+        RodModel m = rod_model({paper_wire()}, wires, mo, st);
+        for (int i = 0; i < m.num_nodes(); ++i) {
+          st.v[i] = Vec3(std::sin(0.1 * i), std::cos(0.07 * i), 0.3) * 1e-2;
+          st.w[i] = Vec3(std::cos(0.05 * i), 0.2, std::sin(0.03 * i));
+        }
+        NodeDriver d;
+        d.node = 40;  // in the second block of 32 nodes
+        PrescribedMotion clamp(st, {d});
+        NodalLoad l;
+        l.node = 700;
+        l.force = Vec3(1e-4, 2e-4, 0);
+        l.follower = true;
+        NodalLoads loads(st, {l});
+        IntegratorSettings s;
+        s.psi = 300;
+        Integrator integ(m, st, s);
+        integ.set_component_loops(component_loops);
+        integ.set_kinematics(&clamp);
+        integ.add_term(&loads);
+        omp_set_num_threads(threads);
+        for (int i = 0; i < 60; ++i) integ.step();
+        e = integ.energies();
+        next_dt = integ.next_dt();
+        return st;
+      };
+      const int saved = omp_get_max_threads();
+      EnergyTally ea, eb;
+      Real ha = 0, hb = 0;
+      const RodState a = run(true, ea, ha), b = run(false, eb, hb);
+      omp_set_num_threads(saved);
+      ASSERT_GE(a.x.size(), 2048u);
+      for (size_t i = 0; i < a.x.size(); ++i) {
+        ASSERT_EQ(a.x[i], b.x[i]) << i;
+        ASSERT_EQ(a.q[i].coeffs(), b.q[i].coeffs()) << i;
+        ASSERT_EQ(a.v[i], b.v[i]) << i;
+        ASSERT_EQ(a.w[i], b.w[i]) << i;
+      }
+      EXPECT_NE(ea.external_work, 0) << "no support work";
+      EXPECT_EQ(a.time, b.time);
+      EXPECT_EQ(ha, hb);
+      EXPECT_GT(ea.damping_dissipated, 0);
+      EXPECT_EQ(ea.damping_dissipated, eb.damping_dissipated) << stretch << " " << threads;
+      EXPECT_EQ(ea.external_work, eb.external_work);
+      EXPECT_EQ(ea.kinetic, eb.kinetic);
+    }
+  }
 }
 
 // The error estimator acts: a tip load and a kick at one node with a tight tolerance cause
