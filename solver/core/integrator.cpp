@@ -465,9 +465,13 @@ Real Integrator::step(Real dt_limit) {
           tw[k] = w[k] + hv * al[k];
           check += tx[k] - tx[k];
         }
-        for (int i = nodes.lo; i < nodes.hi; ++i) {
-          trial_.q[i] = rotate_spatial(state_.q[i], h * state_.w[i] + h2 * alpha_[i]);
-          check += trial_.q[i].w() - trial_.q[i].w();
+        for (int i = nodes.lo; i < nodes.hi; i += 2) {  // two nodes at a time (the last may be alone)
+          const int k = std::min(2, nodes.hi - i);
+          Vec3 th[2];
+          for (int j = 0; j < k; ++j) th[j] = h * state_.w[i + j] + h2 * alpha_[i + j];
+          if (k < 2 || !rotate_spatial_pair(&state_.q[i], th, &trial_.q[i]))
+            for (int j = 0; j < k; ++j) trial_.q[i + j] = rotate_spatial(state_.q[i + j], th[j]);
+          for (int j = 0; j < k; ++j) check += trial_.q[i + j].w() - trial_.q[i + j].w();
         }
         if (!(check == 0))
           for (int i = nodes.lo; i < nodes.hi; ++i)

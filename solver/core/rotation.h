@@ -69,4 +69,43 @@ inline Quat rotate_spatial(const Quat& q, const Vec3& w) {
   return r;
 }
 
+/// rotate_spatial() of two orientations at once, q[j] by w[j] (j = 0, 1), in the two lanes
+/// of an SSE2 register: bitwise rotate_spatial()'s results (the same operations in the
+/// same order, including Eigen 3.4's SSE2 quaternion product and its four-term squared
+/// norm, (x^2 + z^2) + (y^2 + w^2); tests/core/test_rotation.cpp).  Only on the fast path
+/// of both (|w| < 0.01 and the one-step renormalisation): false, with `out` untouched,
+/// when a lane is off it; the caller then calls rotate_spatial() for each.
+inline bool rotate_spatial_pair(const Quat q[2], const Vec3 w[2], Quat out[2]);
+
+#if defined(__GNUC__) && defined(__SSE2__)
+inline bool rotate_spatial_pair(const Quat q[2], const Vec3 w[2], Quat out[2]) {
+  typedef double Lanes __attribute__((vector_size(16)));
+  const Lanes tx = {w[0].x(), w[1].x()}, ty = {w[0].y(), w[1].y()}, tz = {w[0].z(), w[1].z()};
+  const Lanes t2 = (tx * tx + ty * ty) + tz * tz;
+  if (!(t2[0] < 1e-4 && t2[1] < 1e-4)) return false;
+  // quat_exp's Taylor series, then Eigen's product exp(w) * q (a * b, a = exp(w))
+  const Lanes s = Real(0.5) - t2 * (Real(1.0 / 48) - t2 * (Real(1.0 / 3840) - t2 * Real(1.0 / 645120)));
+  const Lanes aw = 1 - t2 * (Real(1.0 / 8) - t2 * (Real(1.0 / 384) - t2 * (Real(1.0 / 46080) - t2 * Real(1.0 / 10321920))));
+  const Lanes ax = s * tx, ay = s * ty, az = s * tz;
+  const Lanes bx = {q[0].x(), q[1].x()}, by = {q[0].y(), q[1].y()}, bz = {q[0].z(), q[1].z()},
+              bw = {q[0].w(), q[1].w()};
+  Lanes rx = (aw * bx + ay * bz) - (az * by - ax * bw);
+  Lanes ry = (aw * by + ay * bw) + (az * bx - ax * bz);
+  Lanes rz = (aw * bz - ay * bx) + (az * bw + ax * by);
+  Lanes rw = (aw * bw - ay * by) - (az * bz + ax * bx);
+  const Lanes n2 = (rx * rx + rz * rz) + (ry * ry + rw * rw);
+  if (!(std::abs(n2[0] - 1) < 1e-8 && std::abs(n2[1] - 1) < 1e-8)) return false;
+  const Lanes f = Real(0.5) * (3 - n2);
+  rx *= f;
+  ry *= f;
+  rz *= f;
+  rw *= f;
+  out[0] = Quat(rw[0], rx[0], ry[0], rz[0]);
+  out[1] = Quat(rw[1], rx[1], ry[1], rz[1]);
+  return true;
+}
+#else
+inline bool rotate_spatial_pair(const Quat*, const Vec3*, Quat*) { return false; }
+#endif
+
 }  // namespace braid

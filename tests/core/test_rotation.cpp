@@ -74,3 +74,43 @@ TEST(Rotation, ExpSeriesBranchIsExactToRounding) {
   // one million equal increments = one rotation by 1e6 w
   EXPECT_LT((q.toRotationMatrix() - rotation_exp(1e6 * w)).norm(), 1e-9);
 }
+
+// rotate_spatial_pair() is rotate_spatial() for two orientations at once, bitwise: over
+// random unit quaternions (slightly off unit, as after many steps) and increments from 1e-9
+// to beyond the series branch (|w| up to ~0.03), every pair it takes equals the one-at-a-time
+// result in all four coefficients; it declines (false, `out` untouched) exactly when a lane
+// is off the fast path, and takes most pairs of the integrator's size (|w| ~ 1e-4).
+TEST(Rotation, PairIsBitwiseTheSingleRotation) {
+  std::mt19937 rng(11);
+  std::normal_distribution<Real> n01;
+  long taken = 0, small_pairs = 0, small_taken = 0;
+  for (int k = 0; k < 200000; ++k) {
+    Quat q[2];
+    Vec3 w[2];
+    const Real scale = std::pow(10.0, -9 + (k % 8));  // 1e-9 ... 1e-2
+    for (int j = 0; j < 2; ++j) {
+      q[j] = Quat(n01(rng), n01(rng), n01(rng), n01(rng)).normalized();
+      q[j].coeffs() *= 1 + 1e-12 * n01(rng);
+      w[j] = scale * Vec3(n01(rng), n01(rng), n01(rng));
+    }
+    Quat out[2] = {Quat(2, 0, 0, 0), Quat(2, 0, 0, 0)};
+    const bool ok = rotate_spatial_pair(q, w, out);
+    const bool fast = w[0].squaredNorm() < 1e-4 && w[1].squaredNorm() < 1e-4;
+    ASSERT_EQ(ok, fast) << "k " << k << ", |w| " << w[0].norm() << " " << w[1].norm();
+    if (scale <= 1e-4) {
+      ++small_pairs;
+      small_taken += ok;
+    }
+    if (!ok) {
+      EXPECT_EQ(out[0].w(), 2);
+      continue;
+    }
+    ++taken;
+    for (int j = 0; j < 2; ++j) {
+      const Quat r = rotate_spatial(q[j], w[j]);
+      ASSERT_EQ(r.coeffs(), out[j].coeffs()) << "k " << k << ", lane " << j;
+    }
+  }
+  EXPECT_GT(taken, 150000);
+  EXPECT_EQ(small_taken, small_pairs);
+}
