@@ -558,15 +558,10 @@ Real Integrator::step(Real dt_limit) {
         for (int i = nodes.lo; i < nodes.hi; ++i) {
           const int j = 3 * (i - nodes.lo);
           const Real e = std::max(((sq[j] + sq[j + 1]) + sq[j + 2]) * inv_length2_[i], (sqr[j] + sqr[j + 1]) + sqr[j + 2]);
-          Real dissipated = 0, support = 0;
+          Real dissipated = 0;
           dissipated += psi * model_.node_mass[i] * Real(0.5) * ((sd[j] + sd[j + 1]) + sd[j + 2]);
           dissipated += psi * model_.node_inertia[i] * Real(0.5) * ((sdr[j] + sdr[j + 1]) + sdr[j + 2]);
-          if (e > r.eta) {
-            r.eta = e;
-            r.worst = i;
-          }
-          r.dissipated += dissipated;
-          r.support += support;
+          r.add(i, e, dissipated, 0);
         }
         block_[b] = r;
         continue;
@@ -608,12 +603,7 @@ Real Integrator::step(Real dt_limit) {
           const Vec3 dth = quat_log(trial_.q[i] * state_.q[i].conjugate());
           support -= Real(0.5) * (force_.m[i] + trial_force_.m[i]).dot(dth);
         }
-        if (e > r.eta) {
-          r.eta = e;
-          r.worst = i;
-        }
-        r.dissipated += dissipated;
-        r.support += support;
+        r.add(i, e, dissipated, support);
       }
       block_[b] = r;
     }

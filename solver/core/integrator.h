@@ -278,6 +278,15 @@ class Integrator {
     Real eta = 0;
     int worst = -1;
     Real dissipated = 0, support = 0;
+    /// Node `node`'s error measure and work, the nodes taken in order (first node on ties).
+    void add(int node, Real e, Real node_dissipated, Real node_support) {
+      if (e > eta) {
+        eta = e;
+        worst = node;
+      }
+      dissipated += node_dissipated;
+      support += node_support;
+    }
   };
   std::vector<BlockSum> block_;
   Real dt_ = 0, dt_stable_ = 0;

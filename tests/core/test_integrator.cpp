@@ -55,6 +55,20 @@ Cantilever cantilever(Real L, int N, Real sphere_radius, Real A = 0, Real mass_s
   return c;
 }
 
+// 12 wires of one helical turn (radius 2.5 mm, pitch 15.7 mm, 200 elements: 2,412 nodes,
+// above the parallel threshold) as their reference, laid out straight along `direction`,
+// 1 mm apart: every element strained.
+std::vector<WireInput> straightened_helices(const Vec3& direction) {
+  std::vector<WireInput> wires;
+  for (int k = 0; k < 12; ++k) {
+    WireInput w;
+    w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 6);
+    w.current = straight_wire(Vec3(0, 1e-3 * k, 0), direction, 0.03, 200);
+    wires.push_back(w);
+  }
+  return wires;
+}
+
 }  // namespace
 
 // First bending frequency within 1 % of 1.875104^2 sqrt(EI / (rho A L^4)) / (2 pi), and
@@ -380,15 +394,8 @@ TEST(Integrator, StabilityBoundAtPaperScale) {
 TEST(Integrator, RunIsBitwiseIndependentOfThreadCount) {
   auto run = [](int threads, Real& damping) {
     omp_set_num_threads(threads);
-    std::vector<WireInput> wires;
-    for (int k = 0; k < 12; ++k) {
-      WireInput w;
-      w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 6);
-      w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(0, 0, 1), 0.03, 200);
-      wires.push_back(w);
-    }
     RodState st;
-    RodModel m = rod_model({paper_wire()}, wires, {}, st);
+    RodModel m = rod_model({paper_wire()}, straightened_helices(Vec3(0, 0, 1)), {}, st);
     EXPECT_GE(m.num_nodes(), 2048);
     Integrator integ(m, st);
     for (int i = 0; i < 20; ++i) integ.step();
@@ -418,17 +425,10 @@ TEST(Integrator, ComponentLoopsAreBitwiseTheNodeLoops) {
   for (const Real stretch : {0.0, 1.0}) {
     for (const int threads : {1, 2}) {
       auto run = [&](bool component_loops, EnergyTally& e, Real& next_dt) {
-        std::vector<WireInput> wires;
-        for (int k = 0; k < 12; ++k) {
-          WireInput w;
-          w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 6);
-          w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(0, 0.1, 1), 0.03, 200);
-          wires.push_back(w);
-        }
         RodState st;
         MassOptions mo;
         mo.stretch_inertia_factor = stretch;
-        RodModel m = rod_model({paper_wire()}, wires, mo, st);
+        RodModel m = rod_model({paper_wire()}, straightened_helices(Vec3(0, 0.1, 1)), mo, st);
         for (int i = 0; i < m.num_nodes(); ++i) {
           st.v[i] = Vec3(std::sin(0.1 * i), std::cos(0.07 * i), 0.3) * 1e-2;
           st.w[i] = Vec3(std::cos(0.05 * i), 0.2, std::sin(0.03 * i));
