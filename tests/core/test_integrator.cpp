@@ -328,8 +328,9 @@ TEST(Integrator, NonFiniteForceOrMomentNamesTheNode) {
 }
 
 // A finite force too large for the node's mass makes its new velocity infinite (the
-// positions predicted from the previous state stay finite): the accepted step (fixed mode, no error control to reject it) names the first such node,
-// in the component loops and node by node, at 1 and 2 threads.
+// positions predicted from the previous state stay finite): the accepted step (fixed
+// mode, no error control to reject it) names the first such node, in the component loops
+// and node by node, at 1 and 2 threads.
 TEST(Integrator, NonFiniteVelocityNamesTheNode) {
   struct Kick : ForceTerm {
     int calls = 0;
