@@ -521,15 +521,15 @@ Real Integrator::step(Real dt_limit) {
         const Real *F = flat(trial_force_.f) + k0, *M = flat(trial_force_.m) + k0;
         const Real *V = flat(state_.v) + k0, *A = flat(a_) + k0, *X = flat(state_.x) + k0;
         const Real *W = flat(state_.w) + k0, *AL = flat(alpha_) + k0, *TX = flat(trial_.x) + k0;
-        const Real* SFM = stretch_ ? flat(stretch_fm_) + k0 : nullptr;
         Real *TV = flat(trial_.v) + k0, *TW = flat(trial_.w) + k0, *A1 = flat(a1) + k0, *AL1 = flat(al1) + k0;
-        Real fm[3 * kNodeBlock], mj[3 * kNodeBlock];  // f / m (or the stretch solve's), m / J
+        Real lumped_fm[3 * kNodeBlock], mj[3 * kNodeBlock];  // f / m, m / J
         Real sq[3 * kNodeBlock], sqr[3 * kNodeBlock], sd[3 * kNodeBlock], sdr[3 * kNodeBlock];
         for (int i = nodes.lo, j = 0; i < nodes.hi; ++i, j += 3)
           for (int c = 0; c < 3; ++c) {
-            fm[j + c] = SFM ? SFM[j + c] : F[j + c] * inv_mass_[i];
+            if (!stretch_) lumped_fm[j + c] = F[j + c] * inv_mass_[i];
             mj[j + c] = M[j + c] * inv_inertia_[i];
           }
+        const Real* fm = stretch_ ? flat(stretch_fm_) + k0 : lumped_fm;  // M^-1 f (the stretch solve's)
         Real check_force = 0, check_state = 0;
 #pragma omp simd reduction(+ : check_force, check_state)
         for (int j = 0; j < m; ++j) {
