@@ -148,19 +148,26 @@ void BM_ElementKernelNaiveB(benchmark::State& st) {
 }
 BENCHMARK(BM_ElementKernelNaiveB)->Unit(benchmark::kMicrosecond);
 
+// Args: threads, chain path (1, the default for the builders' wires; 0 = the gather path,
+// the baseline: matrices per node, an element buffer and lists; bitwise the same forces).
 void BM_InternalForces(benchmark::State& st) {
   omp_set_num_threads(int(st.range(0)));
   Stent s = stent();
   NodalForces f;
   ElementEnergies en;
   InternalForceWorkspace ws;
+  ws.chain_path = st.range(1) != 0;
   for (auto _ : st) {
     internal_forces(s.model, s.state, f, &en, &ws);
     benchmark::DoNotOptimize(f.f.data());
   }
   per_element(st, s.model.num_elements());
 }
-BENCHMARK(BM_InternalForces)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_InternalForces)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "chain"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 // Fixed steps of 1e-8 s on `s` with st.range(0) threads (node-by-node predictor and
 // corrector when `component_loops` is false: the baseline of BM_IntegratorStepNodeLoops).

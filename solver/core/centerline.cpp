@@ -31,8 +31,15 @@ Centerline::Centerline(std::vector<Vec3> points, std::vector<Real> s)
 }
 
 void Centerline::init_directions() {
-  dir_.resize(p_.size() - 1);
-  for (size_t i = 0; i + 1 < p_.size(); ++i) dir_[i] = (p_[i + 1] - p_[i]).normalized();
+  const size_t n = p_.size() - 1;
+  dir_.resize(n);
+  d_.resize(n);
+  dd_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    d_[i] = p_[i + 1] - p_[i];
+    dd_[i] = d_[i].squaredNorm();
+    dir_[i] = d_[i].normalized();
+  }
 }
 
 int Centerline::segment_of(Real s) const {
@@ -47,7 +54,7 @@ Vec3 Centerline::tangent(Real s) const { return tangent_on(s, segment_of(s)); }
 
 Vec3 Centerline::point_on(Real s, int i) const {
   const Real t = (s - s_[i]) / (s_[i + 1] - s_[i]);
-  return p_[i] + t * (p_[i + 1] - p_[i]);
+  return p_[i] + t * d_[i];
 }
 
 Vec3 Centerline::tangent_on(Real s, int i) const {
@@ -89,17 +96,21 @@ Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const
 
 Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t, Real t_max) const {
   const int n = static_cast<int>(p_.size()) - 1;
-  const Vec3 d = p_[i + 1] - p_[i];
-  t = (x - p_[i]).dot(d) / d.squaredNorm();
-  const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
-  const Real hi = std::min((extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : Real(1), t_max);
-  t = std::clamp(t, std::min(lo, hi), hi);
+  const Vec3& d = d_[i];
+  t = (x - p_[i]).dot(d) / dd_[i];
+  if (i > 0 && i < n - 1 && !(t_max < 1)) {
+    t = std::clamp(t, Real(0), Real(1));  // an interior segment, not cut short: [0, 1]
+  } else {
+    const Real lo = (extend && i == 0) ? -std::numeric_limits<Real>::infinity() : 0;
+    const Real hi = std::min((extend && i == n - 1) ? std::numeric_limits<Real>::infinity() : Real(1), t_max);
+    t = std::clamp(t, std::min(lo, hi), hi);
+  }
   return (x - (p_[i] + t * d)).squaredNorm();
 }
 
 Centerline::Projection Centerline::projection_on(int i, Real t, Real d2) const {
   Projection pr;
-  pr.point = p_[i] + t * (p_[i + 1] - p_[i]);
+  pr.point = p_[i] + t * d_[i];
   pr.distance = std::sqrt(d2);
   pr.segment = i;
   pr.s = s_[i] + t * (s_[i + 1] - s_[i]);

@@ -73,6 +73,8 @@ class Centerline {
   std::vector<Vec3> p_;
   std::vector<Real> s_;
   std::vector<Vec3> dir_;  ///< unit direction of each segment
+  std::vector<Vec3> d_;    ///< each segment's vector p[i+1] - p[i] (the projections' hot loop)
+  std::vector<Real> dd_;   ///< and its squared length
 };
 
 }  // namespace braid

@@ -266,6 +266,61 @@ TEST(Integrator, InternalForcesIndependentOfThreadCount) {
   EXPECT_GT(f1.f[50].norm(), 0);
 }
 
+// The chain path of internal_forces (the triads converted as the elements need them, the
+// ends added straight into the nodes' sums) is bitwise the gather path (matrix array,
+// element buffer, lists) at 1, 2 and 3 threads: wires of 200, 201, 199 and 203 elements, so
+// that the four-element groups straddle wires, the threads' shares split wires (the end
+// added after the barrier) and three elements are left over.  A model whose elements are
+// not in chain order takes the gather path.
+TEST(Integrator, InternalForcesChainPathIsBitwiseTheGatherPath) {
+  std::vector<WireInput> wires;
+  const int counts[4] = {200, 201, 199, 203};
+  for (int k = 0; k < 4; ++k) {
+    WireInput w;
+    w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 8e-3, 1.0, counts[k], k * M_PI / 2);
+    w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(1, 0.2, 0.1), 20e-3, counts[k]);
+    wires.push_back(w);
+  }
+  RodState st;
+  const RodModel m = rod_model({paper_wire()}, wires, {}, st);
+  ASSERT_EQ(m.num_elements() % 4, 3);
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  NodalForces ref;
+  ElementEnergies eref;
+  InternalForceWorkspace gather;
+  gather.chain_path = false;
+  internal_forces(m, st, ref, &eref, &gather);
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    NodalForces f;
+    ElementEnergies e;
+    InternalForceWorkspace ws;
+    internal_forces(m, st, f, &e, &ws);
+    EXPECT_TRUE(ws.chain);
+    for (int i = 0; i < m.num_nodes(); ++i) {
+      ASSERT_EQ(f.f[i], ref.f[i]) << "node " << i << ", " << threads << " threads";
+      ASSERT_EQ(f.m[i], ref.m[i]) << "node " << i << ", " << threads << " threads";
+    }
+    EXPECT_EQ(e.stretch, eref.stretch);
+    EXPECT_EQ(e.bend, eref.bend);
+    EXPECT_EQ(e.twist, eref.twist);
+    // the same workspace again (the forces overwritten, not added to)
+    internal_forces(m, st, f, &e, &ws);
+    EXPECT_EQ(f.f, ref.f);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(ref.f[300].norm(), 0);
+  // Two elements swapped: no longer a chain; the same forces up to the order of the sums.
+  RodModel swapped = m;
+  std::swap(swapped.elements[10], swapped.elements[11]);
+  NodalForces fs;
+  InternalForceWorkspace ws;
+  internal_forces(swapped, st, fs, nullptr, &ws);
+  EXPECT_FALSE(ws.chain);
+  for (int i = 0; i < m.num_nodes(); ++i) EXPECT_LE((fs.f[i] - ref.f[i]).norm(), 1e-12 * ref.f[i].norm() + 1e-30) << i;
+}
+
 // NaN input and a collapsing step are InstabilityErrors naming the node / dt_min.
 TEST(Integrator, DetectsInstability) {
   Cantilever c = cantilever(5e-3, 4, 0);
