@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/corrector_loop.h"
 #include "core/errors.h"
 #include "core/rotation.h"
 
@@ -508,6 +509,7 @@ Real Integrator::step(Real dt_limit) {
     block_.resize(nblocks);
     int bad = bad_predicted, bad_force = n;
     const Real hh = Real(0.5) * h;
+    const bool avx_corrector = beam_forces_quad_vectorized();  // the corrector's four-lane build
 #pragma omp parallel for schedule(static) reduction(min : bad, bad_force) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       BlockSum r;
@@ -531,25 +533,12 @@ Real Integrator::step(Real dt_limit) {
           }
         const Real* fm = stretch_ ? flat(stretch_fm_) + k0 : lumped_fm;  // M^-1 f (the stretch solve's)
         Real check_force = 0, check_state = 0;
-#pragma omp simd reduction(+ : check_force, check_state)
-        for (int j = 0; j < m; ++j) {
-          check_force += (F[j] - F[j]) + (M[j] - M[j]);
-          const Real v1 = (V[j] + hh * (A[j] + fm[j])) * damp;
-          TV[j] = v1;
-          const Real an = fm[j] - psi * v1;
-          A1[j] = an;
-          const Real da = an - A[j];
-          sq[j] = da * da;
-          sd[j] = (V[j] + v1) * (TX[j] - X[j]);
-          const Real w1 = (W[j] + hh * (AL[j] + mj[j])) * damp;
-          TW[j] = w1;
-          const Real aln = mj[j] - psi * w1;
-          AL1[j] = aln;
-          const Real dal = aln - AL[j];
-          sqr[j] = dal * dal;
-          sdr[j] = (W[j] + w1) * (h * W[j] + h2 * AL[j]);
-          check_state += (v1 - v1) + (w1 - w1);
-        }
+        const corrector::Arrays arr{F, M, V, A, X, W, AL, TX, fm, mj, TV, TW, A1, AL1, sq, sqr, sd, sdr};
+        const corrector::Coefficients co{hh, h, h2, damp, psi};
+        if (avx_corrector)
+          corrector::components_avx(arr, co, m, check_force, check_state);
+        else
+          corrector::components(arr, co, m, check_force, check_state);
         if (!(check_force == 0 && check_state == 0))
           for (int i = nodes.lo; i < nodes.hi; ++i) {
             if (!finite(trial_force_.f[i]) || !finite(trial_force_.m[i])) bad_force = std::min(bad_force, i);

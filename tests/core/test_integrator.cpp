@@ -6,7 +6,11 @@
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
 
+#include "core/corrector_loop.h"
 #include "core/errors.h"
 #include "core/integrator.h"
 #include "core/rod_builder.h"
@@ -319,6 +323,48 @@ TEST(Integrator, InternalForcesChainPathIsBitwiseTheGatherPath) {
   internal_forces(swapped, st, fs, nullptr, &ws);
   EXPECT_FALSE(ws.chain);
   for (int i = 0; i < m.num_nodes(); ++i) EXPECT_LE((fs.f[i] - ref.f[i]).norm(), 1e-12 * ref.f[i].norm() + 1e-30) << i;
+}
+
+// The corrector's component loop built with -mavx (four lanes, corrector_avx.cpp) is
+// bitwise the baseline build's (two lanes, inlined here): random states over 2 to 3
+// decades, 96 and 93 components (a remainder for the lanes), and the checks' verdicts
+// (0, or NaN for a non-finite force or velocity) the same.
+TEST(Integrator, CorrectorFourLaneBuildIsBitwiseTheBaseline) {
+  if (!beam_forces_quad_vectorized()) GTEST_SKIP() << "no AVX build or CPU";
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int m : {96, 93}) {
+    for (int poison = 0; poison < 3; ++poison) {
+      std::vector<double> in[10], out[2][8];
+      for (auto& v : in) {
+        v.resize(m);
+        for (double& x : v) x = u(rng) * std::pow(10.0, 3 * u(rng));
+      }
+      if (poison == 1) in[0][17] = std::numeric_limits<double>::infinity();  // a force
+      if (poison == 2) in[2][40] = std::nan("");                           // a velocity
+      double check[2][2];
+      for (int k = 0; k < 2; ++k) {
+        for (auto& v : out[k]) v.assign(m, 0);
+        const corrector::Arrays a{in[0].data(), in[1].data(), in[2].data(), in[3].data(), in[4].data(),
+                                  in[5].data(), in[6].data(), in[7].data(), in[8].data(), in[9].data(),
+                                  out[k][0].data(), out[k][1].data(), out[k][2].data(), out[k][3].data(),
+                                  out[k][4].data(), out[k][5].data(), out[k][6].data(), out[k][7].data()};
+        const corrector::Coefficients c{0.5e-7, 1e-7, 0.5e-14, 1 / (1 + 0.5 * 100 * 1e-7), 100};
+        if (k == 0)
+          corrector::components(a, c, m, check[k][0], check[k][1]);
+        else
+          corrector::components_avx(a, c, m, check[k][0], check[k][1]);
+      }
+      for (int q = 0; q < 8; ++q)
+        for (int j = 0; j < m; ++j)
+          if (!(std::isnan(out[0][q][j]) && std::isnan(out[1][q][j])))
+            ASSERT_EQ(out[0][q][j], out[1][q][j]) << "array " << q << ", component " << j << ", m " << m;
+      EXPECT_EQ(check[0][0] == 0, poison != 1);
+      EXPECT_EQ(check[0][1] == 0, poison != 2);
+      EXPECT_EQ(check[1][0] == 0, check[0][0] == 0);
+      EXPECT_EQ(check[1][1] == 0, check[0][1] == 0);
+    }
+  }
 }
 
 // NaN input and a collapsing step are InstabilityErrors naming the node / dt_min.
