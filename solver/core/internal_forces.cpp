@@ -55,10 +55,6 @@ int first_group(const RodModel& model, bool ordered, int lanes, int t, int nt) {
   return std::min(ngroups, static_cast<int>((e - el + lanes - 1) / lanes));
 }
 
-}  // namespace
-
-namespace {
-
 BeamPairInput pair_input(const RodModel& model, const RodState& s, const Mat3* Ra, const Mat3* Rb, int e) {
   const Element& E = model.elements[e];
   return BeamPairInput{&model.sections[E.section], &E, &s.x[E.nodes[0]], &s.x[E.nodes[1]], Ra, Rb};

@@ -326,7 +326,7 @@ TEST(Integrator, InternalForcesChainPathIsBitwiseTheGatherPath) {
 }
 
 // The corrector's component loop built with -mavx (four lanes, corrector_avx.cpp) is
-// bitwise the baseline build's (two lanes, inlined here): random states over 2 to 3
+// bitwise the baseline build's (two lanes, inlined here): random states over six
 // decades, 96 and 93 components (a remainder for the lanes), and the checks' verdicts
 // (0, or NaN for a non-finite force or velocity) the same.
 TEST(Integrator, CorrectorFourLaneBuildIsBitwiseTheBaseline) {
@@ -357,8 +357,9 @@ TEST(Integrator, CorrectorFourLaneBuildIsBitwiseTheBaseline) {
       }
       for (int q = 0; q < 8; ++q)
         for (int j = 0; j < m; ++j)
-          if (!(std::isnan(out[0][q][j]) && std::isnan(out[1][q][j])))
+          if (!(std::isnan(out[0][q][j]) && std::isnan(out[1][q][j]))) {
             ASSERT_EQ(out[0][q][j], out[1][q][j]) << "array " << q << ", component " << j << ", m " << m;
+          }
       EXPECT_EQ(check[0][0] == 0, poison != 1);
       EXPECT_EQ(check[0][1] == 0, poison != 2);
       EXPECT_EQ(check[1][0] == 0, check[0][0] == 0);
