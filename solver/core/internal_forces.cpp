@@ -60,6 +60,25 @@ BeamPairInput pair_input(const RodModel& model, const RodState& s, const Mat3* R
   return BeamPairInput{&model.sections[E.section], &E, &s.x[E.nodes[0]], &s.x[E.nodes[1]], Ra, Rb};
 }
 
+// The elements e0 ... e0 + lanes - 1 into out[0 ...]: four per kernel call with AVX
+// (`quad`), else two (the lanes of a vector register; bitwise the same as one at a time).
+template <class Input>
+void group_forces(bool quad, int e0, const Input& input, ElementForces* out) {
+  if (quad) {
+    const BeamPairInput in[4] = {input(e0), input(e0 + 1), input(e0 + 2), input(e0 + 3)};
+    const BeamPairInput* pin[4] = {&in[0], &in[1], &in[2], &in[3]};
+    ElementForces* pout[4] = {&out[0], &out[1], &out[2], &out[3]};
+    beam_forces_quad(pin, pout);
+  } else {
+    beam_forces_pair(input(e0), input(e0 + 1), out[0], out[1]);
+  }
+}
+
+/// One element alone (the rest of the division into groups).
+void element_forces(const BeamPairInput& in, ElementForces& out) {
+  beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, out);
+}
+
 // The gather path: every node's matrix, every element into the buffer, then every node
 // sums its element ends through the lists.
 void gather_path(const RodModel& model, const RodState& s, NodalForces& out, ElementEnergies* energies,
@@ -88,25 +107,11 @@ void gather_path(const RodModel& model, const RodState& s, NodalForces& out, Ele
       const NodeRange nodes = block_nodes(nn, b);
       for (int n = nodes.lo; n < nodes.hi; ++n) R[n] = s.q[n].toRotationMatrix();
     }
-    // Four elements per kernel call with AVX, else two (the lanes of a vector register;
-    // bitwise the same as one at a time), the rest of the division alone.
+    // The groups of elements, the rest of the division alone.
     auto input = [&](int e) { return pair_input(model, s, &R[el[e].nodes[0]], &R[el[e].nodes[1]], e); };
-    for (int g = g_lo; g < g_hi; ++g) {
-      const int e0 = lanes * g;
-      if (quad) {
-        const BeamPairInput in[4] = {input(e0), input(e0 + 1), input(e0 + 2), input(e0 + 3)};
-        const BeamPairInput* pin[4] = {&in[0], &in[1], &in[2], &in[3]};
-        ElementForces* pout[4] = {&buf[e0], &buf[e0 + 1], &buf[e0 + 2], &buf[e0 + 3]};
-        beam_forces_quad(pin, pout);
-      } else {
-        beam_forces_pair(input(e0), input(e0 + 1), buf[e0], buf[e0 + 1]);
-      }
-    }
+    for (int g = g_lo; g < g_hi; ++g) group_forces(quad, lanes * g, input, buf + lanes * g);
     if (t == nt - 1)
-      for (int e = lanes * ngroups; e < ne; ++e) {
-        const BeamPairInput in = input(e);
-        beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, buf[e]);
-      }
+      for (int e = lanes * ngroups; e < ne; ++e) element_forces(input(e), buf[e]);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (int b = 0; b < nblocks; ++b) {
@@ -213,20 +218,12 @@ void chain_path(const RodModel& model, const RodState& s, NodalForces& out, Elem
     const int e_groups = std::min(e_hi, lanes * ngroups);
     for (int e0 = e_lo; e0 < e_groups; e0 += lanes) {
       need(el[e0 + lanes - 1].nodes[1]);
-      if (quad) {
-        const BeamPairInput in[4] = {input(e0), input(e0 + 1), input(e0 + 2), input(e0 + 3)};
-        const BeamPairInput* pin[4] = {&in[0], &in[1], &in[2], &in[3]};
-        ElementForces* pout[4] = {&r[0], &r[1], &r[2], &r[3]};
-        beam_forces_quad(pin, pout);
-      } else {
-        beam_forces_pair(input(e0), input(e0 + 1), r[0], r[1]);
-      }
+      group_forces(quad, e0, input, r);
       for (int j = 0; j < lanes; ++j) add(e0 + j, r[j]);
     }
     for (int e = std::max(e_lo, e_groups); e < e_hi; ++e) {  // the last thread: the rest alone
       need(el[e].nodes[1]);
-      const BeamPairInput in = input(e);
-      beam_forces(*in.s, *in.e, *in.xa, *in.xb, *in.Ra, *in.Rb, r[0]);
+      element_forces(input(e), r[0]);
       add(e, r[0]);
     }
     if (pending >= 0) {
