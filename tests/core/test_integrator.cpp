@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -68,6 +69,19 @@ std::vector<WireInput> straightened_helices(const Vec3& direction) {
     WireInput w;
     w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 15.7e-3, 1.0, 200, k * M_PI / 6);
     w.current = straight_wire(Vec3(0, 1e-3 * k, 0), direction, 0.03, 200);
+    wires.push_back(w);
+  }
+  return wires;
+}
+
+// Four wires of one helical turn (radius 2.5 mm, pitch 8 mm) of counts[k] elements as their
+// reference, laid out straight 20 mm long along (1, 0.2, 0.1), 1 mm apart.
+std::vector<WireInput> straightened_helices4(const std::array<int, 4>& counts) {
+  std::vector<WireInput> wires;
+  for (int k = 0; k < 4; ++k) {
+    WireInput w;
+    w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 8e-3, 1.0, counts[k], k * M_PI / 2);
+    w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(1, 0.2, 0.1), 20e-3, counts[k]);
     wires.push_back(w);
   }
   return wires;
@@ -245,15 +259,8 @@ TEST(Integrator, CheckpointRestartIsBitwise) {
 
 // internal_forces gives bitwise identical results with 1 and 2 threads.
 TEST(Integrator, InternalForcesIndependentOfThreadCount) {
-  std::vector<WireInput> wires;
-  for (int k = 0; k < 4; ++k) {
-    WireInput w;
-    w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 8e-3, 1.0, 200, k * M_PI / 2);
-    w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(1, 0.2, 0.1), 20e-3, 200);
-    wires.push_back(w);
-  }
   RodState st;
-  RodModel m = rod_model({paper_wire()}, wires, {}, st);
+  RodModel m = rod_model({paper_wire()}, straightened_helices4({200, 200, 200, 200}), {}, st);
   NodalForces f1, f2;
   ElementEnergies e1, e2;
   const int saved = omp_get_max_threads();
@@ -277,16 +284,8 @@ TEST(Integrator, InternalForcesIndependentOfThreadCount) {
 // added after the barrier) and three elements are left over.  A model whose elements are
 // not in chain order takes the gather path.
 TEST(Integrator, InternalForcesChainPathIsBitwiseTheGatherPath) {
-  std::vector<WireInput> wires;
-  const int counts[4] = {200, 201, 199, 203};
-  for (int k = 0; k < 4; ++k) {
-    WireInput w;
-    w.reference = helix_wire(Vec3::Zero(), 2.5e-3, 8e-3, 1.0, counts[k], k * M_PI / 2);
-    w.current = straight_wire(Vec3(0, 1e-3 * k, 0), Vec3(1, 0.2, 0.1), 20e-3, counts[k]);
-    wires.push_back(w);
-  }
   RodState st;
-  const RodModel m = rod_model({paper_wire()}, wires, {}, st);
+  const RodModel m = rod_model({paper_wire()}, straightened_helices4({200, 201, 199, 203}), {}, st);
   ASSERT_EQ(m.num_elements() % 4, 3);
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
