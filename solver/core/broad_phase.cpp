@@ -51,20 +51,25 @@ bool BroadPhase::update(const std::vector<Vec3>& x) {
   Real m2 = 0, f2 = 0;
   const int n = static_cast<int>(x.size());
   const int nblocks = node_blocks(n);  // the threads' node ranges (node_partition.h)
+  Real* moved2 = moved2_.data();       // each node's squared move since the last filter
   if (inner_) {
 #pragma omp parallel for schedule(static) reduction(max : m2, f2) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       const NodeRange nodes = block_nodes(n, b);
       for (int i = nodes.lo; i < nodes.hi; ++i) {
         m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
-        f2 = std::max(f2, (x[i] - x_filter_[i]).squaredNorm());
+        moved2[i] = (x[i] - x_filter_[i]).squaredNorm();
+        f2 = std::max(f2, moved2[i]);
       }
     }
   } else {
 #pragma omp parallel for schedule(static) reduction(max : m2) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       const NodeRange nodes = block_nodes(n, b);
-      for (int i = nodes.lo; i < nodes.hi; ++i) m2 = std::max(m2, (x[i] - x_build_[i]).squaredNorm());
+      for (int i = nodes.lo; i < nodes.hi; ++i) {
+        moved2[i] = (x[i] - x_build_[i]).squaredNorm();
+        m2 = std::max(m2, moved2[i]);
+      }
     }
   }
   last_max_disp_ = std::sqrt(m2);
@@ -83,34 +88,58 @@ namespace {
 // body(k, out) for k in [0, n), on OpenMP threads when `parallel`; the per-thread outputs
 // are joined in thread order, which with the static schedule (contiguous blocks in thread
 // order) is k order: the result does not depend on the thread count.
-template <class Body>
-std::vector<ElementPair> collect_in_order(int n, bool parallel, Body body) {
-  std::vector<std::vector<ElementPair>> local(omp_get_max_threads());
+template <class T, class Body>
+std::vector<T> collect_in_order(int n, bool parallel, Body body) {
+  std::vector<std::vector<T>> local(omp_get_max_threads());
 #pragma omp parallel if (parallel)
   {
-    std::vector<ElementPair>& out = local[omp_get_thread_num()];
+    std::vector<T>& out = local[omp_get_thread_num()];
 #pragma omp for schedule(static)
     for (int k = 0; k < n; ++k) body(k, out);
   }
-  std::vector<ElementPair> all;
+  std::vector<T> all;
   for (auto& l : local) all.insert(all.end(), l.begin(), l.end());
   return all;
 }
+// The gap kept for certainly_apart: distance - reach less a margin far above the rounding
+// of the two distances compared (the filter's and the narrow phase's, ~1e-16 of the
+// coordinates; the margin is 1e-9 of the contact distance).
+inline Real kept_gap(Real distance, Real reach) { return distance - reach - 1e-9 * reach; }
 }  // namespace
 
-bool BroadPhase::within(const std::vector<Vec3>& x, int a, int b, Real skin) const {
+Real BroadPhase::distance(const std::vector<Vec3>& x, int a, int b) const {
   const auto& na = model_->elements[a].nodes;
   const auto& nb = model_->elements[b].nodes;
-  return segment_closest(x[na[0]], x[na[1]], x[nb[0]], x[nb[1]]).distance <= radius_[a] + radius_[b] + skin;
+  return segment_closest(x[na[0]], x[na[1]], x[nb[0]], x[nb[1]]).distance;
+}
+
+void BroadPhase::fill_gaps(const std::vector<Vec3>& x) {
+  const int P = static_cast<int>(pairs_.size());
+  gap_.resize(P);
+#pragma omp parallel for schedule(static) if (P > 4096)
+  for (int k = 0; k < P; ++k) {
+    const auto [a, b] = pairs_[k];
+    gap_[k] = kept_gap(distance(x, a, b), radius_[a] + radius_[b]);
+  }
 }
 
 void BroadPhase::filter(const std::vector<Vec3>& x) {
   ++filters_;
   x_filter_ = x;
-  pairs_ = collect_in_order(static_cast<int>(outer_.size()), outer_.size() > 4096,
-                            [&](int k, std::vector<ElementPair>& out) {
-                              if (within(x, outer_[k].first, outer_[k].second, params_.inner_skin)) out.push_back(outer_[k]);
-                            });
+  moved2_.assign(x.size(), 0);
+  using Kept = std::pair<ElementPair, Real>;  // a pair and its kept gap
+  const std::vector<Kept> kept = collect_in_order<Kept>(
+      static_cast<int>(outer_.size()), outer_.size() > 4096, [&](int k, std::vector<Kept>& out) {
+        const auto [a, b] = outer_[k];
+        const Real d = distance(x, a, b), reach = radius_[a] + radius_[b];
+        if (d <= reach + params_.inner_skin) out.emplace_back(outer_[k], kept_gap(d, reach));
+      });
+  pairs_.resize(kept.size());
+  gap_.resize(kept.size());
+  for (size_t k = 0; k < kept.size(); ++k) {
+    pairs_[k] = kept[k].first;
+    gap_[k] = kept[k].second;
+  }
 }
 
 namespace {
@@ -130,6 +159,8 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
   const int E = m.num_elements();
   pairs_.clear();
   outer_.clear();
+  gap_.clear();
+  moved2_.assign(x.size(), 0);
   if (E < 2) {
     if (inner_) filter(x);
     return;
@@ -178,7 +209,7 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
     for (int e = 0; e < E; ++e) members[fill[cell_of[e]]++] = e;
   }
   // 3. Pairs: 27-cell stencil, box test, then the exact segment distance cut.
-  pairs_ = collect_in_order(E, E > 1024, [&](int a, std::vector<ElementPair>& out) {
+  pairs_ = collect_in_order<ElementPair>(E, E > 1024, [&](int a, std::vector<ElementPair>& out) {
     const long c = cell_of[a];
     const long ci = c / (n[1] * n[2]), cj = (c / n[2]) % n[1], ck = c % n[2];
     for (long i = std::max<long>(ci - 1, 0); i <= std::min(ci + 1, n[0] - 1); ++i)
@@ -188,7 +219,7 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
           for (int idx = start[cc]; idx < start[cc + 1]; ++idx) {
             const int b = members[idx];
             if (b <= a || !overlap(box[a], box[b]) || excluded(a, b)) continue;
-            if (within(x, a, b, params_.skin)) out.emplace_back(a, b);
+            if (distance(x, a, b) <= radius_[a] + radius_[b] + params_.skin) out.emplace_back(a, b);
           }
         }
   });
@@ -196,6 +227,8 @@ void BroadPhase::build(const std::vector<Vec3>& x) {
   if (inner_) {
     outer_.swap(pairs_);
     filter(x);
+  } else {
+    fill_gaps(x);
   }
 }
 

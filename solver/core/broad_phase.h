@@ -19,11 +19,20 @@
 //            the contacting pairs, with far fewer far pairs, for one pass over the outer
 //            list per filter instead of a cell-list build.
 //
+//   gaps:    every listed pair keeps its gap at the positions of the last filter (the
+//            build without an inner skin), g = segment distance - r_a - r_b, and update()
+//            keeps each node's squared move since then.  A segment point moves no more
+//            than the larger move of its element's two nodes, so a pair's distance has
+//            fallen by at most 2 m, m the largest move of its four nodes: while g > 2 m
+//            the pair cannot be in contact (certainly_apart), and the narrow phase may
+//            skip it (bitwise the same forces: it would find no contact).
+//
 // Exclusion: two elements of the same wire whose indices along the wire differ by
 // <= exclude_neighbours (>= 1: elements sharing a node are always excluded).
 // The list is sorted (a < b, lexicographic), independent of the thread count.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -61,6 +70,15 @@ class BroadPhase {
   bool excluded(int a, int b) const;
   /// Contact radius of element e (max of its nodes' radii) [m].
   Real element_radius(int e) const { return radius_[e]; }
+  /// True when pairs()[k], whose elements have the nodes a0, a1 and b0, b1, cannot be in
+  /// contact at the positions of the last update(): its gap at the last filter, less a
+  /// margin for rounding, exceeds twice the largest move of the four nodes since (the
+  /// header's "gaps").  False for a NaN position or gap.
+  bool certainly_apart(int k, int a0, int a1, int b0, int b1) const {
+    const Real g = gap_[k];
+    const Real m2 = std::max(std::max(moved2_[a0], moved2_[a1]), std::max(moved2_[b0], moved2_[b1]));
+    return g > 0 && g * g > 4 * m2;
+  }
 
   // Statistics.
   long builds() const { return builds_; }
@@ -75,12 +93,17 @@ class BroadPhase {
   std::vector<Real> radius_;
   std::vector<int> wire_, local_;  // wire and index along it, per element
   void filter(const std::vector<Vec3>& x);
-  /// Segment distance of elements a and b at positions x <= r_a + r_b + skin.
-  bool within(const std::vector<Vec3>& x, int a, int b, Real skin) const;
+  /// Segment distance of elements a and b at positions x [m].
+  Real distance(const std::vector<Vec3>& x, int a, int b) const;
+  /// gap_ for pairs_ at positions x (the build without an inner skin).
+  void fill_gaps(const std::vector<Vec3>& x);
 
   std::vector<Vec3> x_build_, x_filter_;
   std::vector<ElementPair> pairs_;  // the list in use (inner if enabled)
   std::vector<ElementPair> outer_;  // the cell-list pairs, when inner_
+  // Per pair of pairs_: its gap at the last filter (build) less a rounding margin [m]; per
+  // node: its squared move since then [m^2] (0 right after a filter).
+  std::vector<Real> gap_, moved2_;
   bool inner_ = false;
   long builds_ = 0, filters_ = 0, updates_ = 0;
   Real last_max_disp_ = 0;

@@ -184,16 +184,22 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
   active_.resize(P);
   const Real ps = p_.parallel_sin;
   const Real min_sin = std::max(2 * ps, Real(0.1));  // a share's neighbour pair is a crossing (the gradient's guard)
+  const bool skip_far = p_.skip_far_pairs;
+  long skipped = 0;
   // A contiguous range of the candidates per thread (static): with the node partition,
   // 4-10 % less time per step on two threads than a dynamic schedule's chunks wherever
   // they fall (docs/performance.md §27); the results do not depend on the schedule.
-#pragma omp parallel for schedule(static) if (P > 512)
+#pragma omp parallel for schedule(static) reduction(+ : skipped) if (P > 512)
   for (int k = 0; k < P; ++k) {
     active_[k] = 0;
     const int a = pairs[k].first, b = pairs[k].second;
     const Element& ea = m.elements[a];
     const Element& eb = m.elements[b];
     const int a0 = ea.nodes[0], a1 = ea.nodes[1], b0 = eb.nodes[0], b1 = eb.nodes[1];
+    if (skip_far && bp_.certainly_apart(k, a0, a1, b0, b1)) {  // exact: it would find no contact
+      ++skipped;
+      continue;
+    }
     const Real ra = bp_.element_radius(a), rb = bp_.element_radius(b);
     if (boxes_apart(s.x[a0], s.x[a1], s.x[b0], s.x[b1], (ra + rb) * (1 + 1e-9))) continue;
     SegmentClosest sc = segment_closest(s.x[a0], s.x[a1], s.x[b0], s.x[b1], kParallelSin, ra + rb);
@@ -312,6 +318,7 @@ void WireContact::accumulate(const RodModel& m, const RodState& s, Real dt, Noda
     sl.paid = paid ? 1 : 0;
     if (record_) points_[k] = WireContactPoint{a, b, sc.s, sc.t, delta, w, r.f_n, r.force, n, r.slipping};
   }
+  skipped_ = skipped;
   // The pairs in contact, in increasing k, listed without a branch (whether a candidate
   // touches follows no predictable pattern); the gather and commit() then visit only those.
   in_contact_.resize(P);

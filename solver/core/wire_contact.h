@@ -102,6 +102,11 @@ struct WireContactParams {
   /// non-conservative): on, the paper stent's crimp and bend residuals fall 4x and 2x,
   /// but the bent deployments' grow (docs/performance.md §23).
   bool share_gradient = false;
+  /// Skip the candidates the broad phase shows cannot touch (BroadPhase::certainly_apart:
+  /// the gap at its last filter exceeds twice their nodes' largest move since), before
+  /// their closest points.  Exact, so the forces are bitwise those without it; false (the
+  /// baseline of the tests and benchmarks) evaluates every candidate.
+  bool skip_far_pairs = true;
 };
 
 /// One active contact (diagnostics).
@@ -139,6 +144,8 @@ class WireContact : public ForceTerm {
   std::vector<WireContactPoint> contacts() const;
   /// Committed pair records (friction spring, weight, penetration; sorted by pair).
   size_t history_size() const { return hist_.size(); }
+  /// Candidates of the last accumulate() skipped as certainly apart (skip_far_pairs).
+  long skipped_pairs() const { return skipped_; }
 
  private:
   struct Hist {
@@ -231,6 +238,7 @@ class WireContact : public ForceTerm {
   Real damping_ = 0, friction_ = 0, elastic_ = 0, nonconservative_work_ = 0;
   Real d_damping_ = 0, d_friction_ = 0, d_nonconservative_work_ = 0, elastic_staged_ = 0;
   bool staged_ = false;  // an accumulate() since the last commit()/load_state()
+  long skipped_ = 0;
 };
 
 }  // namespace braid

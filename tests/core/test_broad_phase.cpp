@@ -144,3 +144,71 @@ TEST(BroadPhase, RejectsAnInnerSkinNotBelowTheSkin) {
   EXPECT_THROW(BroadPhase(sc.model, BroadPhaseParams{1e-5, 1, 1e-5}), InputError);
   EXPECT_THROW(BroadPhase(sc.model, BroadPhaseParams{1e-5, 1, -1e-6}), InputError);
 }
+
+// certainly_apart's bound is 2 m (m the largest move of the four nodes since the filter),
+// and it is tight: two crossing rods with gap g between their surfaces, each moved by m
+// straight towards the other, touch exactly when 2 m >= g.  So the pair must not be
+// reported apart at 2 m = 1.001 g (it is in contact), and is at 2 m = 0.999 g.
+TEST(BroadPhase, CertainlyApartIsTheTightBoundOfTwoMovingRods) {
+  const Real r = 0.02e-3, g = 4e-6;
+  Scene sc;
+  braid::testing::add_straight(sc, Vec3(-3e-4, 0, 2 * r + g), Vec3(3e-4, 0, 2 * r + g), 4);
+  braid::testing::add_straight(sc, Vec3(0, -3e-4, 0), Vec3(0, 3e-4, 0), 4);
+  for (const Real ratio : {0.999, 1.001}) {
+    BroadPhase bp(sc.model, BroadPhaseParams{4e-5, 1, 1e-5});
+    bp.update(sc.state.x);
+    const auto it = std::find(bp.pairs().begin(), bp.pairs().end(), ElementPair(1, 5));  // the crossing elements
+    ASSERT_NE(it, bp.pairs().end());
+    const int k = static_cast<int>(it - bp.pairs().begin());
+    auto apart = [&] {
+      const auto& ea = sc.model.elements[1].nodes;
+      const auto& eb = sc.model.elements[5].nodes;
+      return bp.certainly_apart(k, ea[0], ea[1], eb[0], eb[1]);
+    };
+    EXPECT_TRUE(apart());
+    std::vector<Vec3> x = sc.state.x;
+    const Real m = 0.5 * ratio * g;  // < inner skin / 2: no refilter
+    for (int i = 0; i < 5; ++i) x[i].z() -= m;
+    for (int i = 5; i < 10; ++i) x[i].z() += m;
+    EXPECT_FALSE(bp.update(x));
+    ASSERT_EQ(bp.pairs()[k], ElementPair(1, 5));
+    const Real dist = segment_closest(x[1], x[2], x[6], x[7]).distance;
+    EXPECT_EQ(apart(), ratio < 1) << ratio;
+    EXPECT_EQ(dist > 2 * r, ratio < 1) << ratio;  // the bound is the contact
+  }
+}
+
+// Under random motion (every node along its own line; four refilters, or rebuilds without
+// the inner list),
+// no pair reported apart is within contact distance, and the bound spares most pairs.
+TEST(BroadPhase, CertainlyApartPairsAreNeverInContact) {
+  Scene sc = random_wires(13, 10, 30, 0.3e-3);
+  const Real skin = 4e-5, inner = 1e-5;
+  for (const Real inner_skin : {inner, Real(0)}) {
+    BroadPhase bp(sc.model, BroadPhaseParams{skin, 1, inner_skin});
+    std::vector<Vec3> x = sc.state.x;
+    const std::vector<Vec3> dir = random_directions(sc, 5);
+    long apart = 0, listed = 0, touching = 0;
+    const Real move = 0.02 * (inner_skin > 0 ? inner_skin : skin);  // per step: a filter every 25 steps
+    for (int step = 0; step <= 100; ++step) {
+      for (size_t i = 0; i < x.size(); ++i) x[i] = sc.state.x[i] + step * move * dir[i];
+      bp.update(x);
+      for (size_t k = 0; k < bp.pairs().size(); ++k) {
+        const auto [a, b] = bp.pairs()[k];
+        const auto& ea = sc.model.elements[a].nodes;
+        const auto& eb = sc.model.elements[b].nodes;
+        const Real reach = bp.element_radius(a) + bp.element_radius(b);
+        const Real dist = segment_closest(x[ea[0]], x[ea[1]], x[eb[0]], x[eb[1]]).distance;
+        const bool is_apart = bp.certainly_apart(static_cast<int>(k), ea[0], ea[1], eb[0], eb[1]);
+        ASSERT_FALSE(is_apart && dist < reach) << "pair " << a << ", " << b << " at step " << step;
+        apart += is_apart;
+        touching += dist < reach;
+        ++listed;
+      }
+    }
+    EXPECT_EQ(inner_skin > 0 ? bp.filters() : bp.builds(), 5);
+    EXPECT_GT(touching, 100);          // contacts were there to be missed
+    EXPECT_GT(apart, listed / 4);      // and the bound spared many of the others
+    EXPECT_LT(apart, listed - touching);
+  }
+}

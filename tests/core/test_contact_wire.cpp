@@ -773,3 +773,47 @@ TEST(WireContact, NeighboursOfTheSameWireNeverTouch) {
   wc3.accumulate(sc.model, sc.state, 1e-8, f);
   for (const auto& c : wc3.contacts()) EXPECT_GT(c.b - c.a, 3);
 }
+
+// Skipping the candidates the broad phase shows apart changes nothing: forces, energies
+// and pair records bitwise those of evaluating every candidate, at every step of a
+// jumble whose wires move far enough for pairs to enter and leave contact and the inner
+// list to be refiltered; and the skip spared a part of the candidates.
+TEST(WireContact, SkippingFarPairsIsBitwiseEvaluatingThem) {
+  auto run = [](bool skip, long* skipped, long* filters, std::vector<size_t>* contacts) {
+    Scene sc = jumble(9);
+    WireContactParams wp;
+    wp.skip_far_pairs = skip;
+    WireContact wc(sc.model, wp);
+    wc.record_contacts(true);
+    NodalForces f;
+    std::vector<Vec3> all;
+    for (int s = 0; s < 40; ++s) {
+      f.reset(sc.model.num_nodes());
+      wc.accumulate(sc.model, sc.state, 1e-8, f);
+      *skipped += wc.skipped_pairs();
+      contacts->push_back(wc.contacts().size());
+      wc.commit();
+      all.insert(all.end(), f.f.begin(), f.f.end());
+      for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e5 * 1e-8 * sc.state.v[i];  // up to 1.7 um per step
+    }
+    *filters = wc.broad_phase().filters();
+    EnergyTally t;
+    wc.add_energies(t);
+    all.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
+    all.push_back(Vec3(t.nonconservative_work, 0, 0));
+    std::vector<Real> st;
+    wc.save_state(st);
+    for (Real v : st) all.push_back(Vec3(v, 0, 0));
+    return all;
+  };
+  long skipped = 0, none = 0, filters = 0, filters0 = 0;
+  std::vector<size_t> contacts, contacts0;
+  const auto with = run(true, &skipped, &filters, &contacts);
+  const auto without = run(false, &none, &filters0, &contacts0);
+  EXPECT_EQ(with, without);
+  EXPECT_EQ(none, 0);
+  EXPECT_GT(skipped, 40 * 20);  // the skip was used
+  EXPECT_GT(filters, 5);        // across refilters of the inner list
+  EXPECT_EQ(filters, filters0);
+  EXPECT_NE(*std::min_element(contacts.begin(), contacts.end()), *std::max_element(contacts.begin(), contacts.end()));
+}
