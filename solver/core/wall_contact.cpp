@@ -1,6 +1,7 @@
 #include "core/wall_contact.h"
 
 #include <string>
+#include <type_traits>
 
 #include "core/errors.h"
 #include "core/node_partition.h"
@@ -52,6 +53,10 @@ int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams&
     e.ft.assign(n_, Vec3::Zero());
     e.ft_staged.assign(n_, Vec3::Zero());
   }
+  if (e.wall->has_quiet_balls()) {
+    e.quiet_c.assign(n_, Vec3::Zero());
+    e.quiet_r2.assign(n_, 0);
+  }
   walls_.push_back(std::move(e));
   return static_cast<int>(walls_.size()) - 1;
 }
@@ -66,22 +71,32 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
   for (Entry& w : walls_) {
     const bool fric = w.params.has_friction();
     const Vec3 zero = Vec3::Zero();
-#pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
-    for (int b = 0; b < nblocks; ++b) {
+    // One block's nodes, with or without the quiet balls (a loop of its own for each).
+    auto block = [&](int b, auto with_quiet) {
+      constexpr bool kQuiet = decltype(with_quiet)::value;
       Sums sum;
       const NodeRange nodes = block_nodes(n_, b);
+      int skipped = 0;
       for (int i = nodes.lo; i < nodes.hi; ++i) {
         w.fn_staged[i] = 0;
         w.fd_staged[i] = 0;
         w.f_staged[i].setZero();
         if (fric) w.ft_staged[i].setZero();
         WallSample ws;
-        const bool acts = w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws);
-        const Real delta = acts ? radius_[i] - ws.distance : -1;
+        Real delta = -1;
+        if (kQuiet && (s.x[i] - w.quiet_c[i]).squaredNorm() < w.quiet_r2[i]) {
+          ++skipped;  // inside its quiet ball: free
+        } else if (w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws)) {
+          delta = radius_[i] - ws.distance;
+          if (kQuiet && !(delta > 0)) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
+        }
         if (!(delta > 0)) {
           if (fric) {
-            // Leaving the wall releases the spring: its energy is lost to friction.
-            sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * w.xi[i].squaredNorm();
+            // Leaving the wall releases the spring: its energy is lost to friction.  (No
+            // spring adds +0, which changes no sum: one that starts at +0 is never -0.)
+            const Vec3& xi = w.xi[i];
+            if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
+              sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
             w.xi_staged[i].setZero();
           }
           continue;
@@ -105,8 +120,12 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
         sum.external += Real(0.5) * (w.f[i] + r.force).dot(ws.velocity) * dt;
         sum.fn += r.f_n;
       }
+      sum.quiet = skipped;
       block_sums_[b] = sum;
-    }
+    };
+    const bool quiet = skip_quiet_ && !w.quiet_r2.empty();
+#pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
+    for (int b = 0; b < nblocks; ++b) quiet ? block(b, std::true_type{}) : block(b, std::false_type{});
     Sums total;
     for (const Sums& b : block_sums_) {
       total.elastic += b.elastic;
@@ -114,7 +133,9 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       total.friction += b.friction;
       total.external += b.external;
       total.fn += b.fn;
+      total.quiet += b.quiet;
     }
+    w.quiet_staged = total.quiet;
     w.fn_sum_staged = total.fn;
     w.elastic_staged = total.elastic;
     w.d_damping = total.damping;

@@ -15,6 +15,10 @@
 // dissipation by the trapezoidal rule over each step (trapezoid_dissipation in
 // contact_law.h, from the node's committed dashpot and tangential forces); external_work
 // += 1/2 (F_n + F_n+1) . v_wall dt (moving walls), likewise.
+// Quiet nodes: a wall that keeps per-node bounds (the SDF) gives a ball around a node's
+// last sampled point inside which the node cannot touch it (Wall::quiet_ball); while the
+// node stays inside, its query is skipped and it is treated as free (bitwise the same:
+// the wall would report a distance > the node's radius).
 // Threads: OpenMP over nodes, each node owns its slot; sums are gathered in node order,
 // so results do not depend on the thread count.
 #pragma once
@@ -52,6 +56,11 @@ class WallContact : public ForceTerm {
   const std::vector<Real>& normal_forces(int wall) const { return walls_.at(wall).fn_staged; }  ///< f_n per node [N]
   const std::vector<Vec3>& tangential_spring(int wall) const;  ///< committed xi per node (empty without friction)
   Real node_stiffness(int node, int wall) const;       ///< k_n used at the node [N/m]
+  /// Nodes of the last accumulate() whose query of the wall was skipped (quiet balls).
+  int quiet_nodes(int wall) const { return walls_.at(wall).quiet_staged; }
+  /// Skip the queries of nodes inside their quiet ball (default); off for the baseline of
+  /// tests and benchmarks.
+  void skip_quiet_nodes(bool on) { skip_quiet_ = on; }
 
  private:
   struct Entry {
@@ -68,6 +77,11 @@ class WallContact : public ForceTerm {
     std::vector<Vec3> ft, ft_staged;       // [N] (friction only)
     std::vector<Vec3> f, f_staged;         // [N]
     Real fn_sum_staged = 0;                // their sum (over the node blocks, accumulate()) [N]
+    // Per node, where the wall has quiet balls: the ball's centre and squared radius [m^2]
+    // (0: none yet).  A ball stays valid for good (the wall is static).
+    std::vector<Vec3> quiet_c;
+    std::vector<Real> quiet_r2;
+    int quiet_staged = 0;                  // nodes skipped in the last accumulate()
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;
     Real d_damping = 0, d_friction = 0, d_external = 0, elastic_staged = 0;
@@ -79,9 +93,11 @@ class WallContact : public ForceTerm {
   std::vector<Real> default_k_;  // stiffness_fraction = 1 version: mean EA/l_e per node [N/m]
   std::vector<Real> mass_, radius_;
   std::vector<Entry> walls_;
-  // One block's sums in accumulate(): energies [J] and normal force [N].
+  bool skip_quiet_ = true;
+  // One block's sums in accumulate(): energies [J], normal force [N], quiet nodes.
   struct Sums {
     Real elastic = 0, damping = 0, friction = 0, external = 0, fn = 0;
+    int quiet = 0;
   };
   std::vector<Sums> block_sums_;
 };

@@ -74,10 +74,25 @@ bool SdfWall::sample(const Vec3& x, Real, WallSample& out) const {
   return true;
 }
 
+namespace {
+// How far the last value exceeds reach, less a margin for rounding [m].
+inline Real room_of(Real value, Real reach) { return value - reach - 1e-9 * (std::abs(value) + std::abs(reach)); }
+}  // namespace
+
+bool SdfWall::quiet_ball(int node, Real reach, Vec3& center, Real& radius2) const {
+  if (node < 0 || node >= static_cast<int>(bound_.size())) return false;
+  const NodeBound& nb = bound_[node];
+  const Real room = room_of(nb.value, reach);
+  if (!(room > 0)) return false;
+  center = nb.x;
+  radius2 = (room / lipschitz_) * (room / lipschitz_) * (1 - 1e-12);
+  return radius2 > 0;
+}
+
 bool SdfWall::sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const {
   NodeBound* nb = node >= 0 && node < static_cast<int>(bound_.size()) ? &bound_[node] : nullptr;
   if (nb) {
-    const Real room = nb->value - reach - 1e-9 * (std::abs(nb->value) + std::abs(reach));
+    const Real room = room_of(nb->value, reach);
     if (room > 0) {
       const Real moved2 = (x - nb->x).squaredNorm();
       if (lipschitz_ * lipschitz_ * moved2 < room * room) {

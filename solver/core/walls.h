@@ -55,6 +55,10 @@ class SdfWall : public Wall {
   /// (and, within reach, the normal) are exactly sample()'s.
   bool sample_node(int node, const Vec3& x, Real t, Real reach, WallSample& out) const override;
   void bind_nodes(int num_nodes) const override;
+  /// The ball of the bound above: centre x_last, radius (value - reach - margin) / L,
+  /// shrunk by 1e-12 so that every point inside passes sample_node()'s own test.
+  bool has_quiet_balls() const override { return true; }
+  bool quiet_ball(int node, Real reach, Vec3& center, Real& radius2) const override;
   const SdfGrid& grid() const { return *grid_; }
   /// A Lipschitz constant of the interpolated field, outside rule included:
   /// |value(x) - value(y)| <= L |x - y|, with L = sqrt(Lx^2 + Ly^2 + Lz^2) + 1 and L_a the

@@ -267,3 +267,54 @@ TEST(WallContact, ThreadCountDoesNotChangeResults) {
   omp_set_num_threads(n0);
   EXPECT_EQ(r1, r2);
 }
+
+// Nodes inside their quiet ball skip the SDF query: a wire moving through a grid SDF,
+// into the wall and out again, gives bitwise the forces, energies and springs of querying
+// every node; and nodes were skipped, and touched.
+TEST(WallContact, QuietNodesAreBitwiseTheQueriedOnes) {
+  // A box lumen |z| < 1 mm as a grid (the distance to the nearer face), the wire across it.
+  auto g = std::make_shared<SdfGrid>();
+  g->spacing = 0.25e-3;
+  g->origin = Vec3(-1e-3, -1e-3, -1.5e-3);
+  g->dims = {17, 9, 13};
+  g->values.resize(17 * 9 * 13);
+  for (int i = 0; i < 17; ++i)
+    for (int j = 0; j < 9; ++j)
+      for (int k = 0; k < 13; ++k) g->values[g->index(i, j, k)] = 1e-3 - std::abs(g->node(i, j, k).z());
+  auto run = [&](bool skip, int* quiet, int* touching) {
+    Scene sc;
+    braid::testing::add_straight(sc, Vec3(-0.9e-3, 0, 0.5e-3), Vec3(0.9e-3, 0, 0.9e-3), 60);
+    for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.v[i] = Vec3(0, 0.1 * std::sin(i), 1.0 + 0.5 * std::cos(i));
+    WallContact wc(sc.model);
+    wc.add_wall(std::make_shared<SdfWall>(g), default_artery_contact());
+    wc.skip_quiet_nodes(skip);
+    NodalForces f;
+    std::vector<Vec3> all;
+    for (int step = 0; step < 400; ++step) {
+      if (step == 200)
+        for (Vec3& v : sc.state.v) v = -v;  // back out of the wall
+      f.reset(sc.model.num_nodes());
+      wc.accumulate(sc.model, sc.state, 1e-6, f);
+      *quiet += wc.quiet_nodes(0);
+      *touching += wc.active_contacts(0);
+      wc.commit();
+      all.insert(all.end(), f.f.begin(), f.f.end());
+      for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e-6 * sc.state.v[i];
+    }
+    EnergyTally t;
+    wc.add_energies(t);
+    all.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
+    std::vector<Real> st;
+    wc.save_state(st);
+    for (Real v : st) all.push_back(Vec3(v, 0, 0));
+    return all;
+  };
+  int quiet = 0, touching = 0, quiet0 = 0, touching0 = 0;
+  const auto with = run(true, &quiet, &touching);
+  const auto without = run(false, &quiet0, &touching0);
+  EXPECT_EQ(with, without);
+  EXPECT_EQ(quiet0, 0);
+  EXPECT_EQ(touching, touching0);
+  EXPECT_GT(touching, 1000);     // the wire pressed into the wall
+  EXPECT_GT(quiet, 61 * 400 / 4);  // and a quarter of the queries were skipped
+}

@@ -230,3 +230,53 @@ TEST(Walls, SdfBoundNodesSkipOnlyWhereTheBoundHolds) {
   EXPECT_GT(near, 100);
   EXPECT_GT(skipped, 1000);
 }
+
+// The quiet ball of a bound node (centre: its last looked-up point, radius (value - reach
+// - margin) / L): every point inside is farther than reach from the wall, and inside
+// sample_node() takes the bound (a lower bound > reach, no lookup); the radius is the
+// bound's to 1e-9.  No ball for a node within reach, or not yet sampled.
+TEST(Walls, SdfQuietBallIsFreeEverywhereInside) {
+  const Torus T;
+  SdfWall w(torus_grid(T, 0.5e-3));
+  const int n = 200;
+  w.bind_nodes(n);
+  EXPECT_TRUE(w.has_quiet_balls());
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  const Real reach = 0.1e-3;
+  Vec3 c;
+  Real r2 = 0;
+  EXPECT_FALSE(w.quiet_ball(0, reach, c, r2));  // never sampled
+  int balls = 0, near = 0;
+  for (int i = 0; i < n; ++i) {
+    const Real phi = 0.15 * u(rng), th = M_PI * u(rng), rho = T.R * (0.2 + 0.8 * std::abs(u(rng)));
+    const Vec3 er(std::cos(phi), 0, std::sin(phi));
+    const Vec3 x = T.Rc * er + rho * (std::cos(th) * er + std::sin(th) * Vec3::UnitY());
+    WallSample s;
+    ASSERT_TRUE(w.sample_node(i, x, 0, reach, s));
+    if (!w.quiet_ball(i, reach, c, r2)) {
+      EXPECT_LE(s.distance, reach * (1 + 1e-6)) << i;
+      ++near;
+      continue;
+    }
+    ++balls;
+    EXPECT_EQ(c, x);
+    EXPECT_NEAR(std::sqrt(r2), (s.distance - reach) / w.lipschitz(), 1e-9 * s.distance);
+    for (int k = 0; k < 50; ++k) {  // points inside, many near the sphere
+      const Vec3 d = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const Real f = k % 2 ? 1 - 1e-9 : std::abs(u(rng));
+      const Vec3 y = c + f * std::sqrt(r2) * d;
+      WallSample a, b;
+      w.sample(y, 0, a);
+      ASSERT_GT(a.distance, reach) << i << " " << k;
+      if (k == 49) {  // and sample_node() would skip it too (then it looks up y: the last sample)
+        ASSERT_TRUE(w.sample_node(i, y, 0, reach, b));
+        EXPECT_LT(b.distance, a.distance);
+      }
+    }
+  }
+  EXPECT_GT(balls, 100);
+  EXPECT_GT(near, 5);
+  EXPECT_FALSE(std::make_shared<CylinderWall>(Vec3::Zero(), Vec3::UnitX(), 1e-3, CylinderWall::Side::kInside)
+                   ->has_quiet_balls());
+}
