@@ -9,6 +9,7 @@
 
 #include "core/corrector_loop.h"
 #include "core/errors.h"
+#include "core/predictor_loop.h"
 #include "core/rotation.h"
 
 namespace braid {
@@ -25,6 +26,9 @@ bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y())
 // The components of a node array, x y z per node (Eigen's fixed-size vectors are plain arrays).
 static_assert(sizeof(Vec3) == 3 * sizeof(Real), "Vec3 must be three packed Reals");
 Real* flat(std::vector<Vec3>& v) { return reinterpret_cast<Real*>(v.data()); }
+// Likewise the coefficients of an orientation array, x y z w per node (Eigen's order).
+static_assert(sizeof(Quat) == 4 * sizeof(Real), "Quat must be four packed Reals");
+Real* flat(std::vector<Quat>& q) { return q.empty() ? nullptr : q.front().coeffs().data(); }
 
 }  // namespace
 
@@ -449,24 +453,30 @@ Real Integrator::step(Real dt_limit) {
     // result) and checks the new positions and orientations here, where they are made:
     // the corrector then need not read them again.  The check sums x - x over the block
     // (0 when every value is finite, NaN otherwise) and looks for the node only then.
+    // The four-lane builds of the component loops and orientations (predictor_loop.h)
+    // where the CPU has AVX; the rest of a block's orientations two at a time.
+    const bool avx_predictor = beam_forces_quad_vectorized();
+    const predictor::Coefficients pc{h, h2, hv};
     int bad_predicted = n;
 #pragma omp parallel for schedule(static) reduction(min : bad_predicted) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       const NodeRange nodes = block_nodes(n, b);
       if (plain_block_[b]) {
-        const int k0 = 3 * nodes.lo, k1 = 3 * nodes.hi;
-        const Real *x = flat(state_.x), *v = flat(state_.v), *a = flat(a_);
-        const Real *w = flat(state_.w), *al = flat(alpha_);
-        Real *tx = flat(trial_.x), *tv = flat(trial_.v), *tw = flat(trial_.w);
+        const int k0 = 3 * nodes.lo, l0 = 4 * nodes.lo;
+        const predictor::Arrays pa{flat(state_.x) + k0, flat(state_.v) + k0, flat(a_) + k0,
+                                   flat(state_.w) + k0, flat(alpha_) + k0,  flat(state_.q) + l0,
+                                   flat(trial_.x) + k0, flat(trial_.v) + k0, flat(trial_.w) + k0,
+                                   flat(trial_.q) + l0};
+        const int count = nodes.hi - nodes.lo;
         Real check = 0;
-#pragma omp simd reduction(+ : check)
-        for (int k = k0; k < k1; ++k) {
-          tx[k] = x[k] + h * v[k] + h2 * a[k];
-          tv[k] = v[k] + hv * a[k];
-          tw[k] = w[k] + hv * al[k];
-          check += tx[k] - tx[k];
+        int done = 0;
+        if (avx_predictor) {
+          predictor::translations_avx(pa, pc, 3 * count, check);
+          done = predictor::rotations_avx(pa, pc, count, check);
+        } else {
+          predictor::translations(pa, pc, 3 * count, check);
         }
-        for (int i = nodes.lo; i < nodes.hi; i += 2) {  // two nodes at a time (the last may be alone)
+        for (int i = nodes.lo + done; i < nodes.hi; i += 2) {  // two nodes at a time (the last may be alone)
           const int k = std::min(2, nodes.hi - i);
           Vec3 th[2];
           for (int j = 0; j < k; ++j) th[j] = h * state_.w[i + j] + h2 * alpha_[i + j];

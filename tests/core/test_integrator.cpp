@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/corrector_loop.h"
+#include "core/predictor_loop.h"
 #include "core/errors.h"
 #include "core/integrator.h"
 #include "core/rod_builder.h"
@@ -363,6 +364,67 @@ TEST(Integrator, CorrectorFourLaneBuildIsBitwiseTheBaseline) {
       EXPECT_EQ(check[0][1] == 0, poison != 2);
       EXPECT_EQ(check[1][0] == 0, check[0][0] == 0);
       EXPECT_EQ(check[1][1] == 0, check[0][1] == 0);
+    }
+  }
+}
+
+// The predictor's loops (predictor_loop.h), both builds: the positions and velocities are
+// the per-node expressions', and every orientation done four at a time is bitwise
+// rotate_spatial(q, h w + h^2/2 alpha) (rotation.h, which rotate_spatial_pair matches);
+// the groups stop before the first one with a lane off the series' range (an angle with
+// |theta|^2 >= 1e-4, or an orientation far from unit norm) and before a remainder of
+// fewer than four, and a NaN shows in the check.
+TEST(Integrator, PredictorFourLaneBuildsAreBitwiseTheNodeExpressions) {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> n01;
+  const bool avx = beam_forces_quad_vectorized();
+  for (const int n : {64, 63}) {
+    for (int poison = 0; poison < 4; ++poison) {  // none, a large angle, a bad norm, a NaN position
+      std::vector<Vec3> x(n), v(n), a(n), w(n), al(n), tx(n), tv(n), tw(n);
+      std::vector<Quat> q(n), tq(n);
+      const double h = 2e-7, h2 = 0.5 * h * h, hv = h;
+      for (int i = 0; i < n; ++i) {
+        x[i] = 1e-3 * Vec3(n01(rng), n01(rng), n01(rng));
+        v[i] = 1e-1 * Vec3(n01(rng), n01(rng), n01(rng));
+        a[i] = 1e3 * Vec3(n01(rng), n01(rng), n01(rng));
+        w[i] = std::pow(10.0, i % 4) * Vec3(n01(rng), n01(rng), n01(rng));  // angles 2e-7 ... 2e-4
+        al[i] = 1e7 * Vec3(n01(rng), n01(rng), n01(rng));
+        q[i] = Quat(n01(rng), n01(rng), n01(rng), n01(rng)).normalized();
+        q[i].coeffs() *= 1 + 1e-12 * n01(rng);
+      }
+      if (poison == 1) w[22] = Vec3(6e4, 0, 0);  // theta = 1.2e-2 rad
+      if (poison == 2) q[41].coeffs() *= 1.001;
+      if (poison == 3) x[30].y() = std::nan("");
+      const int stop = poison == 1 ? 20 : poison == 2 ? 40 : n / 4 * 4;
+      for (int build = 0; build < (avx ? 2 : 1); ++build) {
+        const predictor::Arrays pa{x[0].data(),  v[0].data(),  a[0].data(),  w[0].data(),  al[0].data(),
+                                   q[0].coeffs().data(), tx[0].data(), tv[0].data(), tw[0].data(),
+                                   tq[0].coeffs().data()};
+        const predictor::Coefficients pc{h, h2, hv};
+        for (auto& r : tq) r = Quat(2, 0, 0, 0);
+        double check = 0;
+        int done;
+        if (build == 0) {
+          predictor::translations(pa, pc, 3 * n, check);
+          done = predictor::rotations(pa, pc, n, check);
+        } else {
+          predictor::translations_avx(pa, pc, 3 * n, check);
+          done = predictor::rotations_avx(pa, pc, n, check);
+        }
+        ASSERT_EQ(done, stop) << "build " << build << ", n " << n << ", poison " << poison;
+        EXPECT_EQ(check == 0, poison != 3);
+        for (int i = 0; i < n; ++i) {
+          const Vec3 px = x[i] + h * v[i] + h2 * a[i];
+          if (poison != 3 || i != 30) ASSERT_EQ(tx[i], px) << i;
+          ASSERT_EQ(tv[i], Vec3(v[i] + hv * a[i])) << i;
+          ASSERT_EQ(tw[i], Vec3(w[i] + hv * al[i])) << i;
+          if (i < done) {
+            ASSERT_EQ(tq[i].coeffs(), rotate_spatial(q[i], h * w[i] + h2 * al[i]).coeffs()) << "build " << build << ", node " << i;
+          } else {
+            ASSERT_EQ(tq[i].w(), 2) << i;  // left to the caller
+          }
+        }
+      }
     }
   }
 }
