@@ -94,7 +94,11 @@ Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const
   return project_range(x, std::max(best - stride - 1, 0), std::min(best + stride, m - 2), true);
 }
 
-Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t, Real t_max) const {
+// segment_param and projection_on are inlined where they are called (in this file only):
+// project_from calls them for nearly every node and force evaluation of the catheter
+// contact, two to three segments each.
+[[gnu::always_inline]] inline Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t,
+                                                             Real t_max) const {
   const int n = static_cast<int>(p_.size()) - 1;
   const Vec3& d = d_[i];
   t = (x - p_[i]).dot(d) / dd_[i];
@@ -108,7 +112,7 @@ Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t, Real 
   return (x - (p_[i] + t * d)).squaredNorm();
 }
 
-Centerline::Projection Centerline::projection_on(int i, Real t, Real d2) const {
+[[gnu::always_inline]] inline Centerline::Projection Centerline::projection_on(int i, Real t, Real d2) const {
   Projection pr;
   pr.point = p_[i] + t * d_[i];
   pr.distance = std::sqrt(d2);

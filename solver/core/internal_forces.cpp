@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/node_partition.h"
+#include "core/rotation_lanes.h"
 
 namespace braid {
 
@@ -165,7 +166,16 @@ void chain_path(const RodModel& model, const RodState& s, NodalForces& out, Elem
     constexpr int kRing = 16;
     Mat3 ring[kRing];
     int next = e_lo < e_hi ? el[e_lo].nodes[0] : 0;
+    // Four at a time where the CPU has AVX (bitwise toRotationMatrix's, rotation_lanes.h;
+    // the orientations are packed, 4 doubles each).
+    static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doubles");
     auto need = [&](int upto) {
+      if (quad)
+        for (; next + 3 <= upto; next += 4) {
+          double* const slots[4] = {ring[next & (kRing - 1)].data(), ring[(next + 1) & (kRing - 1)].data(),
+                                    ring[(next + 2) & (kRing - 1)].data(), ring[(next + 3) & (kRing - 1)].data()};
+          lanes::matrices4_avx(s.q[next].coeffs().data(), slots);
+        }
       for (; next <= upto; ++next) ring[next & (kRing - 1)] = s.q[next].toRotationMatrix();
     };
     auto input = [&](int e) {

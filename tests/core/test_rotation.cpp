@@ -4,7 +4,9 @@
 #include <cmath>
 #include <random>
 
+#include "core/beam_element.h"
 #include "core/rotation.h"
+#include "core/rotation_lanes.h"
 
 using namespace braid;
 
@@ -113,4 +115,28 @@ TEST(Rotation, PairIsBitwiseTheSingleRotation) {
   }
   EXPECT_GT(taken, 150000);
   EXPECT_EQ(small_taken, small_pairs);
+}
+
+// Four rotation matrices at once (rotation_lanes.h, the internal forces' triads), in both
+// builds: bitwise Eigen's toRotationMatrix() of each orientation, unit or not.
+TEST(Rotation, FourMatricesAreBitwiseToRotationMatrix) {
+  std::mt19937 rng(13);
+  std::normal_distribution<Real> n01;
+  const bool avx = beam_forces_quad_vectorized();
+  for (int k = 0; k < 20000; ++k) {
+    Quat q[4];
+    for (Quat& r : q) {
+      r = Quat(n01(rng), n01(rng), n01(rng), n01(rng)).normalized();
+      if (k % 3 == 0) r.coeffs() *= 1 + 1e-3 * n01(rng);  // off unit norm
+    }
+    for (int build = 0; build < (avx ? 2 : 1); ++build) {
+      Mat3 m[4];
+      double* const out[4] = {m[0].data(), m[1].data(), m[2].data(), m[3].data()};
+      if (build == 0)
+        lanes::matrices4(q[0].coeffs().data(), out);
+      else
+        lanes::matrices4_avx(q[0].coeffs().data(), out);
+      for (int j = 0; j < 4; ++j) ASSERT_EQ(m[j], q[j].toRotationMatrix()) << "k " << k << ", lane " << j << ", build " << build;
+    }
+  }
 }
