@@ -8,6 +8,9 @@
 //   build/bench/bench_contact                       # all
 //   build/bench/bench_contact --benchmark_filter=Step
 //
+// BM_WallContactQuietNodes: the artery term with and without the quiet balls (nodes far
+// from a static wall skip its query), in one run.
+//
 // BM_IntegratorStepAudit: the cost of the energy audit (Integrator::set_energy_audit) on
 // full integrator steps of the same braid built as a rod model, with the wire-wire
 // contacts and optionally a catheter-like cylinder around it (1 or 2 force terms), audit
@@ -24,6 +27,7 @@
 #include "core/broad_phase.h"
 #include "core/integrator.h"
 #include "core/rod_builder.h"
+#include "core/sdf_grid.h"
 #include "core/segment_distance.h"
 #include "core/wall_contact.h"
 #include "core/walls.h"
@@ -161,10 +165,13 @@ BENCHMARK(BM_BruteForceNarrowStep)->Unit(benchmark::kMillisecond)->Iterations(2)
 
 // A braid expanding radially at 0.5 m/s with dt = 2e-8 s (1e-8 m per step, far faster
 // than a quasi-static deployment): the rebuild frequency (expected every
-// (skin/2) / (vr dt) = 2001 steps) and its amortised cost.
+// (skin/2) / (vr dt) = 2001 steps) and its amortised cost.  Arg: 1 = skip the pairs the
+// broad phase shows apart (the default), 0 = evaluate every candidate (the baseline).
 void BM_WireContactStepExpanding(benchmark::State& st) {
   Braid b = crimped_braid();
-  WireContact wc(b.model, WireContactParams());
+  WireContactParams wp;
+  wp.skip_far_pairs = st.range(0) != 0;
+  WireContact wc(b.model, wp);
   NodalForces f;
   f.reset(b.model.num_nodes());
   const Real dt = 2e-8, vr = 0.5;
@@ -173,20 +180,61 @@ void BM_WireContactStepExpanding(benchmark::State& st) {
     er[i] = Vec3(b.state.x[i].x(), b.state.x[i].y(), 0).normalized();
     b.state.v[i] = vr * er[i];
   }
-  long steps = 0;
+  long steps = 0, skipped = 0, candidates = 0;
   for (auto _ : st) {
     wc.accumulate(b.model, b.state, dt, f);
+    skipped += wc.skipped_pairs();
+    candidates += static_cast<long>(wc.broad_phase().pairs().size());
     wc.commit();
     for (int i = 0; i < b.model.num_nodes(); ++i) b.state.x[i] += dt * b.state.v[i];
     ++steps;
   }
   const long builds = wc.broad_phase().builds();
   st.counters["rebuilds"] = builds;
+  st.counters["skipped_share"] = candidates > 0 ? double(skipped) / candidates : 0;
   st.counters["rebuild_every"] = builds > 1 ? double(steps) / (builds - 1) : double(steps);
   st.counters["ns_per_element"] =
       benchmark::Counter(double(st.iterations()) * b.model.num_elements(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_WireContactStepExpanding)->Unit(benchmark::kMicrosecond)->Iterations(8005);
+BENCHMARK(BM_WireContactStepExpanding)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond)->Iterations(8005);
+
+// The artery term of a step where no node is near the wall (the crimped braid in a grid
+// SDF of a 1 mm-radius lumen, every node moving 1 um back and forth): WallContact with
+// the quiet balls (the default: a node inside its ball skips the wall's query) against
+// querying every node (SdfWall::sample_node and its own Lipschitz skip), in one run.
+// Arg: 1 = quiet balls, 0 = the baseline.
+void BM_WallContactQuietNodes(benchmark::State& st) {
+  Braid b = crimped_braid();
+  auto g = std::make_shared<SdfGrid>();
+  g->spacing = 0.25e-3;
+  g->origin = Vec3(-1.25e-3, -1.25e-3, -1e-3);
+  g->dims = {11, 11, 97};  // z up to 23 mm (the braid: 0 to 21.2 mm)
+  g->values.resize(size_t(11) * 11 * 97);
+  for (int i = 0; i < 11; ++i)
+    for (int j = 0; j < 11; ++j)
+      for (int k = 0; k < 97; ++k) {
+        const Vec3 p = g->node(i, j, k);
+        g->values[g->index(i, j, k)] = 1e-3 - std::hypot(p.x(), p.y());
+      }
+  WallContact wc(b.model);
+  wc.add_wall(std::make_shared<SdfWall>(g), default_artery_contact());
+  wc.skip_quiet_nodes(st.range(0) != 0);
+  NodalForces f;
+  f.reset(b.model.num_nodes());
+  const std::vector<Vec3> x0 = b.state.x;
+  long k = 0;
+  for (auto _ : st) {
+    const Real shift = (k++ % 2) * 1e-6;
+    for (size_t i = 0; i < x0.size(); ++i) b.state.x[i] = x0[i] + Vec3(shift, 0, 0);
+    wc.accumulate(b.model, b.state, 2e-8, f);
+    wc.commit();
+  }
+  st.counters["quiet_share"] = double(wc.quiet_nodes(0)) / b.model.num_nodes();
+  st.SetLabel(st.range(0) ? "quiet balls" : "every node queried");
+  st.counters["ns_per_node"] =
+      benchmark::Counter(double(st.iterations()) * b.model.num_nodes(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WallContactQuietNodes)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 // Catheter tube sampling per node: 200-segment centerline, pruned projection vs the
 // plain Centerline::project.

@@ -23,6 +23,9 @@
 // Force on A = f_n n + f_t; B receives the opposite.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/types.h"
 
 namespace braid {
@@ -69,7 +72,7 @@ struct ContactCoefficients {
 /// Coefficients for stiffness k_n [N/m] and effective mass m_eff [kg] (node mass for a
 /// wall; m1 m2 / (m1 + m2) for two wires).  `zeta` is damping_ratio_for_restitution(e),
 /// passed in so that it is computed once per contact kind.
-ContactCoefficients contact_coefficients(const ContactParams& p, Real k_n, Real m_eff, Real zeta);
+inline ContactCoefficients contact_coefficients(const ContactParams& p, Real k_n, Real m_eff, Real zeta);
 
 /// Damping ratio zeta = eta / (2 sqrt(k m)) for which a linear spring-dashpot contact
 /// with the release rule above (separation when the total force reaches zero) rebounds
@@ -105,8 +108,8 @@ struct ContactResult {
 /// `elastic_scale` multiplies the elastic force k_n delta but not its energy 1/2 k_n
 /// delta^2: a wall whose distance has a gradient of length g != 1 (an interpolated SDF)
 /// pushes with k_n delta g along the unit normal, the exact gradient of that energy.
-void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
-                   const Vec3& xi_old, bool friction, Real dt, ContactResult& out, Real elastic_scale = 1);
+inline void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
+                          const Vec3& xi_old, bool friction, Real dt, ContactResult& out, Real elastic_scale = 1);
 
 /// Rebook `out`'s dissipations (from contact_force with the same n, v_rel, dt) by the
 /// trapezoidal rule over the step, from the pair's dashpot force and tangential force at
@@ -116,7 +119,74 @@ void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, cons
 /// The one-point rule of contact_force books F_n+1 . v dt, an O(h) error over a run
 /// against the trapezoidal work of the same forces (the energy audit's); this one is
 /// O(h^2), and a stick spring's ledger is then exact (no 1/2 k_t |dxi|^2 per step).
-void trapezoid_dissipation(const Vec3& n, const Vec3& v_rel, Real dt, Real f_damp_prev, const Vec3& f_t_prev,
-                           ContactResult& out);
+inline void trapezoid_dissipation(const Vec3& n, const Vec3& v_rel, Real dt, Real f_damp_prev, const Vec3& f_t_prev,
+                                  ContactResult& out);
+
+// Inline definitions: every contact pair and wall node of every step evaluates them (the
+// same operations wherever they are inlined: no FMA contraction in these builds).
+
+inline ContactCoefficients contact_coefficients(const ContactParams& p, Real k_n, Real m_eff, Real zeta) {
+  ContactCoefficients c;
+  c.k_n = k_n;
+  c.eta_n = 2 * zeta * std::sqrt(k_n * m_eff);
+  c.k_t = p.tangential_stiffness_ratio * k_n;
+  c.eta_t = p.tangential_damping_ratio * c.eta_n;
+  c.mu_stick = p.mu_stick;
+  c.mu_slip = p.mu_slip();
+  c.eps_t = p.eps_t;
+  return c;
+}
+
+inline void contact_force(const ContactCoefficients& c, const Vec3& n, Real delta, const Vec3& v_rel,
+                   const Vec3& xi_in, bool friction, Real dt, ContactResult& out, Real elastic_scale) {
+  const Vec3 xi_old = xi_in;  // may alias out.xi
+  const Real vn = v_rel.dot(n);
+  const Real delta_dot = -vn;
+  const Real f_el = c.k_n * delta * elastic_scale;
+  const Real f_n = std::max(Real(0), f_el + c.eta_n * delta_dot);
+  out.f_n = f_n;
+  out.force = f_n * n;
+  out.damping_work = (f_n - f_el) * delta_dot * dt;
+  out.f_damp = f_n - f_el;
+  out.f_t.setZero();
+  out.elastic_energy = 0.5 * c.k_n * delta * delta;
+  out.slipping = false;
+  out.friction_work = 0;
+  out.xi.setZero();
+  if (friction) {
+    const Vec3 vt = v_rel - vn * n;
+    // Rotate the spring into the current tangent plane, keeping its length.
+    Vec3 xi = xi_old - xi_old.dot(n) * n;
+    const Real len_old = xi_old.norm();
+    const Real len = xi.norm();
+    if (len > 0) xi *= len_old / len;
+    const Real e_old = 0.5 * c.k_t * len_old * len_old;
+    Vec3 xi_new = xi + vt * dt;
+    Vec3 ft = -c.k_t * xi_new - c.eta_t * vt;
+    const Real limit = c.mu_stick * f_n;
+    if (ft.norm() > limit) {
+      out.slipping = true;
+      const Real vt_norm = vt.norm();
+      ft = -c.mu_slip * f_n / (vt_norm + c.eps_t) * vt;
+      const Real lx = xi_new.norm();
+      const Real l_slip = c.mu_slip * f_n / c.k_t;
+      if (lx > 0) xi_new *= l_slip / lx;
+    }
+    const Real e_new = 0.5 * c.k_t * xi_new.squaredNorm();
+    out.xi = xi_new;
+    out.f_t = ft;
+    out.force += ft;
+    out.elastic_energy += e_new;
+    out.friction_work = -ft.dot(vt) * dt - (e_new - e_old);
+  }
+  out.work_on_pair = out.force.dot(v_rel) * dt;
+}
+
+inline void trapezoid_dissipation(const Vec3& n, const Vec3& v_rel, Real dt, Real f_damp_prev, const Vec3& f_t_prev,
+                           ContactResult& out) {
+  const Real vn = v_rel.dot(n);
+  out.damping_work += Real(0.5) * (f_damp_prev - out.f_damp) * (-vn) * dt;
+  out.friction_work += Real(0.5) * (out.f_t - f_t_prev).dot(v_rel - vn * n) * dt;
+}
 
 }  // namespace braid
