@@ -8,6 +8,8 @@
 // inline code with external linkage.
 #pragma once
 
+#include "core/rotation_lanes.h"
+
 namespace braid::predictor {
 
 struct Arrays {
@@ -52,7 +54,7 @@ inline void translations(const Arrays& p, const Coefficients& c, int m, double& 
 /// number of nodes done (a multiple of 4); the caller does the rest node by node.  Adds
 /// w - w of the new orientations to `check`.
 inline int rotations(const Arrays& p, const Coefficients& c, int n, double& check) {
-  typedef double L4 __attribute__((vector_size(32)));
+  using lanes::L4;
   const double *w = p.w, *al = p.al, *q = p.q;
   double* tq = p.tq;
   const double h = c.h, h2 = c.h2;
@@ -72,14 +74,8 @@ inline int rotations(const Arrays& p, const Coefficients& c, int n, double& chec
     const L4 s = 0.5 - t2 * (1.0 / 48 - t2 * (1.0 / 3840 - t2 * (1.0 / 645120)));
     const L4 aw = 1 - t2 * (1.0 / 8 - t2 * (1.0 / 384 - t2 * (1.0 / 46080 - t2 * (1.0 / 10321920))));
     const L4 ax = s * tx, ay = s * ty, az = s * tz;
-    const double* Q = q + 4 * i;
     L4 bx, by, bz, bw;
-    for (int j = 0; j < 4; ++j) {
-      bx[j] = Q[4 * j];
-      by[j] = Q[4 * j + 1];
-      bz[j] = Q[4 * j + 2];
-      bw[j] = Q[4 * j + 3];
-    }
+    lanes::quats4(q + 4 * i, bx, by, bz, bw);
     L4 rx = (aw * bx + ay * bz) - (az * by - ax * bw);
     L4 ry = (aw * by + ay * bw) + (az * bx - ax * bz);
     L4 rz = (aw * bz - ay * bx) + (az * bw + ax * by);

@@ -8,22 +8,30 @@
 
 namespace braid::lanes {
 
+/// Four doubles, one per lane.
+typedef double L4 __attribute__((vector_size(32)));
+
 /// The four-lane build (rotation_avx.cpp); call only where beam_forces_quad_vectorized().
 void matrices4_avx(const double* q, double* const out[4]);
 
 namespace {
 
-/// q: four orientations, 4 doubles each (x, y, z, w: Eigen's order); out[j]: the 3 x 3
-/// rotation matrix of q[j], column-major (Eigen's Matrix3d storage).
-inline void matrices4(const double* q, double* const out[4]) {
-  typedef double L4 __attribute__((vector_size(32)));
-  L4 x, y, z, w;
+/// The coefficients of four orientations (4 doubles each: x, y, z, w, Eigen's order) as
+/// lanes.
+inline void quats4(const double* q, L4& x, L4& y, L4& z, L4& w) {
   for (int j = 0; j < 4; ++j) {
     x[j] = q[4 * j];
     y[j] = q[4 * j + 1];
     z[j] = q[4 * j + 2];
     w[j] = q[4 * j + 3];
   }
+}
+
+/// q: four orientations (as quats4); out[j]: the 3 x 3 rotation matrix of q[j],
+/// column-major (Eigen's Matrix3d storage).
+inline void matrices4(const double* q, double* const out[4]) {
+  L4 x, y, z, w;
+  quats4(q, x, y, z, w);
   const L4 tx = 2 * x, ty = 2 * y, tz = 2 * z;
   const L4 twx = tx * w, twy = ty * w, twz = tz * w;
   const L4 txx = tx * x, txy = ty * x, txz = tz * x;

@@ -406,6 +406,31 @@ std::vector<Vec3> run_jumble(int threads, Real skin, int steps, std::vector<Real
                      wc.broad_phase().builds() + 1000 * wc.broad_phase().filters()));
   return f.f;
 }
+
+// `steps` evaluations and commits of `wc` on `sc` (dt = 1e-8 s), the nodes moved by `move`
+// x their velocity x dt after each; each(f) sees every step's forces before the commit.
+// Returns every step's forces, then the energies and the checkpoint state.
+template <class Each>
+std::vector<Vec3> forces_and_state(WireContact& wc, Scene& sc, int steps, Real move, Each each) {
+  NodalForces f;
+  std::vector<Vec3> all;
+  for (int s = 0; s < steps; ++s) {
+    f.reset(sc.model.num_nodes());
+    wc.accumulate(sc.model, sc.state, 1e-8, f);
+    each(f);
+    wc.commit();
+    all.insert(all.end(), f.f.begin(), f.f.end());
+    for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += move * 1e-8 * sc.state.v[i];
+  }
+  EnergyTally t;
+  wc.add_energies(t);
+  all.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
+  all.push_back(Vec3(t.nonconservative_work, 0, 0));
+  std::vector<Real> st;
+  wc.save_state(st);
+  for (Real v : st) all.push_back(Vec3(v, 0, 0));
+  return all;
+}
 }  // namespace
 
 TEST(WireContact, BitwiseIndependentOfThreadsAndCandidateList) {
@@ -444,25 +469,10 @@ TEST(WireContact, ThreadedGatherIsBitwiseTheSerialOne) {
     wp.share_gradient = gradient;
     WireContact wc(sc.model, wp);
     wc.record_contacts(true);
-    NodalForces f;
-    std::vector<Vec3> all;
-    for (int s = 0; s < 5; ++s) {
-      f.reset(sc.model.num_nodes());
-      wc.accumulate(sc.model, sc.state, 1e-8, f);
+    return forces_and_state(wc, sc, 5, 1, [&](const NodalForces& f) {
       *in_contact = wc.contacts().size();
-      wc.commit();
-      all.insert(all.end(), f.f.begin(), f.f.end());
-      for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e-8 * sc.state.v[i];
-    }
-    *boundary_force = std::min(f.f[mid].norm(), f.f[mid + 1].norm());  // last step's contact forces
-    EnergyTally t;
-    wc.add_energies(t);
-    all.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
-    all.push_back(Vec3(t.nonconservative_work, 0, 0));
-    std::vector<Real> st;
-    wc.save_state(st);
-    for (Real v : st) all.push_back(Vec3(v, 0, 0));
-    return all;
+      *boundary_force = std::min(f.f[mid].norm(), f.f[mid + 1].norm());  // the last step's contact forces
+    });
   };
   int nodes = 0;
   size_t in_contact = 0;
@@ -785,25 +795,11 @@ TEST(WireContact, SkippingFarPairsIsBitwiseEvaluatingThem) {
     wp.skip_far_pairs = skip;
     WireContact wc(sc.model, wp);
     wc.record_contacts(true);
-    NodalForces f;
-    std::vector<Vec3> all;
-    for (int s = 0; s < 40; ++s) {
-      f.reset(sc.model.num_nodes());
-      wc.accumulate(sc.model, sc.state, 1e-8, f);
+    const auto all = forces_and_state(wc, sc, 40, 1e5, [&](const NodalForces&) {  // up to 1.7 um per step
       *skipped += wc.skipped_pairs();
       contacts->push_back(wc.contacts().size());
-      wc.commit();
-      all.insert(all.end(), f.f.begin(), f.f.end());
-      for (int i = 0; i < sc.model.num_nodes(); ++i) sc.state.x[i] += 1e5 * 1e-8 * sc.state.v[i];  // up to 1.7 um per step
-    }
+    });
     *filters = wc.broad_phase().filters();
-    EnergyTally t;
-    wc.add_energies(t);
-    all.push_back(Vec3(t.contact, t.friction_dissipated, t.contact_damping_dissipated));
-    all.push_back(Vec3(t.nonconservative_work, 0, 0));
-    std::vector<Real> st;
-    wc.save_state(st);
-    for (Real v : st) all.push_back(Vec3(v, 0, 0));
     return all;
   };
   long skipped = 0, none = 0, filters = 0, filters0 = 0;

@@ -415,7 +415,9 @@ TEST(Integrator, PredictorFourLaneBuildsAreBitwiseTheNodeExpressions) {
         EXPECT_EQ(check == 0, poison != 3);
         for (int i = 0; i < n; ++i) {
           const Vec3 px = x[i] + h * v[i] + h2 * a[i];
-          if (poison != 3 || i != 30) ASSERT_EQ(tx[i], px) << i;
+          if (poison != 3 || i != 30) {
+            ASSERT_EQ(tx[i], px) << i;
+          }
           ASSERT_EQ(tv[i], Vec3(v[i] + hv * a[i])) << i;
           ASSERT_EQ(tw[i], Vec3(w[i] + hv * al[i])) << i;
           if (i < done) {
