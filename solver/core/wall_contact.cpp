@@ -93,7 +93,8 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
         if (!(delta > 0)) {
           if (fric) {
             // Leaving the wall releases the spring: its energy is lost to friction.  (No
-            // spring adds +0, which changes no sum: one that starts at +0 is never -0.)
+            // spring would add 1/2 k 0 = +0 for the finite k of a valid scene, which changes
+            // no sum: one that starts at +0 is never -0.)
             const Vec3& xi = w.xi[i];
             if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
               sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
