@@ -27,7 +27,7 @@
 #include "core/broad_phase.h"
 #include "core/integrator.h"
 #include "core/rod_builder.h"
-#include "core/sdf_grid.h"
+#include "core/sdf_fill.h"
 #include "core/segment_distance.h"
 #include "core/wall_contact.h"
 #include "core/walls.h"
@@ -205,17 +205,13 @@ BENCHMARK(BM_WireContactStepExpanding)->Arg(1)->Arg(0)->Unit(benchmark::kMicrose
 // Arg: 1 = quiet balls, 0 = the baseline.
 void BM_WallContactQuietNodes(benchmark::State& st) {
   Braid b = crimped_braid();
-  auto g = std::make_shared<SdfGrid>();
-  g->spacing = 0.25e-3;
-  g->origin = Vec3(-1.25e-3, -1.25e-3, -1e-3);
-  g->dims = {11, 11, 97};  // z up to 23 mm (the braid: 0 to 21.2 mm)
-  g->values.resize(size_t(11) * 11 * 97);
-  for (int i = 0; i < 11; ++i)
-    for (int j = 0; j < 11; ++j)
-      for (int k = 0; k < 97; ++k) {
-        const Vec3 p = g->node(i, j, k);
-        g->values[g->index(i, j, k)] = 1e-3 - std::hypot(p.x(), p.y());
-      }
+  Vec3 lo = b.state.x[0], hi = lo;
+  for (const Vec3& x : b.state.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  auto g = std::make_shared<SdfGrid>(sdf_grid_box(lo, hi, 0.25e-3, 1e-3));
+  fill_sdf(*g, [](const Vec3& p, int&) { return 1e-3 - std::hypot(p.x(), p.y()); });
   WallContact wc(b.model);
   wc.add_wall(std::make_shared<SdfWall>(g), default_artery_contact());
   wc.skip_quiet_nodes(st.range(0) != 0);

@@ -427,6 +427,9 @@ Real Integrator::step(Real dt_limit) {
   const bool adaptive = settings_.mode == IntegratorSettings::Mode::kAdaptive;
   const int n = model_.num_nodes();
   const Real psi = settings_.psi;
+  // The predictor's and corrector's four-lane builds (predictor_loop.h, corrector_loop.h)
+  // where the CPU has AVX.
+  const bool avx4 = beam_forces_quad_vectorized();
   std::vector<Vec3>& a1 = a_next_;
   std::vector<Vec3>& al1 = alpha_next_;
   a1.resize(n);
@@ -455,7 +458,6 @@ Real Integrator::step(Real dt_limit) {
     // (0 when every value is finite, NaN otherwise) and looks for the node only then.
     // The four-lane builds of the component loops and orientations (predictor_loop.h)
     // where the CPU has AVX; the rest of a block's orientations two at a time.
-    const bool avx_predictor = beam_forces_quad_vectorized();
     const predictor::Coefficients pc{h, h2, hv};
     int bad_predicted = n;
 #pragma omp parallel for schedule(static) reduction(min : bad_predicted) if (n >= kParallelNodes)
@@ -470,7 +472,7 @@ Real Integrator::step(Real dt_limit) {
         const int count = nodes.hi - nodes.lo;
         Real check = 0;
         int done = 0;
-        if (avx_predictor) {
+        if (avx4) {
           predictor::translations_avx(pa, pc, 3 * count, check);
           done = predictor::rotations_avx(pa, pc, count, check);
         } else {
@@ -519,7 +521,6 @@ Real Integrator::step(Real dt_limit) {
     block_.resize(nblocks);
     int bad = bad_predicted, bad_force = n;
     const Real hh = Real(0.5) * h;
-    const bool avx_corrector = beam_forces_quad_vectorized();  // the corrector's four-lane build
 #pragma omp parallel for schedule(static) reduction(min : bad, bad_force) if (n >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) {
       BlockSum r;
@@ -545,7 +546,7 @@ Real Integrator::step(Real dt_limit) {
         Real check_force = 0, check_state = 0;
         const corrector::Arrays arr{F, M, V, A, X, W, AL, TX, fm, mj, TV, TW, A1, AL1, sq, sqr, sd, sdr};
         const corrector::Coefficients co{hh, h, h2, damp, psi};
-        if (avx_corrector)
+        if (avx4)
           corrector::components_avx(arr, co, m, check_force, check_state);
         else
           corrector::components(arr, co, m, check_force, check_state);

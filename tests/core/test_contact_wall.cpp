@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "core/sdf_fill.h"
 #include "core/wall_contact.h"
 #include "core/walls.h"
 #include "test_contact_util.h"
@@ -273,14 +274,8 @@ TEST(WallContact, ThreadCountDoesNotChangeResults) {
 // every node; and nodes were skipped, and touched.
 TEST(WallContact, QuietNodesAreBitwiseTheQueriedOnes) {
   // A box lumen |z| < 1 mm as a grid (the distance to the nearer face), the wire across it.
-  auto g = std::make_shared<SdfGrid>();
-  g->spacing = 0.25e-3;
-  g->origin = Vec3(-1e-3, -1e-3, -1.5e-3);
-  g->dims = {17, 9, 13};
-  g->values.resize(17 * 9 * 13);
-  for (int i = 0; i < 17; ++i)
-    for (int j = 0; j < 9; ++j)
-      for (int k = 0; k < 13; ++k) g->values[g->index(i, j, k)] = 1e-3 - std::abs(g->node(i, j, k).z());
+  auto g = std::make_shared<SdfGrid>(sdf_grid_box(Vec3(-1e-3, -1e-3, -1.5e-3), Vec3(3e-3, 1e-3, 1.5e-3), 0.25e-3, 0));
+  fill_sdf(*g, [](const Vec3& p, int&) { return 1e-3 - std::abs(p.z()); });
   auto run = [&](bool skip, int* quiet, int* touching) {
     Scene sc;
     braid::testing::add_straight(sc, Vec3(-0.9e-3, 0, 0.5e-3), Vec3(0.9e-3, 0, 0.9e-3), 60);
