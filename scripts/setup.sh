@@ -11,6 +11,7 @@ packages=(
   snakemake python3-jsonschema
   python3-meshio python3-matplotlib python3-h5py python3-numpy python3-pytest python3-yaml
   paraview python3-paraview   # pvpython smoke test of the ParaView export
+  valgrind                    # analysis/scripts/count_step.py: instructions a step (cachegrind)
 )
 
 missing=()
