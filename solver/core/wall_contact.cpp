@@ -53,6 +53,9 @@ int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams&
     e.ft.assign(n_, Vec3::Zero());
     e.ft_staged.assign(n_, Vec3::Zero());
   }
+  e.dirty.assign(n_, 0);
+  e.dirty_staged.assign(n_, 0);
+  e.dirty_fn.assign(n_, 0);
   if (e.wall->has_quiet_balls()) {
     e.quiet_c.assign(n_, Vec3::Zero());
     e.quiet_r2.assign(n_, 0);
@@ -78,10 +81,6 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       const NodeRange nodes = block_nodes(n_, b);
       int skipped = 0;
       for (int i = nodes.lo; i < nodes.hi; ++i) {
-        w.fn_staged[i] = 0;
-        w.fd_staged[i] = 0;
-        w.f_staged[i].setZero();
-        if (fric) w.ft_staged[i].setZero();
         WallSample ws;
         Real delta = -1;
         if (kQuiet && (s.x[i] - w.quiet_c[i]).squaredNorm() < w.quiet_r2[i]) {
@@ -91,14 +90,28 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
           if (kQuiet && !(delta > 0)) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
         }
         if (!(delta > 0)) {
-          if (fric) {
+          // Free: the staged records are 0, written only where they may not be (`dirty`).
+          if (w.dirty_staged[i]) {
+            w.fd_staged[i] = 0;
+            w.f_staged[i].setZero();
+            if (fric) {
+              w.ft_staged[i].setZero();
+              w.xi_staged[i].setZero();
+            }
+            w.dirty_staged[i] = 0;
+          }
+          if (w.dirty_fn[i]) {
+            w.fn_staged[i] = 0;
+            w.dirty_fn[i] = 0;
+          }
+          if (fric && w.dirty[i]) {
             // Leaving the wall releases the spring: its energy is lost to friction.  (No
             // spring would add 1/2 k 0 = +0 for the finite k of a valid scene, which changes
-            // no sum: one that starts at +0 is never -0.)
+            // no sum: one that starts at +0 is never -0; a node whose committed records
+            // are not dirty has no spring.)
             const Vec3& xi = w.xi[i];
             if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
               sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
-            w.xi_staged[i].setZero();
           }
           continue;
         }
@@ -115,6 +128,8 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
         w.fn_staged[i] = r.f_n;
         w.fd_staged[i] = r.f_damp;
         w.f_staged[i] = r.force;
+        w.dirty_staged[i] = 1;
+        w.dirty_fn[i] = 1;
         sum.elastic += r.elastic_energy;
         sum.damping += r.damping_work;
         sum.friction += r.friction_work;
@@ -156,6 +171,7 @@ void WallContact::commit() {
     if (w.staged) {
       w.fd.swap(w.fd_staged);
       w.f.swap(w.f_staged);
+      w.dirty.swap(w.dirty_staged);
       if (w.params.has_friction()) {
         w.xi.swap(w.xi_staged);
         w.ft.swap(w.ft_staged);
@@ -228,6 +244,10 @@ void WallContact::load_state(const std::vector<Real>& in) {
       std::fill(w.f.begin(), w.f.end(), Vec3(Vec3::Zero()));
       std::fill(w.ft.begin(), w.ft.end(), Vec3(Vec3::Zero()));
     }
+    // every record may be nonzero now: the first accumulate() writes each free node's 0
+    std::fill(w.dirty.begin(), w.dirty.end(), 1);
+    std::fill(w.dirty_staged.begin(), w.dirty_staged.end(), 1);
+    std::fill(w.dirty_fn.begin(), w.dirty_fn.end(), 1);
     w.staged = false;
   }
 }

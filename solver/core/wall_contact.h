@@ -77,6 +77,11 @@ class WallContact : public ForceTerm {
     std::vector<Vec3> ft, ft_staged;       // [N] (friction only)
     std::vector<Vec3> f, f_staged;         // [N]
     Real fn_sum_staged = 0;                // their sum (over the node blocks, accumulate()) [N]
+    // Per node: 1 where the committed records (xi, fd, f, ft), the staged ones and fn_staged
+    // may be nonzero, 0 where they are 0 (a free node's records are then not rewritten:
+    // most nodes are free, and six zeroed records a node and step were most of the term's
+    // work).  Swapped with the records by commit(); 1 everywhere after load_state().
+    std::vector<unsigned char> dirty, dirty_staged, dirty_fn;
     // Per node, where the wall has quiet balls: the ball's centre and squared radius [m^2]
     // (0: none yet).  A ball stays valid for good (the wall is static).
     std::vector<Vec3> quiet_c;
@@ -85,8 +90,9 @@ class WallContact : public ForceTerm {
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;
     Real d_damping = 0, d_friction = 0, d_external = 0, elastic_staged = 0;
-    // accumulate() writes every node's xi_staged, so commit() swaps the two lists instead of
-    // copying them; `staged` makes a second commit() without an accumulate() a no-op.
+    // After accumulate() every node's staged records are this step's (free nodes' are 0:
+    // written, or 0 already), so commit() swaps the two lists instead of copying them;
+    // `staged` makes a second commit() without an accumulate() a no-op.
     bool staged = false;
   };
   int n_ = 0;

@@ -129,7 +129,9 @@ TEST(WallContact, RepeatedCommitKeepsTheCommittedSprings) {
 
 TEST(WallContact, SpringReleasedOnSeparationAndEnergyBooked) {
   Scene sc = rod_on_plane(-1e-7);
-  for (Vec3& v : sc.state.v) v = Vec3(1e-4, 0, 0);
+  // sliding at 5 cm/s for one step: a spring of 0.5 nm, below the stick limit mu delta =
+  // 10 nm, whose energy (1e-4 of the normal one) the tolerance below resolves
+  for (Vec3& v : sc.state.v) v = Vec3(5e-2, 0, 0);
   WallContact wc(sc.model);
   wc.add_wall(floor_plane(), default_artery_contact());
   NodalForces f;
@@ -150,6 +152,7 @@ TEST(WallContact, SpringReleasedOnSeparationAndEnergyBooked) {
   EXPECT_EQ(t1.contact, 0);
   for (const Vec3& xi : wc.tangential_spring(0)) EXPECT_EQ(xi.norm(), 0);
   const Real spring_energy = t0.contact - 11 * 0.5 * wc.node_stiffness(0, 0) * 1e-14;
+  ASSERT_GT(spring_energy, 1e-5 * t0.contact);
   EXPECT_NEAR(t1.friction_dissipated - t0.friction_dissipated, spring_energy, 1e-9 * t0.contact);
 }
 
@@ -178,6 +181,83 @@ TEST(WallContact, MovingWallUsesRelativeVelocityAndDoesWork) {
   wc.add_energies(t);
   EXPECT_NEAR(t.external_work, 1.5 * 11 * k * 1e-7 * vw.z() * dt, 1e-9 * std::abs(t.external_work));
   EXPECT_NEAR(t.contact_damping_dissipated, 0, 1e-30);
+}
+
+// A free node's records are written only where they may be nonzero (`dirty` in
+// wall_contact.h): after contact, free steps and a rejected contact trial, a node that
+// touches again must start from zero records (the trapezoidal terms read the committed
+// dashpot, tangential and total force; the spring loads from the committed xi), as a
+// fresh term does.  Fails if a free node's staged or committed records go stale.
+TEST(WallContact, RecordsOfFreeNodesAreZeroWhateverCameBefore) {
+  Scene touch = rod_on_plane(-1e-7);
+  const Vec3 vw(2e-3, 0, 1e-3);
+  // sliding at ~5 cm/s (springs of ~1 nm, sticking), approaching at 1.3 mm/s
+  for (int i = 0; i < touch.model.num_nodes(); ++i) touch.state.v[i] = Vec3(5e-2 + 1e-3 * i, -2e-2, -3e-4);
+  Scene free = touch;
+  for (Vec3& x : free.state.x) x.z() += 1e-5;
+  const int n = touch.model.num_nodes();
+  const Real dt = 1e-8;
+  auto step = [&](WallContact& wc, const Scene& sc, bool commit, NodalForces& f) {
+    f.reset(n);
+    wc.accumulate(sc.model, sc.state, dt, f);
+    if (commit) wc.commit();
+  };
+  WallContact a(touch.model), fresh(touch.model);
+  a.add_wall(floor_plane(vw), default_artery_contact());
+  fresh.add_wall(floor_plane(vw), default_artery_contact());
+  NodalForces fa, ff;
+  step(a, touch, true, fa);
+  step(a, touch, true, fa);  // committed and staged records both nonzero now
+  ASSERT_GT(a.tangential_spring(0)[3].norm(), 0);
+  step(a, free, true, fa);
+  for (Real fn : a.normal_forces(0)) EXPECT_EQ(fn, 0);
+  step(a, touch, false, fa);  // a rejected trial in contact
+  step(a, free, true, fa);
+  step(a, free, true, fa);
+  for (Real fn : a.normal_forces(0)) EXPECT_EQ(fn, 0);
+  for (const Vec3& xi : a.tangential_spring(0)) EXPECT_EQ(xi.norm(), 0);
+  EnergyTally before;
+  a.add_energies(before);
+  step(a, touch, true, fa);
+  step(fresh, touch, true, ff);
+  for (int i = 0; i < n; ++i) EXPECT_EQ(fa.f[i], ff.f[i]) << "node " << i;
+  EXPECT_EQ(a.normal_forces(0), fresh.normal_forces(0));
+  EXPECT_EQ(a.tangential_spring(0), fresh.tangential_spring(0));
+  EnergyTally after, t;
+  a.add_energies(after);
+  fresh.add_energies(t);
+  ASSERT_GT(std::abs(t.external_work), 0);
+  ASSERT_GT(t.contact_damping_dissipated, 0);
+  auto tol = [](Real x, Real y) { return 1e-9 * (std::abs(x) + std::abs(y)); };
+  EXPECT_NEAR(after.external_work - before.external_work, t.external_work, tol(after.external_work, t.external_work));
+  EXPECT_NEAR(after.contact_damping_dissipated - before.contact_damping_dissipated, t.contact_damping_dissipated,
+              tol(after.contact_damping_dissipated, t.contact_damping_dissipated));
+  EXPECT_NEAR(after.friction_dissipated - before.friction_dissipated, t.friction_dissipated,
+              tol(after.friction_dissipated, t.friction_dissipated));
+  EXPECT_EQ(after.contact, t.contact);
+  // and one more step of each: the committed records (swapped in) agree too
+  step(a, touch, true, fa);
+  step(fresh, touch, true, ff);
+  for (int i = 0; i < n; ++i) EXPECT_EQ(fa.f[i], ff.f[i]) << "node " << i;
+  // A rejected free trial before the accepted one: the springs' release is booked as
+  // without it (from the committed springs, whatever the trial did).
+  WallContact c(touch.model), d(touch.model);
+  c.add_wall(floor_plane(vw), default_artery_contact());
+  d.add_wall(floor_plane(vw), default_artery_contact());
+  for (WallContact* wc : {&c, &d}) {
+    step(*wc, touch, true, fa);
+    step(*wc, touch, true, fa);
+  }
+  step(c, free, false, fa);
+  step(c, free, true, fa);
+  step(d, free, true, ff);
+  EnergyTally tc, td;
+  c.add_energies(tc);
+  d.add_energies(td);
+  ASSERT_GT(td.friction_dissipated, 0);
+  EXPECT_EQ(tc.friction_dissipated, td.friction_dissipated);
+  EXPECT_EQ(tc.contact_damping_dissipated, td.contact_damping_dissipated);
+  EXPECT_EQ(tc.external_work, td.external_work);
 }
 
 // Without friction: no springs; the checkpoint keeps the tallies and, per node, the
