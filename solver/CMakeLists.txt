@@ -7,7 +7,8 @@ add_library(braid_core STATIC ${BRAID_CORE_SOURCES})
 target_include_directories(braid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(braid_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # The four-lane beam kernel (core/beam_kernel_avx.cpp), predictor and corrector loops
-# (core/predictor_avx.cpp, core/corrector_avx.cpp) and triads (core/rotation_avx.cpp):
+# (core/predictor_avx.cpp, core/corrector_avx.cpp), triads (core/rotation_avx.cpp) and
+# centerline projection trials (core/centerline_avx.cpp):
 # -mavx on those files only, without FMA so that they compute
 # bitwise what the baseline build does; used only where the CPU has AVX (checked at run
 # time).  Left out for other compilers and processors.
@@ -16,6 +17,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES 
     ${CMAKE_CURRENT_SOURCE_DIR}/core/corrector_avx.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/core/predictor_avx.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/core/rotation_avx.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/core/centerline_avx.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx;-mno-fma")
   target_compile_definitions(braid_core PRIVATE BRAID_AVX4_KERNEL)
 endif()

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/beam_element.h"  // beam_forces_quad_vectorized(): the CPU has AVX, the AVX files are built
+#include "core/centerline_lanes.h"
 #include "core/errors.h"
 
 namespace braid {
@@ -40,6 +42,15 @@ void Centerline::init_directions() {
     dd_[i] = d_[i].squaredNorm();
     dir_[i] = d_[i].normalized();
   }
+  // the same as structure of arrays for project_from's trials in lanes, padded so that four
+  // doubles can be read from any segment index (padding: 1, an unused lane's |d|^2)
+  const size_t stride = n + 4;
+  lanes_.resize(7 * stride);
+  for (size_t i = 0; i < n; ++i) {
+    const Real v[7] = {p_[i].x(), p_[i].y(), p_[i].z(), d_[i].x(), d_[i].y(), d_[i].z(), dd_[i]};
+    for (int c = 0; c < 7; ++c) lanes_[c * stride + i] = v[c];
+  }
+  for (int c = 0; c < 7; ++c) std::fill(&lanes_[c * stride + n], &lanes_[c * stride + stride], Real(1));
 }
 
 int Centerline::segment_of(Real s) const {
@@ -95,8 +106,9 @@ Centerline::Projection Centerline::project_near(const Vec3& x, int stride) const
 }
 
 // segment_param and projection_on are inlined where they are called (in this file only):
-// project_from calls them for nearly every node and force evaluation of the catheter
-// contact, two to three segments each.
+// project_from and its walk call them for nearly every node and force evaluation of the
+// catheter contact (segment_param where the three trials in lanes do not apply, or the
+// node moved to another segment).
 [[gnu::always_inline]] inline Real Centerline::segment_param(const Vec3& x, int i, bool extend, Real& t,
                                                              Real t_max) const {
   const int n = static_cast<int>(p_.size()) - 1;
@@ -140,25 +152,44 @@ Centerline::Projection Centerline::project_range(const Vec3& x, int first, int l
 
 Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
   const int last = static_cast<int>(p_.size()) - 2;
-  if (hint < 0 || hint > last) return project_near(x);
-  // The walk compares squared distances (segment_param, as project_segment; the square
-  // root only for the answer): two to three segments per call, nearly every node and
-  // force evaluation of the catheter contact.
-  auto trial = [&](int i, Real& t) { return segment_param(x, i, true, t); };
-  int best = hint;
-  Real best_t;
-  Real best_d2 = trial(hint, best_t);
-  // Walk down while the lower neighbour is at least as close (ties go to the lower
-  // index, as in the full scan), then up while the upper one is strictly closer.
-  while (best > 0) {
-    Real t;
-    const Real d2 = trial(best - 1, t);
-    if (!(d2 <= best_d2)) break;
-    best = best - 1;
-    best_t = t;
-    best_d2 = d2;
+  if (hint >= 2 && hint <= last - 2) {
+    // The first three trials (hint - 1, hint, hint + 1: interior segments) at once in lanes
+    // (centerline_lanes.h, bitwise segment_param's), then the walk's own first decisions;
+    // most calls end here (the node stayed on its segment).
+    const long stride = last + 5;  // segments + 4
+    static const bool avx = beam_forces_quad_vectorized();
+    double t3[3], d3[3];
+    if (avx)
+      centerline_lanes::trials3_avx(lanes_.data(), stride, hint - 1, x.data(), t3, d3);
+    else
+      centerline_lanes::trials3(lanes_.data(), stride, hint - 1, x.data(), t3, d3);
+    const int j = d3[0] <= d3[1] ? 0 : d3[2] < d3[1] ? 2 : 1;
+    if (j == 1) return projection_on(hint, t3[1], d3[1]);
+    return walk(x, hint, hint - 1 + j, t3[j], d3[j]);
   }
-  if (best == hint) {
+  if (hint < 0 || hint > last) return project_near(x);
+  Real t;
+  const Real d2 = segment_param(x, hint, true, t);
+  return walk(x, hint, hint, t, d2);
+}
+
+// The walk compares squared distances (segment_param, as project_segment; the square root
+// only for the answer).  Down while the lower neighbour is at least as close (ties go to
+// the lower index, as in the full scan); where it did not move, up while the upper one is
+// strictly closer.  `best` is hint or a neighbour the walk already moved to.
+Centerline::Projection Centerline::walk(const Vec3& x, int hint, int best, Real best_t, Real best_d2) const {
+  const int last = static_cast<int>(p_.size()) - 2;
+  auto trial = [&](int i, Real& t) { return segment_param(x, i, true, t); };
+  if (best <= hint)
+    while (best > 0) {
+      Real t;
+      const Real d2 = trial(best - 1, t);
+      if (!(d2 <= best_d2)) break;
+      best = best - 1;
+      best_t = t;
+      best_d2 = d2;
+    }
+  if (best >= hint)
     while (best < last) {
       Real t;
       const Real d2 = trial(best + 1, t);
@@ -167,7 +198,6 @@ Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
       best_t = t;
       best_d2 = d2;
     }
-  }
   return projection_on(best, best_t, best_d2);
 }
 

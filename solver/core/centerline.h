@@ -69,12 +69,17 @@ class Centerline {
                      Real t_max = std::numeric_limits<Real>::infinity()) const;
   Projection projection_on(int i, Real t, Real d2) const;
   Projection project_range(const Vec3& x, int first, int last, bool extend) const;
+  /// project_from's walk on from `best` (hint or a neighbour), its trial there given.
+  Projection walk(const Vec3& x, int hint, int best, Real best_t, Real best_d2) const;
   void init_directions();
   std::vector<Vec3> p_;
   std::vector<Real> s_;
   std::vector<Vec3> dir_;  ///< unit direction of each segment
   std::vector<Vec3> d_;    ///< each segment's vector p[i+1] - p[i] (the projections' hot loop)
   std::vector<Real> dd_;   ///< and its squared length
+  /// p_, d_ and dd_ of the segments as structure of arrays (x, y, z of p, of d, |d|^2),
+  /// each of (segments + 4) doubles: project_from's trials in lanes
+  std::vector<Real> lanes_;
 };
 
 }  // namespace braid

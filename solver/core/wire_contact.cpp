@@ -87,22 +87,24 @@ void WireContact::remap(const std::vector<ElementPair>& pairs) {
 Real WireContact::near_node_weight(const RodModel& m, const RodState& s, int e, int o, Real u, Real delta,
                                    const Vec3& q, bool e_first, KinkShare* share) const {
   const Wire& w = m.wires[m.elements[e].wire];
-  const bool has_next = e + 1 < w.first_element + w.node_count - 1 && !bp_.excluded(e + 1, o);
-  const bool has_prev = e > w.first_element && !bp_.excluded(e - 1, o);
-  if (u >= 1) return has_next ? 0 : 1;
+  // each rule needs one of the two (the exclusion test is a search): asked only there
+  auto has_next = [&] { return e + 1 < w.first_element + w.node_count - 1 && !bp_.excluded(e + 1, o); };
+  auto has_prev = [&] { return e > w.first_element && !bp_.excluded(e - 1, o); };
+  if (u >= 1) return has_next() ? 0 : 1;
   if (u <= 0) {  // is the previous element's foot of q interior (behind the node)?
-    if (!has_prev) return 1;
+    if (!has_prev()) return 1;
     const Element& prev = m.elements[e - 1];
     const Vec3& n0 = s.x[prev.nodes[1]];
     return (q - n0).dot(n0 - s.x[prev.nodes[0]]) < 0 ? 0 : 1;
   }
   const bool next_side = u > Real(0.5);
-  if (next_side ? !has_next : !has_prev) return 1;
   // Both points interior and touching needs the own point within reach of the node (its
   // distance from the node is at most reach x tan(kink angle)): exact for kinks up to
-  // 45 degrees, and most pairs skip the neighbour's closest point.
+  // 45 degrees, and most pairs skip the neighbour's closest point.  (Tested before the
+  // neighbour's existence, the dearer test with the same answer.)
   const Real from_node = (next_side ? 1 - u : u) * m.elements[e].rest_length;
   if (from_node > bp_.element_radius(e) + bp_.element_radius(o)) return 1;
+  if (next_side ? !has_next() : !has_prev()) return 1;
   const int nb = next_side ? e + 1 : e - 1;
   // A prefilter before the neighbour's closest points.  With the shares' gradient the
   // exact one: the neighbour's box farther than reach from o's (it cannot touch, its share

@@ -168,9 +168,10 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   // cone as steep as 73 degrees, the wall thus pushes an expanding wire out of the tip
   // along the axis (docs/deployment.md "Tip", docs/performance.md §24.3).
   const Real slope = f.slope, curvature = f.curvature;
-  const Real g2 = 1 + slope * slope, g = std::sqrt(g2);
+  // off the flare g = sqrt(1) = 1 and gap / 1 = gap exactly: no square root, no division
+  const Real g2 = 1 + slope * slope, g = slope == 0 ? Real(1) : std::sqrt(g2);
   const Real gap = f.radius - p.distance;
-  out.distance = gap / g;
+  out.distance = slope == 0 ? gap : gap / g;
   if (out.distance < -outside_tolerance) return false;
   if (out.distance > reach) return true;  // free inside the tube: no normal needed
   const Vec3 tangent = current_.tangent_on(p.s, p.segment);

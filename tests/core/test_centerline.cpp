@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "core/beam_element.h"
 #include "core/centerline.h"
+#include "core/centerline_lanes.h"
 
 using namespace braid;
 
@@ -57,10 +59,13 @@ TEST(Centerline, HintedProjectionEqualsFullScan) {
     const Real r = 2.5e-3 * std::sin(5.0 * k);  // up to the catheter's initial radius
     const Vec3 q(R * (1 - std::cos(phi)) + r * std::cos(phi), 1.5e-3 * std::cos(3.0 * k), R * std::sin(phi) - r * std::sin(phi));
     const auto full = c.project(q);
-    for (int hint : {0, last / 3, last / 2, last, full.segment, (full.segment + 7) % (last + 1), -1, last + 5}) {
+    // hints beside the answer too (the lanes' first decisions: one down, one up, or none)
+    for (int hint : {0, last / 3, last / 2, last, full.segment, full.segment - 1, full.segment + 1, full.segment - 2,
+                     full.segment + 2, (full.segment + 7) % (last + 1), -1, last + 5}) {
       const auto h = c.project_from(q, hint);
       ++count;
-      if (h.segment != full.segment || h.s != full.s || h.distance != full.distance) ++mismatches;
+      if (h.segment != full.segment || h.s != full.s || h.distance != full.distance || h.point != full.point)
+        ++mismatches;
     }
   }
   EXPECT_EQ(mismatches, 0) << "of " << count;
@@ -75,6 +80,52 @@ TEST(Centerline, HintedProjectionEqualsFullScan) {
     EXPECT_LT((c.tangent_on(s, seg) - c.tangent(s)).norm(), 1e-12);
     EXPECT_LT((c.point_on(s, seg) - c.point(s)).norm(), 1e-15);
   }
+}
+
+// The projection's three trials in lanes (centerline_lanes.h), both builds: bitwise the
+// scalar segment_param of an interior segment, written here as Centerline writes it with
+// Eigen, for points on, inside and beyond segments and a NaN.
+TEST(Centerline, LaneTrialsAreBitwiseTheScalarSegmentParameters) {
+  const int n = 12;
+  std::vector<double> soa(7 * (n + 4), 1.0);
+  std::vector<Vec3> p(n + 1);
+  for (int i = 0; i <= n; ++i) p[i] = Vec3(1e-3 * std::sin(0.3 * i), 2e-4 * i * i, 1e-4 * i + 3e-5 * std::cos(7.0 * i));
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = p[i + 1] - p[i];
+    const double v[7] = {p[i].x(), p[i].y(), p[i].z(), d.x(), d.y(), d.z(), d.squaredNorm()};
+    for (int k = 0; k < 7; ++k) soa[k * (n + 4) + i] = v[k];
+  }
+  const long w = n + 4;
+  const bool avx = beam_forces_quad_vectorized();
+  int compared = 0;
+  for (int first = 0; first + 2 < n; ++first)
+    for (int k = 0; k < 40; ++k) {
+      Vec3 x = p[first + (k % 4)] + Vec3(3e-4 * std::sin(1.3 * k), 5e-4 * std::cos(2.1 * k), 2e-4 * std::sin(0.7 * k));
+      if (k == 7) x = p[first + 1];
+      if (k == 9) x.y() = std::nan("");
+      for (int build = 0; build < (avx ? 2 : 1); ++build) {
+        double t[3], d2[3];
+        if (build == 0)
+          centerline_lanes::trials3(soa.data(), w, first, x.data(), t, d2);
+        else
+          centerline_lanes::trials3_avx(soa.data(), w, first, x.data(), t, d2);
+        for (int j = 0; j < 3; ++j) {
+          const int i = first + j;
+          const Vec3 d = p[i + 1] - p[i];
+          Real tt = (x - p[i]).dot(d) / d.squaredNorm();
+          tt = std::clamp(tt, Real(0), Real(1));
+          const Real r2 = (x - (p[i] + tt * d)).squaredNorm();
+          if (std::isnan(r2)) {
+            EXPECT_TRUE(std::isnan(d2[j]) && std::isnan(t[j])) << "build " << build;
+            continue;
+          }
+          EXPECT_EQ(t[j], tt) << "build " << build << " segment " << i << " point " << k;
+          EXPECT_EQ(d2[j], r2) << "build " << build << " segment " << i << " point " << k;
+          ++compared;
+        }
+      }
+    }
+  EXPECT_GT(compared, 1000);
 }
 
 // distance_up_to (the catheter's release bound): the distance to the polyline cut at
