@@ -22,7 +22,7 @@ CatheterPath::CatheterPath(const Centerline& artery, Real s_anchor, const Vec3& 
   anchor_turn_ = Quat::FromTwoVectors(tangent_, dir_[anchor_segment_]);
 }
 
-Centerline CatheterPath::at(Real bend) const {
+Centerline CatheterPath::at(Real bend, bool lanes) const {
   const int n = static_cast<int>(dir_.size());
   const int a = anchor_segment_;
   std::vector<Vec3> d(n);
@@ -34,7 +34,7 @@ Centerline CatheterPath::at(Real bend) const {
   pts[a] = anchor_ - (s_anchor_ - s_[a]) * d[a];
   for (int i = a; i < n; ++i) pts[i + 1] = pts[i] + (s_[i + 1] - s_[i]) * d[i];
   for (int i = a - 1; i >= 0; --i) pts[i] = pts[i + 1] - (s_[i + 1] - s_[i]) * d[i];
-  return Centerline(std::move(pts), s_);
+  return Centerline(std::move(pts), s_, lanes);
 }
 
 }  // namespace braid

@@ -24,8 +24,9 @@ class CatheterPath {
   /// tangent) instead of interpolated from the polyline's segment directions.
   CatheterPath(const Centerline& artery, Real s_anchor, const Vec3& anchor_tangent);
 
-  /// The catheter centerline at bend fraction b in [0, 1] (same s coordinates as the artery).
-  Centerline at(Real bend) const;
+  /// The catheter centerline at bend fraction b in [0, 1] (same s coordinates as the artery);
+  /// `lanes` as Centerline's (false: for its points only, never projected).
+  Centerline at(Real bend, bool lanes = true) const;
 
   Vec3 anchor_point() const { return anchor_; }
   Vec3 anchor_tangent() const { return tangent_; }

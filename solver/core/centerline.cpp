@@ -23,16 +23,16 @@ Centerline::Centerline(std::vector<Vec3> points, Real s0) : p_(std::move(points)
   init_directions();
 }
 
-Centerline::Centerline(std::vector<Vec3> points, std::vector<Real> s)
+Centerline::Centerline(std::vector<Vec3> points, std::vector<Real> s, bool lanes)
     : p_(std::move(points)), s_(std::move(s)) {
   if (p_.size() < 2 || p_.size() != s_.size())
     throw InputError("a centerline needs at least 2 points, each with a coordinate");
   for (size_t i = 1; i < s_.size(); ++i)
     if (!(s_[i] > s_[i - 1])) throw InputError("centerline coordinates must increase strictly");
-  init_directions();
+  init_directions(lanes);
 }
 
-void Centerline::init_directions() {
+void Centerline::init_directions(bool lanes) {
   const size_t n = p_.size() - 1;
   dir_.resize(n);
   d_.resize(n);
@@ -44,6 +44,10 @@ void Centerline::init_directions() {
   }
   // the same as structure of arrays for project_from's trials in lanes, padded so that four
   // doubles can be read from any segment index (padding: 1, an unused lane's |d|^2)
+  // (a centerline built only for its points, e.g. the catheter's previous one in the bend,
+  // has none: project_from then walks without lanes)
+  lanes_.clear();
+  if (!lanes) return;
   const size_t stride = n + 4;
   lanes_.resize(7 * stride);
   for (size_t i = 0; i < n; ++i) {
@@ -152,7 +156,7 @@ Centerline::Projection Centerline::project_range(const Vec3& x, int first, int l
 
 Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
   const int last = static_cast<int>(p_.size()) - 2;
-  if (hint >= 2 && hint <= last - 2) {
+  if (hint >= 2 && hint <= last - 2 && !lanes_.empty()) {
     // The first three trials (hint - 1, hint, hint + 1: interior segments) at once in lanes
     // (centerline_lanes.h, bitwise segment_param's), then the walk's own first decisions;
     // most calls end here (the node stayed on its segment).

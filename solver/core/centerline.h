@@ -17,8 +17,9 @@ class Centerline {
   Centerline() = default;
   /// `s0` is the coordinate of the first point; s grows by segment length.
   Centerline(std::vector<Vec3> points, Real s0);
-  /// Given explicit coordinates (must increase strictly).
-  Centerline(std::vector<Vec3> points, std::vector<Real> s);
+  /// Given explicit coordinates (must increase strictly).  `lanes`: keep the segments also
+  /// for project_from's trials in lanes (off for a centerline that is never projected).
+  Centerline(std::vector<Vec3> points, std::vector<Real> s, bool lanes = true);
 
   Real s_begin() const { return s_.front(); }
   Real s_end() const { return s_.back(); }
@@ -71,7 +72,7 @@ class Centerline {
   Projection project_range(const Vec3& x, int first, int last, bool extend) const;
   /// project_from's walk on from `best` (hint or a neighbour), its trial there given.
   Projection walk(const Vec3& x, int hint, int best, Real best_t, Real best_d2) const;
-  void init_directions();
+  void init_directions(bool lanes = true);
   std::vector<Vec3> p_;
   std::vector<Real> s_;
   std::vector<Vec3> dir_;  ///< unit direction of each segment

@@ -73,7 +73,7 @@ void CatheterWall::update(Real t) {
       }
 #pragma omp section
       {
-        previous_ = path_.at(b_prev);
+        previous_ = path_.at(b_prev, false);  // for point_on only (the path's velocity)
       }
     }
   } else if (rebuild) {

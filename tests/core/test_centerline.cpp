@@ -69,6 +69,14 @@ TEST(Centerline, HintedProjectionEqualsFullScan) {
     }
   }
   EXPECT_EQ(mismatches, 0) << "of " << count;
+  // a centerline without the lanes (built for its points only) walks to the same answers
+  const Centerline plain(c.points(), c.s(), false);
+  for (int k = 0; k < 100; ++k) {
+    const Vec3 q(R * (1 - std::cos(0.02 * k - 1)) + 1e-3 * std::sin(3.0 * k), 1e-3 * std::cos(k), R * std::sin(0.02 * k - 1));
+    const int hint = c.project(q).segment + (k % 5) - 2;
+    const auto a = c.project_from(q, hint), b = plain.project_from(q, hint);
+    EXPECT_TRUE(a.segment == b.segment && a.s == b.s && a.distance == b.distance && a.point == b.point) << k;
+  }
   for (int i = 1; i < n; i += 37) {  // on a vertex: the lower of the two segments, as the scan
     const auto full = c.project(p[i]);
     EXPECT_EQ(c.project_from(p[i], last).segment, full.segment);
