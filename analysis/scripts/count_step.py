@@ -118,13 +118,12 @@ def run_counted(binary, ckpt, start, steps, sim_args, workdir, ll, branch_sim):
     cmd += [binary, *sim_args, "-o", str(out), "--threads", "1", "--quiet", "--restart",
             "--stop-after-steps", str(start + steps)]
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    # --stop-after-steps checkpoints and exits 1; anything else is a failed run
-    if p.returncode not in (0, 1) or not cg.exists():
+    # --stop-after-steps checkpoints, says so and exits 1; a run that ended (exit 0) or
+    # failed before its step count would count something else
+    if p.returncode != 1 or "interrupted by --stop-after-steps" not in p.stderr or not cg.exists():
         sys.stderr.write(p.stderr[-4000:])
-        raise RuntimeError(f"{binary}: the counted run of {steps} steps failed (exit {p.returncode})")
-    if "--stop-after-steps" not in p.stderr and p.returncode == 1:
-        sys.stderr.write(p.stderr[-4000:])
-        raise RuntimeError(f"{binary}: the run of {steps} steps stopped before its step count (exit 1)")
+        raise RuntimeError(f"{binary}: the counted run did not stop after its {steps} steps (exit {p.returncode}; "
+                           "a scene that ends sooner needs smaller --steps)")
     return cg
 
 

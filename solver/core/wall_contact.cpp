@@ -90,7 +90,8 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
           if (kQuiet && !(delta > 0)) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
         }
         if (!(delta > 0)) {
-          // Free: the staged records are 0, written only where they may not be (`dirty`).
+          // Free: its staged records must be 0; written only where they may not be yet
+          // (`dirty_staged`, `dirty_fn`: wall_contact.h).
           if (w.dirty_staged[i]) {
             w.fd_staged[i] = 0;
             w.f_staged[i].setZero();
