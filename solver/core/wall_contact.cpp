@@ -54,8 +54,6 @@ int WallContact::add_wall(std::shared_ptr<const Wall> wall, const ContactParams&
     e.ft_staged.assign(n_, Vec3::Zero());
   }
   e.dirty.assign(n_, 0);
-  e.dirty_staged.assign(n_, 0);
-  e.dirty_fn.assign(n_, 0);
   if (e.wall->has_quiet_balls()) {
     e.quiet_c.assign(n_, Vec3::Zero());
     e.quiet_r2.assign(n_, 0);
@@ -80,39 +78,44 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       Sums sum;
       const NodeRange nodes = block_nodes(n_, b);
       int skipped = 0;
+      // (locals: the byte stores below may alias any array, which would make the compiler
+      // reload every array's address for every node)
+      const Vec3* x = s.x.data();
+      const Vec3* quiet_c = w.quiet_c.data();
+      const Real* quiet_r2 = w.quiet_r2.data();
+      unsigned char* dirty = w.dirty.data();
       for (int i = nodes.lo; i < nodes.hi; ++i) {
         WallSample ws;
         Real delta = -1;
-        if (kQuiet && (s.x[i] - w.quiet_c[i]).squaredNorm() < w.quiet_r2[i]) {
+        if (kQuiet && (x[i] - quiet_c[i]).squaredNorm() < quiet_r2[i]) {
           ++skipped;  // inside its quiet ball: free
-        } else if (w.wall->sample_node(i, s.x[i], s.time, radius_[i], ws)) {
+        } else if (w.wall->sample_node(i, x[i], s.time, radius_[i], ws)) {
           delta = radius_[i] - ws.distance;
           if (kQuiet && !(delta > 0)) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
         }
         if (!(delta > 0)) {
           // Free: its staged records must be 0; written only where they may not be yet
-          // (`dirty_staged`, `dirty_fn`: wall_contact.h).
-          if (w.dirty_staged[i]) {
-            w.fd_staged[i] = 0;
-            w.f_staged[i].setZero();
-            if (fric) {
-              w.ft_staged[i].setZero();
-              w.xi_staged[i].setZero();
+          // (`dirty`: wall_contact.h).
+          if (const unsigned char d = dirty[i]) {
+            if (d & kDirtyStaged) {
+              w.fd_staged[i] = 0;
+              w.f_staged[i].setZero();
+              if (fric) {
+                w.ft_staged[i].setZero();
+                w.xi_staged[i].setZero();
+              }
             }
-            w.dirty_staged[i] = 0;
-          }
-          if (w.dirty_fn[i]) {
-            w.fn_staged[i] = 0;
-            w.dirty_fn[i] = 0;
-          }
-          if (fric && w.dirty[i]) {
-            // Leaving the wall releases the spring: its energy is lost to friction.  (No
-            // spring would add 1/2 k 0 = +0 for the finite k of a valid scene, which changes
-            // no sum: one that starts at +0 is never -0; a node whose committed records
-            // are not dirty has no spring.)
-            const Vec3& xi = w.xi[i];
-            if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
-              sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
+            if (d & kDirtyFn) w.fn_staged[i] = 0;
+            if (fric && (d & kDirtyCommitted)) {
+              // Leaving the wall releases the spring: its energy is lost to friction.  (No
+              // spring would add 1/2 k 0 = +0 for the finite k of a valid scene, which
+              // changes no sum: one that starts at +0 is never -0; a node whose committed
+              // records are not dirty has no spring.)
+              const Vec3& xi = w.xi[i];
+              if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
+                sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
+            }
+            dirty[i] = d & kDirtyCommitted;
           }
           continue;
         }
@@ -129,8 +132,7 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
         w.fn_staged[i] = r.f_n;
         w.fd_staged[i] = r.f_damp;
         w.f_staged[i] = r.force;
-        w.dirty_staged[i] = 1;
-        w.dirty_fn[i] = 1;
+        dirty[i] |= kDirtyStaged | kDirtyFn;
         sum.elastic += r.elastic_energy;
         sum.damping += r.damping_work;
         sum.friction += r.friction_work;
@@ -172,7 +174,9 @@ void WallContact::commit() {
     if (w.staged) {
       w.fd.swap(w.fd_staged);
       w.f.swap(w.f_staged);
-      w.dirty.swap(w.dirty_staged);
+      // the staged lists are the committed ones now, and the other way round: so are their flags
+      for (unsigned char& d : w.dirty)
+        d = (d & kDirtyFn) | ((d & kDirtyStaged) << 2) | ((d & kDirtyCommitted) >> 2);
       if (w.params.has_friction()) {
         w.xi.swap(w.xi_staged);
         w.ft.swap(w.ft_staged);
@@ -246,9 +250,7 @@ void WallContact::load_state(const std::vector<Real>& in) {
       std::fill(w.ft.begin(), w.ft.end(), Vec3(Vec3::Zero()));
     }
     // every record may be nonzero now: the first accumulate() writes each free node's 0
-    std::fill(w.dirty.begin(), w.dirty.end(), 1);
-    std::fill(w.dirty_staged.begin(), w.dirty_staged.end(), 1);
-    std::fill(w.dirty_fn.begin(), w.dirty_fn.end(), 1);
+    std::fill(w.dirty.begin(), w.dirty.end(), kDirtyStaged | kDirtyFn | kDirtyCommitted);
     w.staged = false;
   }
 }

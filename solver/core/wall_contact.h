@@ -77,11 +77,12 @@ class WallContact : public ForceTerm {
     std::vector<Vec3> ft, ft_staged;       // [N] (friction only)
     std::vector<Vec3> f, f_staged;         // [N]
     Real fn_sum_staged = 0;                // their sum (over the node blocks, accumulate()) [N]
-    // Per node: 1 where the committed records (xi, fd, f, ft), the staged ones and fn_staged
-    // may be nonzero, 0 where they are 0 (a free node's records are then not rewritten:
-    // most nodes are free, and six zeroed records a node and step were most of the term's
-    // work).  Swapped with the records by commit(); 1 everywhere after load_state().
-    std::vector<unsigned char> dirty, dirty_staged, dirty_fn;
+    // Per node, flags: where the staged records (kDirtyStaged: xi, fd, f, ft), fn_staged
+    // (kDirtyFn) and the committed records (kDirtyCommitted) may be nonzero; clear where
+    // they are 0.  A free node's records are then not rewritten (most nodes are free, and
+    // six zeroed records a node and step were most of the term's work).  commit() swaps
+    // the staged and committed flags with the lists; all set after load_state().
+    std::vector<unsigned char> dirty;
     // Per node, where the wall has quiet balls: the ball's centre and squared radius [m^2]
     // (0: none yet).  A ball stays valid for good (the wall is static).
     std::vector<Vec3> quiet_c;
@@ -95,6 +96,7 @@ class WallContact : public ForceTerm {
     // `staged` makes a second commit() without an accumulate() a no-op.
     bool staged = false;
   };
+  static constexpr unsigned char kDirtyStaged = 1, kDirtyFn = 2, kDirtyCommitted = 4;
   int n_ = 0;
   std::vector<Real> default_k_;  // stiffness_fraction = 1 version: mean EA/l_e per node [N/m]
   std::vector<Real> mass_, radius_;
