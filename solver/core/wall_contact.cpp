@@ -84,39 +84,45 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       const Vec3* quiet_c = w.quiet_c.data();
       const Real* quiet_r2 = w.quiet_r2.data();
       unsigned char* dirty = w.dirty.data();
+      // A free node: its staged records must be 0; written only where they may not be yet
+      // (`dirty`: wall_contact.h).
+      auto free_node = [&](int i) {
+        const unsigned char d = dirty[i];
+        if (!d) return;
+        if (d & kDirtyStaged) {
+          w.fd_staged[i] = 0;
+          w.f_staged[i].setZero();
+          if (fric) {
+            w.ft_staged[i].setZero();
+            w.xi_staged[i].setZero();
+          }
+        }
+        if (d & kDirtyFn) w.fn_staged[i] = 0;
+        if (fric && (d & kDirtyCommitted)) {
+          // Leaving the wall releases the spring: its energy is lost to friction.  (No spring
+          // would add 1/2 k 0 = +0 for the finite k of a valid scene, which changes no sum:
+          // one that starts at +0 is never -0; a node whose committed records are not dirty
+          // has no spring.)
+          const Vec3& xi = w.xi[i];
+          if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
+            sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
+        }
+        dirty[i] = d & kDirtyCommitted;
+      };
       for (int i = nodes.lo; i < nodes.hi; ++i) {
+        if (kQuiet && (x[i] - quiet_c[i]).squaredNorm() < quiet_r2[i]) {
+          ++skipped;  // inside its quiet ball: free (before the sample's construction)
+          free_node(i);
+          continue;
+        }
         WallSample ws;
         Real delta = -1;
-        if (kQuiet && (x[i] - quiet_c[i]).squaredNorm() < quiet_r2[i]) {
-          ++skipped;  // inside its quiet ball: free
-        } else if (w.wall->sample_node(i, x[i], s.time, radius_[i], ws)) {
+        if (w.wall->sample_node(i, x[i], s.time, radius_[i], ws)) {
           delta = radius_[i] - ws.distance;
           if (kQuiet && !(delta > 0)) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
         }
         if (!(delta > 0)) {
-          // Free: its staged records must be 0; written only where they may not be yet
-          // (`dirty`: wall_contact.h).
-          if (const unsigned char d = dirty[i]) {
-            if (d & kDirtyStaged) {
-              w.fd_staged[i] = 0;
-              w.f_staged[i].setZero();
-              if (fric) {
-                w.ft_staged[i].setZero();
-                w.xi_staged[i].setZero();
-              }
-            }
-            if (d & kDirtyFn) w.fn_staged[i] = 0;
-            if (fric && (d & kDirtyCommitted)) {
-              // Leaving the wall releases the spring: its energy is lost to friction.  (No
-              // spring would add 1/2 k 0 = +0 for the finite k of a valid scene, which
-              // changes no sum: one that starts at +0 is never -0; a node whose committed
-              // records are not dirty has no spring.)
-              const Vec3& xi = w.xi[i];
-              if (xi.x() != 0 || xi.y() != 0 || xi.z() != 0)
-                sum.friction += 0.5 * w.params.tangential_stiffness_ratio * w.k_n[i] * xi.squaredNorm();
-            }
-            dirty[i] = d & kDirtyCommitted;
-          }
+          free_node(i);
           continue;
         }
         const ContactCoefficients c = contact_coefficients(w.params, w.k_n[i], mass_[i], w.zeta);
