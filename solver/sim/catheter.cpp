@@ -109,7 +109,9 @@ int CatheterWall::count_touching(const std::vector<Vec3>& x, const std::vector<R
 // to max(r_open, r) with S(u), u = (s - (tip - flare)) / flare), its slope R' =
 // (R_open - r) S'(u) / flare and R'' (0 off the flare), and 1 - S, the share of the
 // crimp's shrink r'(t) the wall moves with there (1 off the flare).
-CatheterWall::Profile CatheterWall::profile_at(Real s) const {
+// profile_at and sample_at are inlined into sample_node (every node and force evaluation
+// of the catheter contact)
+[[gnu::always_inline]] inline CatheterWall::Profile CatheterWall::profile_at(Real s) const {
   Profile f;
   const Real u = (s - (tip_ - sched_.flare)) / sched_.flare;
   if (u <= 0) {
@@ -127,32 +129,7 @@ CatheterWall::Profile CatheterWall::profile_at(Real s) const {
   return f;
 }
 
-bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
-  return sample_at(x, current_.project_near(x), std::numeric_limits<Real>::infinity(), out);
-}
-
-bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, WallSample& out) const {
-  if (node < 0 || node >= static_cast<int>(hint_.size())) return sample_at(x, current_.project_near(x), reach, out);
-  ReleaseBound& rb = release_[node];
-  const bool bounds = final_shape_ && use_release_;
-  if (bounds && rb.rho2 > 0 && tip_ <= rb.tip0 && (x - rb.x0).squaredNorm() < rb.rho2) return false;
-  const Centerline::Projection p = current_.project_from(x, hint_[node]);
-  hint_[node] = p.segment;
-  if (bounds && p.s > tip_) {
-    // Released: b = p.distance (the closest point is beyond the tip), a = the distance to
-    // the centerline up to the tip.  Moving by less than (a - b)/2 keeps a > b.  The 1e-12 m
-    // absorbs the rounding of a and b.
-    const Real rho = 0.5 * (current_.distance_up_to(x, tip_) - p.distance) - 1e-12;
-    rb.x0 = x;
-    rb.rho2 = rho > 0 ? rho * rho : -1;
-    rb.tip0 = tip_;
-    return false;
-  }
-  rb.rho2 = -1;
-  return sample_at(x, p, reach, out);
-}
-
-bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Real reach,
+[[gnu::always_inline]] inline bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Real reach,
                              WallSample& out) const {
   if (p.s > tip_) return false;
   const Profile f = profile_at(p.s);
@@ -197,6 +174,31 @@ bool CatheterWall::sample_at(const Vec3& x, const Centerline::Projection& p, Rea
   out.velocity = r_rate_ * f.shrink_share * radial + tip_rate_ * tangent;
   if (moving_path_) out.velocity += (current_.point_on(p.s, p.segment) - previous_.point_on(p.s, p.segment)) / path_dt_;
   return true;
+}
+
+bool CatheterWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
+  return sample_at(x, current_.project_near(x), std::numeric_limits<Real>::infinity(), out);
+}
+
+bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, WallSample& out) const {
+  if (node < 0 || node >= static_cast<int>(hint_.size())) return sample_at(x, current_.project_near(x), reach, out);
+  ReleaseBound& rb = release_[node];
+  const bool bounds = final_shape_ && use_release_;
+  if (bounds && rb.rho2 > 0 && tip_ <= rb.tip0 && (x - rb.x0).squaredNorm() < rb.rho2) return false;
+  const Centerline::Projection p = current_.project_from(x, hint_[node]);
+  hint_[node] = p.segment;
+  if (bounds && p.s > tip_) {
+    // Released: b = p.distance (the closest point is beyond the tip), a = the distance to
+    // the centerline up to the tip.  Moving by less than (a - b)/2 keeps a > b.  The 1e-12 m
+    // absorbs the rounding of a and b.
+    const Real rho = 0.5 * (current_.distance_up_to(x, tip_) - p.distance) - 1e-12;
+    rb.x0 = x;
+    rb.rho2 = rho > 0 ? rho * rho : -1;
+    rb.tip0 = tip_;
+    return false;
+  }
+  rb.rho2 = -1;
+  return sample_at(x, p, reach, out);
 }
 
 void PusherWall::place(const Vec3& centre, const Vec3& axis, Real radius, Real depth) {
