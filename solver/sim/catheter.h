@@ -96,8 +96,9 @@ class CatheterWall : public Wall {
     Real curvature = 0;     ///< d2R/ds2 [1/m]
     Real shrink_share = 1;  ///< dR/dr: the share of r'(t) the wall moves with here [1]
   };
-  Profile profile_at(Real s) const;  ///< at the current time
-  bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
+  // inline: defined (and used) in catheter.cpp only
+  inline Profile profile_at(Real s) const;  ///< at the current time
+  inline bool sample_at(const Vec3& x, const Centerline::Projection& p, Real reach, WallSample& out) const;
   mutable std::vector<int> hint_; ///< per node: segment of its last projection (-1: none)
   struct ReleaseBound {
     Vec3 x0 = Vec3::Zero();  ///< node position when the bound was made [m]
