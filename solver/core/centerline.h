@@ -65,10 +65,11 @@ class Centerline {
   int segment_of(Real s) const;
   Projection project_segment(const Vec3& x, int i, bool extend) const;
   /// Squared distance from x to segment i and the clamped parameter t of the closest point;
-  /// t is also capped at t_max (a segment cut short, e.g. at the catheter tip).
-  Real segment_param(const Vec3& x, int i, bool extend, Real& t,
-                     Real t_max = std::numeric_limits<Real>::infinity()) const;
-  Projection projection_on(int i, Real t, Real d2) const;
+  /// t is also capped at t_max (a segment cut short, e.g. at the catheter tip).  Inline
+  /// (as projection_on): defined and used in centerline.cpp only.
+  inline Real segment_param(const Vec3& x, int i, bool extend, Real& t,
+                            Real t_max = std::numeric_limits<Real>::infinity()) const;
+  inline Projection projection_on(int i, Real t, Real d2) const;
   Projection project_range(const Vec3& x, int first, int last, bool extend) const;
   /// project_from's walk on from `best` (hint or a neighbour), its trial there given.
   Projection walk(const Vec3& x, int hint, int best, Real best_t, Real best_d2) const;
