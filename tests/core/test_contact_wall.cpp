@@ -130,7 +130,7 @@ TEST(WallContact, RepeatedCommitKeepsTheCommittedSprings) {
 TEST(WallContact, SpringReleasedOnSeparationAndEnergyBooked) {
   Scene sc = rod_on_plane(-1e-7);
   // sliding at 5 cm/s for one step: a spring of 0.5 nm, below the stick limit mu delta =
-  // 10 nm, whose energy (1e-4 of the normal one) the tolerance below resolves
+  // 10 nm, whose energy (2.5e-5 of the normal one) the tolerance below resolves
   for (Vec3& v : sc.state.v) v = Vec3(5e-2, 0, 0);
   WallContact wc(sc.model);
   wc.add_wall(floor_plane(), default_artery_contact());
