@@ -18,6 +18,7 @@ not; they do not see latencies or mispredicted branches (add `--branch-sim`).
 `--against DIR` prints the per-step change against an earlier `--save`d pair instead.
 """
 import argparse
+import os
 import pathlib
 import shutil
 import subprocess
@@ -146,7 +147,12 @@ def main(argv=None) -> int:
         ap.error(f"--steps: expected 0 < SHORT < LONG, got {short} {long_}")
     if shutil.which("valgrind") is None:
         ap.error("valgrind not found (Debian package valgrind)")
-    start = checkpoint_step(a.checkpoint)
+    if not (pathlib.Path(a.bin).is_file() and os.access(a.bin, os.X_OK)):
+        ap.error(f"--bin {a.bin}: not an executable (build it: make build)")
+    try:
+        start = checkpoint_step(a.checkpoint)
+    except (OSError, ValueError, KeyError, IndexError) as e:
+        ap.error(f"{a.checkpoint}: not a braid-sim checkpoint with an /integrator state ({e})")
     with tempfile.TemporaryDirectory(prefix="count_step.") as tmp:
         files = [run_counted(a.bin, a.checkpoint, start, n, a.sim_args, tmp, a.ll, a.branch_sim) for n in (short, long_)]
         runs = [read_cachegrind(f)[0] for f in files]

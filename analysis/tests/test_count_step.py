@@ -114,3 +114,15 @@ def test_counted_run_from_a_checkpoint(tmp_path, capsys):
 def test_bad_step_counts_are_refused(tmp_path):
     with pytest.raises(SystemExit):
         script.main([str(tmp_path / "c.ckpt"), "--steps", "60", "20", "--", "scene.yaml"])
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None or _bin("braid-sim") is None,
+                    reason="needs valgrind and a built braid-sim (build/bin)")
+def test_bad_binary_and_checkpoint_are_named(tmp_path, capsys):
+    (tmp_path / "c.ckpt").write_text("not hdf5")
+    with pytest.raises(SystemExit) as e:
+        script.main([str(tmp_path / "c.ckpt"), "--bin", str(tmp_path / "nope"), "--", "scene.yaml"])
+    assert e.value.code == 2 and "nope: not an executable" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        script.main([str(tmp_path / "c.ckpt"), "--bin", str(_bin("braid-sim")), "--", "scene.yaml"])
+    assert e.value.code == 2 and "c.ckpt: not a braid-sim checkpoint" in capsys.readouterr().err

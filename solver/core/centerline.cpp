@@ -48,7 +48,7 @@ void Centerline::init_directions(bool lanes) {
   // has none: project_from then walks without lanes)
   lanes_.clear();
   if (!lanes) return;
-  const size_t stride = n + 4;
+  const size_t stride = lanes_stride();
   lanes_.resize(7 * stride);
   for (size_t i = 0; i < n; ++i) {
     const Real v[7] = {p_[i].x(), p_[i].y(), p_[i].z(), d_[i].x(), d_[i].y(), d_[i].z(), dd_[i]};
@@ -160,7 +160,7 @@ Centerline::Projection Centerline::project_from(const Vec3& x, int hint) const {
     // The first three trials (hint - 1, hint, hint + 1: interior segments) at once in lanes
     // (centerline_lanes.h, bitwise segment_param's), then the walk's own first decisions;
     // most calls end here (the node stayed on its segment).
-    const long stride = last + 5;  // segments + 4
+    const long stride = static_cast<long>(lanes_stride());
     static const bool avx = beam_forces_quad_vectorized();
     double t3[3], d3[3];
     if (avx)

@@ -82,6 +82,7 @@ class Centerline {
   /// p_, d_ and dd_ of the segments as structure of arrays (x, y, z of p, of d, |d|^2),
   /// each of (segments + 4) doubles: project_from's trials in lanes
   std::vector<Real> lanes_;
+  size_t lanes_stride() const { return p_.size() + 3; }  ///< segments + 4: one array of lanes_
 };
 
 }  // namespace braid
