@@ -40,13 +40,19 @@ class Wall {
   }
   /// Called once by a contact term with its node count, before any sample_node().
   virtual void bind_nodes(int /*num_nodes*/) const {}
-  /// Whether quiet_ball() can ever answer true (a static wall that keeps per-node bounds).
+  /// Whether quiet_ball() can ever answer true (a wall that keeps per-node bounds).
   virtual bool has_quiet_balls() const { return false; }
   /// A ball (centre `center`, squared radius `radius2` > 0 [m^2]) inside which node `node`
-  /// of radius `reach` cannot touch the wall, now or later, from what the node's last
-  /// sample_node() saw; false where the wall knows none.  A caller may skip the node's
-  /// sample_node() while the node stays inside: it would report a distance > reach.
+  /// of radius `reach` cannot be acted on by the wall (sample_node() would return false or
+  /// a distance > reach), now or later while quiet_epoch() stays the same, from what the
+  /// node's last sample_node() saw; false where the wall knows none.  A caller may skip
+  /// the node's sample_node() while the node stays inside and treat it as free.
   virtual bool quiet_ball(int /*node*/, Real /*reach*/, Vec3& /*center*/, Real& /*radius2*/) const { return false; }
+  /// Changes whenever balls given before may no longer hold (a static wall: never); a
+  /// caller drops its balls then.  kNoQuietBalls: the wall gives none at present (a
+  /// caller need not ask; the epoch changes before it gives one again).
+  virtual unsigned long quiet_epoch() const { return 0; }
+  static constexpr unsigned long kNoQuietBalls = ~0UL;
 };
 
 }  // namespace braid

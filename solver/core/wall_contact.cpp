@@ -1,5 +1,6 @@
 #include "core/wall_contact.h"
 
+#include <algorithm>
 #include <string>
 #include <type_traits>
 
@@ -117,11 +118,9 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
         }
         WallSample ws;
         Real delta = -1;
-        if (w.wall->sample_node(i, x[i], s.time, radius_[i], ws)) {
-          delta = radius_[i] - ws.distance;
-          if (kQuiet && !(delta > 0)) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
-        }
+        if (w.wall->sample_node(i, x[i], s.time, radius_[i], ws)) delta = radius_[i] - ws.distance;
         if (!(delta > 0)) {
+          if (kQuiet) w.wall->quiet_ball(i, radius_[i], w.quiet_c[i], w.quiet_r2[i]);
           free_node(i);
           continue;
         }
@@ -148,7 +147,12 @@ void WallContact::accumulate(const RodModel&, const RodState& s, Real dt, NodalF
       sum.quiet = skipped;
       block_sums_[b] = sum;
     };
-    const bool quiet = skip_quiet_ && !w.quiet_r2.empty();
+    const unsigned long epoch = w.quiet_r2.empty() ? Wall::kNoQuietBalls : w.wall->quiet_epoch();
+    const bool quiet = skip_quiet_ && epoch != Wall::kNoQuietBalls;
+    if (quiet && epoch != w.quiet_epoch) {  // the balls given before no longer hold
+      std::fill(w.quiet_r2.begin(), w.quiet_r2.end(), Real(0));
+      w.quiet_epoch = epoch;
+    }
 #pragma omp parallel for schedule(static) if (n_ >= kParallelNodes)
     for (int b = 0; b < nblocks; ++b) quiet ? block(b, std::true_type{}) : block(b, std::false_type{});
     Sums total;

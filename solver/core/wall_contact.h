@@ -15,10 +15,12 @@
 // dissipation by the trapezoidal rule over each step (trapezoid_dissipation in
 // contact_law.h, from the node's committed dashpot and tangential forces); external_work
 // += 1/2 (F_n + F_n+1) . v_wall dt (moving walls), likewise.
-// Quiet nodes: a wall that keeps per-node bounds (the SDF) gives a ball around a node's
-// last sampled point inside which the node cannot touch it (Wall::quiet_ball); while the
-// node stays inside, its query is skipped and it is treated as free (bitwise the same:
-// the wall would report a distance > the node's radius).
+// Quiet nodes: a wall that keeps per-node bounds (the SDF; the catheter for the nodes it
+// has released) gives a ball around a node's last sampled point inside which the node
+// cannot touch it (Wall::quiet_ball); while the node stays inside, its query is skipped
+// and it is treated as free (bitwise the same: the wall would report a distance > the
+// node's radius, or not act).  The balls are dropped when the wall's quiet_epoch()
+// changes.
 // Threads: OpenMP over nodes, each node owns its slot; sums are gathered in node order,
 // so results do not depend on the thread count.
 #pragma once
@@ -84,9 +86,10 @@ class WallContact : public ForceTerm {
     // the staged and committed flags with the lists; all set after load_state().
     std::vector<unsigned char> dirty;
     // Per node, where the wall has quiet balls: the ball's centre and squared radius [m^2]
-    // (0: none yet).  A ball stays valid for good (the wall is static).
+    // (0: none yet).  A ball holds while the wall's quiet_epoch() is quiet_epoch.
     std::vector<Vec3> quiet_c;
     std::vector<Real> quiet_r2;
+    unsigned long quiet_epoch = 0;
     int quiet_staged = 0;                  // nodes skipped in the last accumulate()
     // Cumulative (committed) and staged step increments [J].
     Real damping = 0, friction = 0, external = 0, elastic = 0;

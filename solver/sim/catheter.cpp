@@ -50,6 +50,8 @@ Real CatheterWall::tip_speed(Real t) const {
 
 void CatheterWall::update(Real t) {
   if (t == t_) return;
+  const Real tip_before = tip_;
+  const bool final_before = final_shape_;
   r_ = radius(t);
   const Real T = sched_.crimp_end;
   r_rate_ = T > 0 ? (sched_.r_crimped - sched_.r_initial) * smoothstep_rate(t / T) / T : 0;
@@ -80,15 +82,28 @@ void CatheterWall::update(Real t) {
     current_ = path_.at(b);
   }
   final_shape_ = t >= sched_.bend_end && sched_.tip_end <= sched_.tip_start;
+  // a ball made at a tip holds while the tip is proximal of it, and only in the final shape
+  if (final_shape_ != final_before || tip_ > tip_before) ++epoch_;
   t_ = t;
 }
 
 void CatheterWall::reset(const CatheterPath& path, const CatheterSchedule& schedule) {
   const int n = bound_nodes();
   const bool use = use_release_;
+  const unsigned long epoch = epoch_;
   *this = CatheterWall(path, schedule);
   bind_nodes(n);
   use_release_ = use;
+  epoch_ = epoch + 1;  // no ball given before holds for the new schedule
+}
+
+bool CatheterWall::quiet_ball(int node, Real /*reach*/, Vec3& center, Real& radius2) const {
+  if (!final_shape_ || !use_release_ || node < 0 || node >= static_cast<int>(release_.size())) return false;
+  const ReleaseBound& rb = release_[node];
+  if (!(rb.rho2 > 0) || !(tip_ <= rb.tip0)) return false;
+  center = rb.x0;
+  radius2 = rb.rho2;  // sample_node's own test: (x - x0)^2 < rho2
+  return true;
 }
 
 int CatheterWall::released_bounds() const {

@@ -19,7 +19,10 @@
 // the centerline (both 1-Lipschitz in x; a only grows as the tip withdraws), the closest
 // point stays beyond the tip while the node is within (a - b)/2 of where the bound was
 // made, so the catheter does not act there and the query returns false at once.  The
-// answer is the one the projection would give (docs/performance.md section 10).
+// answer is the one the projection would give (docs/performance.md section 10).  The
+// bounds are also quiet balls (Wall::quiet_ball), which the wall contact tests itself
+// without a query; their epoch changes on reset(), when the shape stops or starts being
+// final and when the tip moves distally (a rejected step's retry at an earlier time).
 // Wall velocity: radial rate dr/dt during crimp, the axial pull-back speed during
 // deployment (the catheter material slides proximally), and the motion of the centerline
 // during bending (backward difference of the path over 1/1000 of the bend duration).
@@ -87,7 +90,14 @@ class CatheterWall : public Wall {
   /// more mean the catheter still holds part of the stent (carried along with it).
   int count_touching(const std::vector<Vec3>& x, const std::vector<Real>& radius) const;
   /// Switch the release bounds off (for the benchmark's baseline); on by default.
-  void set_release_bounds(bool on) { use_release_ = on; }
+  void set_release_bounds(bool on) {
+    use_release_ = on;
+    ++epoch_;
+  }
+  /// The release bounds as quiet balls: while the shape is final (kNoQuietBalls before).
+  bool has_quiet_balls() const override { return true; }
+  bool quiet_ball(int node, Real reach, Vec3& center, Real& radius2) const override;
+  unsigned long quiet_epoch() const override { return final_shape_ && use_release_ ? epoch_ : kNoQuietBalls; }
 
  private:
   struct Profile {
@@ -108,6 +118,7 @@ class CatheterWall : public Wall {
   mutable std::vector<ReleaseBound> release_;  ///< per bound node
   bool final_shape_ = false;  ///< path at bend 1 and the tip withdrawing only (t >= bend_end)
   bool use_release_ = true;
+  unsigned long epoch_ = 0;   ///< quiet balls' epoch (see the file comment)
   CatheterPath path_;
   CatheterSchedule sched_;
   Centerline current_, previous_;

@@ -2,6 +2,7 @@
 // the straight-to-artery bend, the wall velocities, and the count of the nodes it touches.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <omp.h>
@@ -201,6 +202,76 @@ TEST(Catheter, ReleaseBoundsGiveTheProjectionsAnswer) {
   EXPECT_GT(released, 50000);
   EXPECT_GT(bounded_max, n / 2);  // the bounds are used
   EXPECT_GT(t, 3.1);              // and the walk reached the relaxation
+}
+
+// The release bounds as quiet balls (Wall::quiet_ball), used as the wall contact uses
+// them: a node inside a ball given in the current epoch is not queried and taken to be
+// free.  The walk of the test above, with steps back in time (the tip moves distally
+// again, as in a rejected step's retry) and a reset to a schedule whose tip is 5.5 mm
+// farther distal: no node inside a ball is one the catheter acts on.  Without the epoch's
+// change on a distal tip move 5 such nodes are counted; without reset()'s own change 0
+// (the new wall starts at t = 0, before its final shape, and reaching it changes the
+// epoch as well).
+TEST(Catheter, QuietBallsHoldWhileTheirEpochLasts) {
+  CatheterWall w(CatheterPath(arc_line(94.0), 0), schedule());
+  const int n = 300;
+  w.bind_nodes(n);
+  ASSERT_TRUE(w.has_quiet_balls());
+  std::vector<Vec3> x(n), ball_c(n);
+  std::vector<Real> ball_r2(n, 0);
+  for (int i = 0; i < n; ++i) {
+    const Real s = -11e-3 + 22e-3 * i / (n - 1);
+    const Real r = (0.2 + 1.6 * ((i * 7) % 10) / 10.0) * 1e-3;
+    x[i] = w.centerline().point(s) + r * Vec3(std::cos(1.7 * i), std::sin(1.7 * i), 0);
+  }
+  unsigned seed = 4242;
+  auto uniform = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) * (1.0 / 16777216.0) - 0.5;
+  };
+  const Real reach = 1.0;  // every point the catheter acts on is within reach
+  unsigned long epoch = Wall::kNoQuietBalls;
+  int wrong = 0, skipped = 0, epochs = 0, bend_balls = 0;
+  Real t = 1.5;
+  for (int step = 0; step < 600; ++step) {
+    t += (step % 17 == 16) ? -0.008 : 0.0035;  // back by 160 um of the tip's withdrawal
+    if (step == 300) {  // a new schedule: the tip 5.5 mm more distal than the old one's now
+      CatheterSchedule s2 = schedule();
+      s2.deploy_end = 4;
+      w.reset(CatheterPath(arc_line(94.0), 0), s2);
+    }
+    w.update(t);
+    const unsigned long e = w.quiet_epoch();
+    if (e != epoch) {
+      std::fill(ball_r2.begin(), ball_r2.end(), 0);
+      epoch = e;
+      ++epochs;
+    }
+    const bool quiet = e != Wall::kNoQuietBalls;
+    for (int i = 0; i < n; ++i) {
+      const Real amp = (i % 3 == 0) ? 120e-6 : (i % 3 == 1) ? 15e-6 : 1e-6;
+      x[i] += amp * Vec3(uniform(), uniform(), uniform());
+      if (i % 3 == 1) {  // sliding back into the catheter
+        const Centerline::Projection pr = w.centerline().project(x[i]);
+        x[i] -= 150e-6 * w.centerline().tangent(pr.s);
+        if (pr.s < -15e-3) x[i] += w.centerline().point(12e-3) - pr.point;
+      }
+      if (quiet && (x[i] - ball_c[i]).squaredNorm() < ball_r2[i]) {
+        ++skipped;
+        WallSample a;
+        wrong += w.sample(x[i], t, a);  // taken to be free: the catheter must not act here
+        continue;
+      }
+      WallSample b;
+      if (!w.sample_node(i, x[i], t, reach, b) && quiet) w.quiet_ball(i, reach, ball_c[i], ball_r2[i]);
+      if (!quiet) bend_balls += w.quiet_ball(i, reach, ball_c[i], ball_r2[i]);
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(bend_balls, 0);    // none while the path moves
+  EXPECT_GT(skipped, 25000);   // the balls are used (33,967)
+  EXPECT_GT(epochs, 20);       // the steps back in the deployment, the reset
+  EXPECT_GT(t, 3.1);
 }
 
 // The deployment replaces the catheter's path and schedule after the bend (and on a
