@@ -277,6 +277,7 @@ class BenchRun {
   /// The result is written: the checkpoint is no longer needed.
   void finish() const { std::remove(control_.checkpoint().c_str()); }
   double wall() const { return control_.wall(); }
+  const std::string& builds() const { return control_.builds(); }
 
  private:
   bool pause();
@@ -293,6 +294,7 @@ void BenchRun::save_checkpoint() {
   H5Writer w(control_.checkpoint(), "checkpoint");
   write_checkpoint_scene(w, kind_);
   write_checkpoint_inputs(w, inputs);
+  write_checkpoint_builds(w, control_);
   std::vector<Real> st;
   integ_.save_state(st);
   w.write("/integrator", st);
@@ -310,6 +312,7 @@ void BenchRun::start() {
   r.expect_kind("checkpoint");
   expect_checkpoint_scene(r, kind_);
   expect_checkpoint_inputs(r, inputs);
+  control_.continue_builds(r);
   integ_.load_state(r.doubles("/integrator"));
   const std::vector<double> run = r.doubles("/run", std::vector<long>{3});
   if (run[1] != double(targets.size()) || !(run[0] >= 0 && run[0] <= run[1]))
@@ -649,6 +652,7 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   h5.attr("/", "max_kinetic_strain_ratio", max_ratio);
   write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text, "radial-force",
                      s.stent_file);
+  h5.attr("/", "builds", run.builds());
   report_audit(integ, h5, quiet);
 
   const std::string csv = s.csv_file.empty() ? csv_path_for(opt.output) : s.csv_file;
@@ -904,6 +908,7 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   h5.attr("/", "clamp_distance", L0);
   write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text,
                      "flexural-rigidity", s.stent_file);
+  h5.attr("/", "builds", run.builds());
   report_audit(integ, h5, quiet);
   h5.finish();
   run.finish();

@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "io/h5.h"
+#include "io/version.h"
 
 namespace braid {
 
@@ -24,7 +25,23 @@ void catch_stop_signals() {
 
 RunControl::RunControl(const RunOptions& opt, double checkpoint_every_wall_s)
     : opt_(opt), checkpoint_(opt.checkpoint.empty() ? opt.output + ".ckpt" : opt.checkpoint),
-      every_(checkpoint_every_wall_s), start_(std::chrono::steady_clock::now()) {}
+      every_(checkpoint_every_wall_s), start_(std::chrono::steady_clock::now()), builds_(this_build()) {}
+
+std::string this_build() { return BRAID_GIT_COMMIT; }
+
+void RunControl::continue_builds(const H5Reader& r) {
+  const std::string before = r.has_attr("/", "builds") ? r.attr_string("/", "builds") : "unrecorded";
+  const size_t comma = before.rfind(',');
+  const std::string last = comma == std::string::npos ? before : before.substr(comma + 1);
+  if (last == this_build()) {
+    builds_ = before;
+    return;
+  }
+  builds_ = before + "," + this_build();
+  std::cerr << "braid-sim: warning: " << r.path() << " was written by the build of commit " << last
+            << "; this build (commit " << this_build() << ") continues the run (the output's attribute "
+            << "'builds' names both)\n";
+}
 
 double RunControl::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -106,6 +123,8 @@ std::string RunInputs::describe(const std::vector<std::string>& labels) const {
 void write_checkpoint_inputs(H5Writer& w, const RunInputs& inputs) {
   w.attr("/", "inputs", inputs.fingerprint());
 }
+
+void write_checkpoint_builds(H5Writer& w, const RunControl& control) { w.attr("/", "builds", control.builds()); }
 
 void expect_checkpoint_inputs(const H5Reader& r, const RunInputs& inputs) {
   if (!r.has_attr("/", "inputs")) return;

@@ -72,13 +72,26 @@ class RunControl {
   /// Wall time of the runs before a restart (kept in the checkpoint) [s].
   double wall_before = 0;
 
+  /// The builds (git commits of braid-sim) that computed the run so far, oldest first,
+  /// comma-separated: this build's alone, until a checkpoint or crimp file is continued.
+  /// Written to every checkpoint, crimp file and output (root attribute `builds`).
+  const std::string& builds() const { return builds_; }
+  /// Continue the build record of the checkpoint or crimp file `r` ("unrecorded" for one
+  /// written before the record existed); when this build is not the last one named there,
+  /// it is appended, with a warning on stderr naming the file and both commits.
+  void continue_builds(const H5Reader& r);
+
  private:
   double elapsed() const;
   const RunOptions& opt_;
   std::string checkpoint_;
   double every_, last_ = 0;
   std::chrono::steady_clock::time_point start_;
+  std::string builds_;
 };
+
+/// This build's entry in the record (the commit configured into it).
+std::string this_build();
 
 /// What a run reads, by content: the scene text and its input files, each as the
 /// SHA-256 of its bytes (the hash the outputs' provenance already uses).  Every checkpoint records it, and a restart refuses a
@@ -105,6 +118,8 @@ class RunInputs {
 };
 
 void write_checkpoint_inputs(H5Writer& w, const RunInputs& inputs);
+/// The run's build record (RunControl::builds) as the root attribute `builds`.
+void write_checkpoint_builds(H5Writer& w, const RunControl& control);
 /// InputError (naming the checkpoint, what changed, and what to do) if the checkpoint
 /// was written for other inputs.  A checkpoint without the record (written before it
 /// existed) is accepted.

@@ -585,6 +585,7 @@ void Deployment::save_state(const std::string& path, const std::string& kind) {
   H5Writer w(path, kind);
   write_checkpoint_scene(w, "deployment");
   write_checkpoint_inputs(w, inputs_);
+  write_checkpoint_builds(w, *control_);
   if (kind == "crimp") w.attr("/", "crimp_inputs", crimp_inputs().fingerprint());
   if (!crimp_file_.empty()) {
     w.attr("/", "crimp_file", crimp_file_);
@@ -652,6 +653,7 @@ void Deployment::load_state(const std::string& path, const std::string& kind) {
     expect_checkpoint_scene(r, "deployment", true);
     expect_checkpoint_inputs(r, inputs_);
   }
+  control_->continue_builds(r);
   integ_->load_state(r.doubles("/integrator"));
   set_phase(static_cast<int>(sc[0]), false);
   s_distal_ = sc[1];
@@ -953,7 +955,8 @@ int Deployment::run() {
                    {"stent_file", s_.stent_file},
                    {"artery_file", s_.artery_file},
                    {"sdf_file", s_.sdf_file},
-                   {"crimp_file", crimp_file_}});
+                   {"crimp_file", crimp_file_},
+                   {"builds", control_->builds()}});
   std::remove(control_->checkpoint().c_str());
   if (progress_) {
     char buf[400];

@@ -15,8 +15,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include <hdf5.h>
+
 #include "cli_util.h"
 #include "io/h5.h"
+#include "io/version.h"
 
 namespace {
 
@@ -126,6 +129,55 @@ TEST_F(DeployCli, CrimpsDeploysAndRestartsBitwise) {
     EXPECT_EQ(r.doubles("/frames/" + f + "/energy_bend"), s.doubles("/frames/" + f + "/energy_bend")) << f;
   }
   EXPECT_EQ(r.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
+}
+
+// Every checkpoint and output names the builds (git commits) that computed the run: one
+// build's run names it alone, also across a restart; a checkpoint of another build is
+// continued (as the workflow does after a rebuild) with a warning naming the file and both
+// commits, and the output names both, in order.  A checkpoint from before the record is
+// "unrecorded".
+TEST_F(DeployCli, CheckpointsAndOutputsNameTheBuildsOfTheRun) {
+  make_inputs();
+  const std::string sim = kBin + "/braid-sim " + scene() + " --threads 1 ";
+  ASSERT_EQ(run(sim + "-o " + at("a.h5") + " --stop-after-steps 2000").code, 1);
+  EXPECT_EQ(braid::H5Reader(at("a.h5.ckpt")).attr_string("/", "builds"), BRAID_GIT_COMMIT);
+  braid_test::fs::copy_file(at("a.h5.ckpt"), at("b.h5.ckpt"));
+  braid_test::fs::copy_file(at("a.h5.ckpt"), at("c.h5.ckpt"));
+  const auto same = run(sim + "-o " + at("a.h5") + " --restart");
+  ASSERT_EQ(same.code, 0) << same.err;
+  EXPECT_EQ(same.err.find("was written by the build"), std::string::npos) << same.err;
+  EXPECT_EQ(braid::H5Reader(at("a.h5")).attr_string("/", "builds"), BRAID_GIT_COMMIT);
+  // the checkpoint as another build (or none) would have written it
+  auto set_builds = [](const std::string& file, const char* value) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Adelete(f, "builds"), 0);
+    if (value) {
+      const hid_t t = H5Tcopy(H5T_C_S1);
+      H5Tset_size(t, std::string(value).size());
+      const hid_t sp = H5Screate(H5S_SCALAR);
+      const hid_t a = H5Acreate2(f, "builds", t, sp, H5P_DEFAULT, H5P_DEFAULT);
+      ASSERT_GE(H5Awrite(a, t, value), 0);
+      H5Aclose(a);
+      H5Sclose(sp);
+      H5Tclose(t);
+    }
+    H5Fclose(f);
+  };
+  set_builds(at("b.h5.ckpt"), "1111111,2222222");
+  const auto other = run(sim + "-o " + at("b.h5") + " --restart");
+  ASSERT_EQ(other.code, 0) << other.err;
+  EXPECT_NE(other.err.find("b.h5.ckpt was written by the build of commit 2222222; this build (commit " +
+                           std::string(BRAID_GIT_COMMIT) + ") continues the run"),
+            std::string::npos) << other.err;
+  EXPECT_EQ(braid::H5Reader(at("b.h5")).attr_string("/", "builds"),
+            std::string("1111111,2222222,") + BRAID_GIT_COMMIT);
+  set_builds(at("c.h5.ckpt"), nullptr);
+  const auto old = run(sim + "-o " + at("c.h5") + " --restart");
+  ASSERT_EQ(old.code, 0) << old.err;
+  EXPECT_EQ(braid::H5Reader(at("c.h5")).attr_string("/", "builds"), std::string("unrecorded,") + BRAID_GIT_COMMIT);
+  // the same run whichever build continued it
+  EXPECT_EQ(braid::H5Reader(at("a.h5")).doubles("/history/kinetic"), braid::H5Reader(at("b.h5")).doubles("/history/kinetic"));
 }
 
 // --resume (what the workflow passes): without a checkpoint a run from the start; with a
