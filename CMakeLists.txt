@@ -31,22 +31,6 @@ if(GIT_FOUND)
   execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE BRAID_GIT_COMMIT
     OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  # Configure again when HEAD moves (a commit, a checkout), so that the commit the
-  # executables and their outputs name (`commit`, `builds`) is the one they were built from.
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE braid_git_dir
-    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  execute_process(COMMAND ${GIT_EXECUTABLE} symbolic-ref -q HEAD
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE braid_git_ref
-    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  foreach(f HEAD ${braid_git_ref} packed-refs)
-    if(braid_git_dir AND EXISTS "${braid_git_dir}/${f}")
-      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${braid_git_dir}/${f}")
-    endif()
-  endforeach()
-endif()
-if(NOT BRAID_GIT_COMMIT)
-  set(BRAID_GIT_COMMIT "unknown")
 endif()
 
 add_subdirectory(solver)
