@@ -83,32 +83,53 @@ void CatheterWall::update(Real t) {
   }
   final_shape_ = t >= sched_.bend_end && sched_.tip_end <= sched_.tip_start;
   // a ball made at a tip holds while the tip is proximal of it, and only in the final shape
-  if (final_shape_ != final_before || tip_ > tip_before) ++epoch_;
+  bool new_epoch = final_shape_ != final_before || tip_ > tip_before;
+  // the inside balls: while the wall moved in by at most inside_slack since the epoch began
+  // (D changes only with the path: rebuilt where the bend fraction changed)
+  const std::vector<Vec3>& pts = current_.points();
+  if (path_epoch_.size() != pts.size()) {
+    new_epoch = true;
+  } else if (rebuild) {
+    Real d2 = 0;
+    for (size_t i = 0; i < pts.size(); ++i) d2 = std::max(d2, (pts[i] - path_epoch_[i]).squaredNorm());
+    moved_ = std::sqrt(d2);
+  }
+  if (!(r_epoch_ - r_ + moved_ <= inside_slack)) new_epoch = true;
+  if (new_epoch) {
+    ++epoch_;
+    r_epoch_ = r_;
+    path_epoch_ = pts;
+    moved_ = 0;
+  }
   t_ = t;
 }
 
 void CatheterWall::reset(const CatheterPath& path, const CatheterSchedule& schedule) {
   const int n = bound_nodes();
-  const bool use = use_release_;
+  const bool use = use_release_, inside = use_inside_;
+  const Real slack = inside_slack;
   const unsigned long epoch = epoch_;
   *this = CatheterWall(path, schedule);
   bind_nodes(n);
   use_release_ = use;
+  use_inside_ = inside;
+  inside_slack = slack;
   epoch_ = epoch + 1;  // no ball given before holds for the new schedule
 }
 
 bool CatheterWall::quiet_ball(int node, Real /*reach*/, Vec3& center, Real& radius2) const {
-  if (!final_shape_ || !use_release_ || node < 0 || node >= static_cast<int>(release_.size())) return false;
+  if (node < 0 || node >= static_cast<int>(release_.size())) return false;
   const ReleaseBound& rb = release_[node];
-  if (!(rb.rho2 > 0) || !(tip_ <= rb.tip0)) return false;
+  if (!(rb.rho2 > 0)) return false;
+  if (rb.inside ? (final_shape_ || !use_inside_) : (!final_shape_ || !use_release_ || !(tip_ <= rb.tip0))) return false;
   center = rb.x0;
-  radius2 = rb.rho2;  // sample_node's own test: (x - x0)^2 < rho2
+  radius2 = rb.rho2;  // a release bound: sample_node's own test, (x - x0)^2 < rho2
   return true;
 }
 
 int CatheterWall::released_bounds() const {
   int k = 0;
-  for (const ReleaseBound& b : release_) k += b.rho2 > 0;
+  for (const ReleaseBound& b : release_) k += b.rho2 > 0 && !b.inside;
   return k;
 }
 
@@ -199,7 +220,7 @@ bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, 
   if (node < 0 || node >= static_cast<int>(hint_.size())) return sample_at(x, current_.project_near(x), reach, out);
   ReleaseBound& rb = release_[node];
   const bool bounds = final_shape_ && use_release_;
-  if (bounds && rb.rho2 > 0 && tip_ <= rb.tip0 && (x - rb.x0).squaredNorm() < rb.rho2) return false;
+  if (bounds && !rb.inside && rb.rho2 > 0 && tip_ <= rb.tip0 && (x - rb.x0).squaredNorm() < rb.rho2) return false;
   const Centerline::Projection p = current_.project_from(x, hint_[node]);
   hint_[node] = p.segment;
   if (bounds && p.s > tip_) {
@@ -210,10 +231,23 @@ bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, 
     rb.x0 = x;
     rb.rho2 = rho > 0 ? rho * rho : -1;
     rb.tip0 = tip_;
+    rb.inside = false;
     return false;
   }
   rb.rho2 = -1;
-  return sample_at(x, p, reach, out);
+  const bool acts = sample_at(x, p, reach, out);
+  if (!final_shape_ && use_inside_ && acts && out.distance > reach && p.s < tip_ - sched_.flare - 1e-3 &&
+      p.s > current_.s_begin() + 1e-3 && p.s < current_.s_end() - 1e-3) {
+    // free inside the tube, off the flare (distance r - rho) and the path's ends: its ball
+    // (see the file comment), less a margin for the rounding of the distance
+    const Real room = out.distance - reach + (r_epoch_ - r_) - inside_slack - moved_ -
+                      1e-9 * (std::abs(out.distance) + reach + r_) - 1e-12;
+    const Real rho = std::min(room, Real(0.2e-3));
+    rb.x0 = x;
+    rb.rho2 = rho > 0 ? rho * rho : -1;
+    rb.inside = true;
+  }
+  return acts;
 }
 
 void PusherWall::place(const Vec3& centre, const Vec3& axis, Real radius, Real depth) {

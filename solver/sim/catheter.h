@@ -23,6 +23,16 @@
 // bounds are also quiet balls (Wall::quiet_ball), which the wall contact tests itself
 // without a query; their epoch changes on reset(), when the shape stops or starts being
 // final and when the tip moves distally (a rejected step's retry at an earlier time).
+// Free nodes inside (crimp and bend): an epoch also keeps the radius r_E and the path
+// P_E of its start, and ends (update) as soon as the wall has moved in by more than
+// inside_slack since: (r_E - r(t)) + D(t) > inside_slack, D = the largest distance of a
+// path point from its place in P_E.  Within the epoch the wall's distance from a point x,
+// r(t) - rho_t(x) (off the flare, the projection on the polyline's interior), is at least
+// (r_E - rho_t0(x0)) - inside_slack - D(t0) - |x - x0| for a sample at x0, t0 of the
+// epoch (r(t) >= r_E - slack + D(t), and the polylines at t and t0 are within D(t) +
+// D(t0) of each other), so a node sampled free with distance d0 > reach at t0 stays out of
+// reach within |x - x0| < d0 - reach + (r_E - r(t0)) - inside_slack - D(t0): its ball,
+// taken only 1 mm or more off the flare and the path's ends and at most 0.2 mm wide.
 // Wall velocity: radial rate dr/dt during crimp, the axial pull-back speed during
 // deployment (the catheter material slides proximally), and the motion of the centerline
 // during bending (backward difference of the path over 1/1000 of the bend duration).
@@ -81,7 +91,8 @@ class CatheterWall : public Wall {
   const Centerline& centerline() const { return current_; }
   const CatheterSchedule& schedule() const { return sched_; }
   Real outside_tolerance = 40e-6; ///< [m]
-  /// Number of bound nodes that hold a release bound now (see the file comment).
+  /// Number of bound nodes that hold a release bound now (see the file comment; the free
+  /// nodes' balls inside are not counted).
   int released_bounds() const;
   /// Number of the points x (wire nodes of radius `radius`) the catheter touches at the
   /// current time: their closest centerline point is at or behind the tip, they are not
@@ -94,10 +105,20 @@ class CatheterWall : public Wall {
     use_release_ = on;
     ++epoch_;
   }
-  /// The release bounds as quiet balls: while the shape is final (kNoQuietBalls before).
+  /// Switch the free nodes' balls of the crimp and the bend off (tests); on by default.
+  void set_inside_balls(bool on) {
+    use_inside_ = on;
+    ++epoch_;
+  }
+  /// How far the wall may move in within an epoch of the inside balls [m].
+  Real inside_slack = 5e-6;
+  /// Quiet balls: the release bounds while the shape is final, the free nodes' balls
+  /// before (see the file comment); kNoQuietBalls where the kind in use is switched off.
   bool has_quiet_balls() const override { return true; }
   bool quiet_ball(int node, Real reach, Vec3& center, Real& radius2) const override;
-  unsigned long quiet_epoch() const override { return final_shape_ && use_release_ ? epoch_ : kNoQuietBalls; }
+  unsigned long quiet_epoch() const override {
+    return (final_shape_ ? use_release_ : use_inside_) ? epoch_ : kNoQuietBalls;
+  }
 
  private:
   struct Profile {
@@ -114,11 +135,16 @@ class CatheterWall : public Wall {
     Vec3 x0 = Vec3::Zero();  ///< node position when the bound was made [m]
     Real rho2 = -1;          ///< squared radius around x0 it holds in [m^2]; <= 0: none
     Real tip0 = 0;           ///< tip coordinate then: it holds while the tip is <= tip0 [m]
+    bool inside = false;     ///< a free node's ball inside the tube (crimp, bend), not a release bound
   };
   mutable std::vector<ReleaseBound> release_;  ///< per bound node
   bool final_shape_ = false;  ///< path at bend 1 and the tip withdrawing only (t >= bend_end)
   bool use_release_ = true;
+  bool use_inside_ = true;
   unsigned long epoch_ = 0;   ///< quiet balls' epoch (see the file comment)
+  Real r_epoch_ = 0;          ///< r_E: the radius at the epoch's start [m]
+  std::vector<Vec3> path_epoch_;  ///< P_E: the path's points then
+  Real moved_ = 0;            ///< D(t): the largest distance of a path point from P_E [m]
   CatheterPath path_;
   CatheterSchedule sched_;
   Centerline current_, previous_;

@@ -274,6 +274,66 @@ TEST(Catheter, QuietBallsHoldWhileTheirEpochLasts) {
   EXPECT_GT(t, 3.1);
 }
 
+// The free nodes' balls inside the tube (crimp and bend), used as the wall contact uses
+// them: nodes near the shrinking and bending wall, a few micrometres either side of
+// touching and drifting across it, placed on the path of a slightly earlier time (so the
+// moving path comes at them), with steps back in time: no node inside a ball is one the
+// catheter reaches.  With the balls' radius not reduced by the slack and D, 76 such nodes
+// are counted; with the path's motion D never measured (epochs for the radius only), 1,577.
+// The radius' D(t0) term alone is not caught here (a worst case this walk does not reach).
+TEST(Catheter, InsideBallsHoldWhileTheWallClosesIn) {
+  const CatheterPath path(arc_line(94.0), 0);
+  CatheterWall w(path, schedule());
+  w.inside_slack = 40e-6;  // this walk's steps move the wall by up to 10 um (a run's by nanometres)
+  const int n = 240;
+  w.bind_nodes(n);
+  const Real reach = 20e-6;
+  std::vector<Vec3> ball_c(n);
+  std::vector<Real> ball_r2(n, 0);
+  const Centerline straight = path.at(0);
+  unsigned long epoch = Wall::kNoQuietBalls;
+  int wrong = 0, skipped_crimp = 0, skipped_bend = 0, touching = 0, epochs = 0;
+  Real t = 0;
+  for (int step = 0; step < 1400; ++step) {
+    t += (step % 13 == 12) ? -0.004 : 0.0019;
+    w.update(t);
+    const unsigned long e = w.quiet_epoch();
+    if (e != epoch) {
+      std::fill(ball_r2.begin(), ball_r2.end(), 0);
+      epoch = e;
+      ++epochs;
+    }
+    const Centerline late = path.at(w.bend(t - 0.01));
+    const Real r = w.radius(t);
+    for (int i = 0; i < n; ++i) {
+      // every fourth node stays where the straight path had it: the bending wall sweeps over it
+      const Centerline& c = i % 4 == 3 ? straight : late;
+      const Real s = -9e-3 + 16.9e-3 * i / (n - 1);
+      // gap to the wall: -8 ... +150 um, drifting
+      const Real gap = (-8 + 158 * ((i * 7) % 12) / 11.0) * 1e-6 + 15e-6 * std::sin(3.1 * t + i);
+      const Real phi = 2.4 * i;
+      const Vec3 axis = c.tangent(s), u = axis.unitOrthogonal(), v = axis.cross(u);
+      const Vec3 x = c.point(s) + std::max(Real(0), r - reach - gap) * (std::cos(phi) * u + std::sin(phi) * v);
+      if (e != Wall::kNoQuietBalls && (x - ball_c[i]).squaredNorm() < ball_r2[i]) {
+        (t < 1 ? skipped_crimp : skipped_bend)++;
+        WallSample a;
+        wrong += w.sample(x, t, a) && a.distance <= reach;  // taken to be free: out of reach
+        continue;
+      }
+      WallSample b;
+      const bool acts = w.sample_node(i, x, t, reach, b);
+      touching += acts && b.distance <= reach;
+      if (e != Wall::kNoQuietBalls && !(acts && b.distance <= reach)) w.quiet_ball(i, reach, ball_c[i], ball_r2[i]);
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(skipped_crimp, 20000);
+  EXPECT_GT(skipped_bend, 20000);
+  EXPECT_GT(touching, 20000);  // nodes at and across the wall
+  EXPECT_GT(epochs, 100);
+  EXPECT_GT(t, 2.0);           // through the crimp and the bend
+}
+
 // The deployment replaces the catheter's path and schedule after the bend (and on a
 // restart); the node binding must survive, or every later query scans the whole path
 // (measured: 43 % of a paper deployment step).  reset() keeps it; the queries after it
