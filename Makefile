@@ -12,6 +12,7 @@
 #   make ensemble-study    five-run ensembles per mass scaling, their means compared (results/ensemble_quick/)
 #   make ensemble-default-study  the current default against the real mass, ten runs each (results/ensemble_default/)
 #   make ensemble-share-gradient-study  the same with the kink shares' gradient, six runs each (results/ensemble_share_gradient/)
+#   make reference-slow-study  the real mass with every phase twice as slow against the default, four runs each (results/reference_slow/)
 #   make relaxation-study  the relaxation criterion: each looser one's QoIs on the same trajectory (results/relax_{quick,paper}/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
@@ -30,7 +31,7 @@ SNAKE   := $(PY) -m snakemake
 # omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study ensemble-default-study ensemble-share-gradient-study relaxation-study bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study ensemble-default-study ensemble-share-gradient-study reference-slow-study relaxation-study bench-tests stress fuzz clean
 
 all: quick
 
@@ -79,16 +80,19 @@ test-workflow: build
 # The benchmark suite (docs/performance.md): micro benchmarks (ns per node / element /
 # step, each against its baseline), then the work-precision studies of the quick and the
 # paper stent with the pusher, the quick stent's ensembles (five per setting, and the current
-# default against the real mass, ten each, and with the kink shares' gradient, six each) and the
-# relaxation criterion (≈ 19 h on 2 cores; their tables and plots are copied to results/bench/).
+# default against the real mass, ten each, with the kink shares' gradient, six each, and against
+# the real mass twice as slow, four each) and the relaxation criterion (≈ 20 h on 2 cores; their
+# tables and plots are copied to results/bench/).
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
-	$(MAKE) pusher-study pusher-paper-study ensemble-study ensemble-default-study ensemble-share-gradient-study relaxation-study
+	$(MAKE) pusher-study pusher-paper-study ensemble-study ensemble-default-study ensemble-share-gradient-study \
+	    reference-slow-study relaxation-study
 	cp results/pusher_quick/work_precision_pusher_quick*.* results/pusher_paper/work_precision_pusher_paper*.* \
 	    results/ensemble_quick/ensemble_ensemble_quick*.* results/ensemble_default/ensemble_ensemble_default*.* \
 	    results/ensemble_share_gradient/ensemble_ensemble_share_gradient*.* \
+	    results/reference_slow/ensemble_reference_slow*.* \
 	    results/relax_quick/relaxation_relax_quick.* \
 	    results/relax_paper/relaxation_relax_paper.* results/bench/
 
@@ -181,6 +185,13 @@ ensemble-share-gradient-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_share_gradient.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/ensemble.py results/ensemble_share_gradient --reference ms1
+
+# Is the real-mass reference quasi-static?  The real mass with every phase twice as slow
+# against the default at kappa = 0 (docs/performance.md §34; 8 deployments, ≈ 40 min on 2 cores).
+reference-slow-study: build
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/reference_slow.yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/ensemble.py results/reference_slow --reference ms1slow
 
 # The relaxation criterion (docs/performance.md §26): the default scenes relaxed on to 1e-7
 # with frames at 1e-5, 3e-6 and 1e-6 (each bitwise the final frame of the run with that
