@@ -34,6 +34,35 @@ CatheterSchedule schedule() {
   c.tip_end = -10e-3;
   return c;
 }
+
+// The walk of the release-bound tests: n nodes along the path at radii 0.2 ... 1.8 mm, and
+// each step a random move (large, small or nearly at rest), every third node also sliding
+// back into the catheter faster than the tip withdraws.
+std::vector<Vec3> walk_nodes(const CatheterWall& w, int n) {
+  std::vector<Vec3> x(n);
+  for (int i = 0; i < n; ++i) {
+    const Real s = -11e-3 + 22e-3 * i / (n - 1);
+    const Real r = (0.2 + 1.6 * ((i * 7) % 10) / 10.0) * 1e-3;
+    x[i] = w.centerline().point(s) + r * Vec3(std::cos(1.7 * i), std::sin(1.7 * i), 0);
+  }
+  return x;
+}
+struct Lcg {
+  unsigned seed;
+  double operator()() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) * (1.0 / 16777216.0) - 0.5;
+  }
+};
+void walk_move(const CatheterWall& w, int i, Vec3& x, Lcg& uniform) {
+  const Real amp = (i % 3 == 0) ? 120e-6 : (i % 3 == 1) ? 15e-6 : 1e-6;  // the last: nearly at rest
+  x += amp * Vec3(uniform(), uniform(), uniform());
+  if (i % 3 == 1) {  // sliding back into the catheter, faster than the tip withdraws
+    const Centerline::Projection pr = w.centerline().project(x);
+    x -= 150e-6 * w.centerline().tangent(pr.s);
+    if (pr.s < -15e-3) x += w.centerline().point(12e-3) - pr.point;  // round again
+  }
+}
 }  // namespace
 
 TEST(Catheter, CrimpScheduleAndRadialVelocity) {
@@ -163,30 +192,15 @@ TEST(Catheter, ReleaseBoundsGiveTheProjectionsAnswer) {
   CatheterWall w(CatheterPath(arc_line(94.0), 0), schedule());
   const int n = 300;
   w.bind_nodes(n);
-  std::vector<Vec3> x(n);
-  for (int i = 0; i < n; ++i) {
-    const Real s = -11e-3 + 22e-3 * i / (n - 1);
-    const Real r = (0.2 + 1.6 * ((i * 7) % 10) / 10.0) * 1e-3;
-    x[i] = w.centerline().point(s) + r * Vec3(std::cos(1.7 * i), std::sin(1.7 * i), 0);
-  }
-  unsigned seed = 12345;
-  auto uniform = [&seed]() {
-    seed = seed * 1664525u + 1013904223u;
-    return (seed >> 8) * (1.0 / 16777216.0) - 0.5;
-  };
+  std::vector<Vec3> x = walk_nodes(w, n);
+  Lcg uniform{12345};
   int mismatches = 0, released = 0, bounded_max = 0, acting = 0, bend_bounds = 0;
   Real t = 1.5;  // from the bend (no bounds: the path moves) through deployment to relaxation
   for (int step = 0; step < 600; ++step) {
     t += (step % 17 == 16) ? -0.004 : 0.0035;
     w.update(t);
     for (int i = 0; i < n; ++i) {
-      const Real amp = (i % 3 == 0) ? 120e-6 : (i % 3 == 1) ? 15e-6 : 1e-6;  // the last: nearly at rest
-      x[i] += amp * Vec3(uniform(), uniform(), uniform());
-      if (i % 3 == 1) {  // sliding back into the catheter, faster than the tip withdraws
-        const Centerline::Projection pr = w.centerline().project(x[i]);
-        x[i] -= 150e-6 * w.centerline().tangent(pr.s);
-        if (pr.s < -15e-3) x[i] += w.centerline().point(12e-3) - pr.point;  // round again
-      }
+      walk_move(w, i, x[i], uniform);
       WallSample a, b;
       const bool ka = w.sample(x[i], t, a), kb = w.sample_node(i, x[i], t, 0.05e-3, b);
       if (ka != kb || (ka && a.distance != b.distance)) ++mismatches;
@@ -217,18 +231,9 @@ TEST(Catheter, QuietBallsHoldWhileTheirEpochLasts) {
   const int n = 300;
   w.bind_nodes(n);
   ASSERT_TRUE(w.has_quiet_balls());
-  std::vector<Vec3> x(n), ball_c(n);
+  std::vector<Vec3> x = walk_nodes(w, n), ball_c(n);
   std::vector<Real> ball_r2(n, 0);
-  for (int i = 0; i < n; ++i) {
-    const Real s = -11e-3 + 22e-3 * i / (n - 1);
-    const Real r = (0.2 + 1.6 * ((i * 7) % 10) / 10.0) * 1e-3;
-    x[i] = w.centerline().point(s) + r * Vec3(std::cos(1.7 * i), std::sin(1.7 * i), 0);
-  }
-  unsigned seed = 4242;
-  auto uniform = [&seed]() {
-    seed = seed * 1664525u + 1013904223u;
-    return (seed >> 8) * (1.0 / 16777216.0) - 0.5;
-  };
+  Lcg uniform{4242};
   const Real reach = 1.0;  // every point the catheter acts on is within reach
   unsigned long epoch = Wall::kNoQuietBalls;
   int wrong = 0, skipped = 0, epochs = 0, bend_balls = 0;
@@ -249,13 +254,7 @@ TEST(Catheter, QuietBallsHoldWhileTheirEpochLasts) {
     }
     const bool quiet = e != Wall::kNoQuietBalls;
     for (int i = 0; i < n; ++i) {
-      const Real amp = (i % 3 == 0) ? 120e-6 : (i % 3 == 1) ? 15e-6 : 1e-6;
-      x[i] += amp * Vec3(uniform(), uniform(), uniform());
-      if (i % 3 == 1) {  // sliding back into the catheter
-        const Centerline::Projection pr = w.centerline().project(x[i]);
-        x[i] -= 150e-6 * w.centerline().tangent(pr.s);
-        if (pr.s < -15e-3) x[i] += w.centerline().point(12e-3) - pr.point;
-      }
+      walk_move(w, i, x[i], uniform);
       if (quiet && (x[i] - ball_c[i]).squaredNorm() < ball_r2[i]) {
         ++skipped;
         WallSample a;
