@@ -179,15 +179,16 @@ ensemble-default-study: build
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/ensemble.py results/ensemble_default --reference ms1
 
-# The same two settings with contact.wire_wire.share_gradient: true (docs/performance.md §34;
-# 24 deployments, six stability factors each, ≈ 80 min on 2 cores).
+# The same two settings with contact.wire_wire.share_gradient: true (docs/performance.md §34.5;
+# 24 deployments, six stability factors each, 111 min on 2 cores beside reference-slow-study).
 ensemble-share-gradient-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_share_gradient.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
 	$(PY) analysis/scripts/ensemble.py results/ensemble_share_gradient --reference ms1
 
 # Is the real-mass reference quasi-static?  The real mass with every phase twice as slow
-# against the default at kappa = 0 (docs/performance.md §34; 8 deployments, ≈ 40 min on 2 cores).
+# against the default at kappa = 0 (docs/performance.md §34.4; 8 deployments, 72 min on 2 cores
+# beside ensemble-share-gradient-study).
 reference-slow-study: build
 	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/reference_slow.yaml -c $(CORES) \
 	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries

@@ -2,14 +2,15 @@
 # docs/performance.md §23, §30.5) in the ensembles of ensemble_default.yaml: the quick stent's
 # default scene (mass scaling 100, damping on the real masses) against the real mass, both with
 # the pusher, at kappa = 0 and 0.094, six stability factors each (0.775 ... 0.82: perturbations).
-# The question (docs/performance.md §34): with the default rule the real mass's runs are several
+# The question (docs/performance.md §34.5): with the default rule the real mass's runs are several
 # states (a proximal end that jams in 3 of 10 runs at kappa = 0, a landing position that scatters
 # over 7 mm at 0.094, section 29.2), and one of them never relaxed, fed by the rule's
 # non-conservative work (section 30.5).  Does a rule whose force is the gradient of its energy
 # make the real mass one state, and the default nearer to it?
 # Case names <group>_<setting>-<member> (analysis/scripts/ensemble.py).
-# Run: make ensemble-share-gradient-study (24 deployments, ~80 min on 2 cores;
-# results/ensemble_share_gradient/).
+# Run: make ensemble-share-gradient-study (24 deployments, 111 min on 2 cores beside another study;
+# results/ensemble_share_gradient/).  Results: docs/performance.md §34.5 (the real mass relaxes in every run
+# with the gradient, but still jams and lands anywhere).
 sweep: ensemble_share_gradient
 bin_dir: build/bin
 analysis_dir: analysis

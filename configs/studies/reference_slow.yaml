@@ -6,7 +6,8 @@
 # factors each (perturbations).  If the real mass's jammed ends and its landing 8 mm distal
 # of the default's (docs/performance.md §29.2) are inertia, they move here.
 # Case names <group>_<setting>-<member> (analysis/scripts/ensemble.py).
-# Run: make reference-slow-study (8 deployments, ~40 min on 2 cores; results/reference_slow/).
+# Run: make reference-slow-study (8 deployments, 72 min on 2 cores beside another study;
+# results/reference_slow/).  Results: docs/performance.md §34.4.
 sweep: reference_slow
 bin_dir: build/bin
 analysis_dir: analysis
