@@ -54,6 +54,28 @@ struct Lcg {
     return (seed >> 8) * (1.0 / 16777216.0) - 0.5;
   }
 };
+// The quiet balls as the wall contact keeps them: per node a centre and a squared radius,
+// all dropped when the wall's epoch changes.
+struct CallerBalls {
+  explicit CallerBalls(int n) : c(n), r2(n, 0) {}
+  /// Before a step's queries: whether the wall gives balls now (dropping the old ones if
+  /// its epoch changed).
+  bool refresh(const Wall& w) {
+    const unsigned long e = w.quiet_epoch();
+    if (e != epoch) {
+      std::fill(r2.begin(), r2.end(), 0);
+      epoch = e;
+      ++epochs;
+    }
+    return e != Wall::kNoQuietBalls;
+  }
+  bool inside(int i, const Vec3& x) const { return (x - c[i]).squaredNorm() < r2[i]; }
+  bool ask(const Wall& w, int i, Real reach) { return w.quiet_ball(i, reach, c[i], r2[i]); }
+  unsigned long epoch = Wall::kNoQuietBalls;
+  std::vector<Vec3> c;
+  std::vector<Real> r2;
+  int epochs = 0;
+};
 void walk_move(const CatheterWall& w, int i, Vec3& x, Lcg& uniform) {
   const Real amp = (i % 3 == 0) ? 120e-6 : (i % 3 == 1) ? 15e-6 : 1e-6;  // the last: nearly at rest
   x += amp * Vec3(uniform(), uniform(), uniform());
@@ -231,12 +253,11 @@ TEST(Catheter, QuietBallsHoldWhileTheirEpochLasts) {
   const int n = 300;
   w.bind_nodes(n);
   ASSERT_TRUE(w.has_quiet_balls());
-  std::vector<Vec3> x = walk_nodes(w, n), ball_c(n);
-  std::vector<Real> ball_r2(n, 0);
+  std::vector<Vec3> x = walk_nodes(w, n);
+  CallerBalls balls(n);
   Lcg uniform{4242};
   const Real reach = 1.0;  // every point the catheter acts on is within reach
-  unsigned long epoch = Wall::kNoQuietBalls;
-  int wrong = 0, skipped = 0, epochs = 0, bend_balls = 0;
+  int wrong = 0, skipped = 0, bend_balls = 0;
   Real t = 1.5;
   for (int step = 0; step < 600; ++step) {
     t += (step % 17 == 16) ? -0.008 : 0.0035;  // back by 160 um of the tip's withdrawal
@@ -246,30 +267,24 @@ TEST(Catheter, QuietBallsHoldWhileTheirEpochLasts) {
       w.reset(CatheterPath(arc_line(94.0), 0), s2);
     }
     w.update(t);
-    const unsigned long e = w.quiet_epoch();
-    if (e != epoch) {
-      std::fill(ball_r2.begin(), ball_r2.end(), 0);
-      epoch = e;
-      ++epochs;
-    }
-    const bool quiet = e != Wall::kNoQuietBalls;
+    const bool quiet = balls.refresh(w);
     for (int i = 0; i < n; ++i) {
       walk_move(w, i, x[i], uniform);
-      if (quiet && (x[i] - ball_c[i]).squaredNorm() < ball_r2[i]) {
+      if (quiet && balls.inside(i, x[i])) {
         ++skipped;
         WallSample a;
         wrong += w.sample(x[i], t, a);  // taken to be free: the catheter must not act here
         continue;
       }
       WallSample b;
-      if (!w.sample_node(i, x[i], t, reach, b) && quiet) w.quiet_ball(i, reach, ball_c[i], ball_r2[i]);
-      if (!quiet) bend_balls += w.quiet_ball(i, reach, ball_c[i], ball_r2[i]);
+      if (!w.sample_node(i, x[i], t, reach, b) && quiet) balls.ask(w, i, reach);
+      if (!quiet) bend_balls += balls.ask(w, i, reach);
     }
   }
   EXPECT_EQ(wrong, 0);
   EXPECT_EQ(bend_balls, 0);    // none while the path moves
   EXPECT_GT(skipped, 25000);   // the balls are used (33,967)
-  EXPECT_GT(epochs, 20);       // the steps back in the deployment, the reset
+  EXPECT_GT(balls.epochs, 20);  // the steps back in the deployment, the reset
   EXPECT_GT(t, 3.1);
 }
 
@@ -287,21 +302,14 @@ TEST(Catheter, InsideBallsHoldWhileTheWallClosesIn) {
   const int n = 240;
   w.bind_nodes(n);
   const Real reach = 20e-6;
-  std::vector<Vec3> ball_c(n);
-  std::vector<Real> ball_r2(n, 0);
+  CallerBalls balls(n);
   const Centerline straight = path.at(0);
-  unsigned long epoch = Wall::kNoQuietBalls;
-  int wrong = 0, skipped_crimp = 0, skipped_bend = 0, touching = 0, epochs = 0;
+  int wrong = 0, skipped_crimp = 0, skipped_bend = 0, touching = 0;
   Real t = 0;
   for (int step = 0; step < 1400; ++step) {
     t += (step % 13 == 12) ? -0.004 : 0.0019;
     w.update(t);
-    const unsigned long e = w.quiet_epoch();
-    if (e != epoch) {
-      std::fill(ball_r2.begin(), ball_r2.end(), 0);
-      epoch = e;
-      ++epochs;
-    }
+    const bool quiet = balls.refresh(w);
     const Centerline late = path.at(w.bend(t - 0.01));
     const Real r = w.radius(t);
     for (int i = 0; i < n; ++i) {
@@ -313,7 +321,7 @@ TEST(Catheter, InsideBallsHoldWhileTheWallClosesIn) {
       const Real phi = 2.4 * i;
       const Vec3 axis = c.tangent(s), u = axis.unitOrthogonal(), v = axis.cross(u);
       const Vec3 x = c.point(s) + std::max(Real(0), r - reach - gap) * (std::cos(phi) * u + std::sin(phi) * v);
-      if (e != Wall::kNoQuietBalls && (x - ball_c[i]).squaredNorm() < ball_r2[i]) {
+      if (quiet && balls.inside(i, x)) {
         (t < 1 ? skipped_crimp : skipped_bend)++;
         WallSample a;
         wrong += w.sample(x, t, a) && a.distance <= reach;  // taken to be free: out of reach
@@ -322,14 +330,14 @@ TEST(Catheter, InsideBallsHoldWhileTheWallClosesIn) {
       WallSample b;
       const bool acts = w.sample_node(i, x, t, reach, b);
       touching += acts && b.distance <= reach;
-      if (e != Wall::kNoQuietBalls && !(acts && b.distance <= reach)) w.quiet_ball(i, reach, ball_c[i], ball_r2[i]);
+      if (quiet && !(acts && b.distance <= reach)) balls.ask(w, i, reach);
     }
   }
   EXPECT_EQ(wrong, 0);
   EXPECT_GT(skipped_crimp, 20000);
   EXPECT_GT(skipped_bend, 20000);
   EXPECT_GT(touching, 20000);  // nodes at and across the wall
-  EXPECT_GT(epochs, 100);
+  EXPECT_GT(balls.epochs, 100);
   EXPECT_GT(t, 2.0);           // through the crimp and the bend
 }
 
