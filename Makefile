@@ -163,36 +163,37 @@ pusher-paper-study: build
 	        --reference $$ref --cost steps --floor sdf0p5,sf0p79sdf0p5,sf0p81sdf0p5,tol1e-4sdf0p5 \
 	        || exit 1; done
 
+# An ensemble study (docs/performance.md §24): the sweep of configs/studies/$(1).yaml (whose
+# results go to results/$(1)/), one thread per case, then its ensembles' means against
+# setting $(2) (analysis/scripts/ensemble.py).
+define ensemble_study
+	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/$(1).yaml -c $(CORES) \
+	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
+	$(PY) analysis/scripts/ensemble.py results/$(1) --reference $(2)
+endef
+
 # Ensembles of the quick stent held by the pusher (docs/performance.md §24): every setting (mass scaling 100 =
 # the default, 10, 1 = the real mass) run five times with stability factors 0.78 ... 0.82,
 # and the settings' means compared with the real mass's, with their standard errors.
 ensemble-study: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_quick.yaml -c $(CORES) \
-	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	$(PY) analysis/scripts/ensemble.py results/ensemble_quick --reference ms1
+	$(call ensemble_study,ensemble_quick,ms1)
 
 # The current default (the quick scene: mass scaling 100, damping on the real masses) against
 # the real mass, both with the pusher, ten stability factors each, and at κ = 0 mass scaling
 # 10 (docs/performance.md §29; 50 deployments, ≈ 95 min on 2 cores).
 ensemble-default-study: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_default.yaml -c $(CORES) \
-	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	$(PY) analysis/scripts/ensemble.py results/ensemble_default --reference ms1
+	$(call ensemble_study,ensemble_default,ms1)
 
 # The same two settings with contact.wire_wire.share_gradient: true (docs/performance.md §34.5;
 # 24 deployments, six stability factors each, 111 min on 2 cores beside reference-slow-study).
 ensemble-share-gradient-study: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/ensemble_share_gradient.yaml -c $(CORES) \
-	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	$(PY) analysis/scripts/ensemble.py results/ensemble_share_gradient --reference ms1
+	$(call ensemble_study,ensemble_share_gradient,ms1)
 
 # Is the real-mass reference quasi-static?  The real mass with every phase twice as slow
 # against the default at kappa = 0 (docs/performance.md §34.4; 8 deployments, 72 min on 2 cores
 # beside ensemble-share-gradient-study).
 reference-slow-study: build
-	$(SNAKE) -s workflow/Snakefile --configfile configs/studies/reference_slow.yaml -c $(CORES) \
-	    --set-threads sim=1 crimp=1 sdf=1 --keep-going summaries
-	$(PY) analysis/scripts/ensemble.py results/reference_slow --reference ms1slow
+	$(call ensemble_study,reference_slow,ms1slow)
 
 # The relaxation criterion (docs/performance.md §26): the default scenes relaxed on to 1e-7
 # with frames at 1e-5, 3e-6 and 1e-6 (each bitwise the final frame of the run with that
