@@ -146,7 +146,8 @@ std::string stent_path(const Config& cfg, const std::string& override_path) {
 /// The root attributes both bench outputs carry: the stent's design and material (for
 /// the theory), the run's cost and provenance.
 void write_common_attrs(H5Writer& h5, const StentData& stent, Real mass_scaling, long steps, Real wall,
-                        const std::string& scene_text, const char* kind, const std::string& stent_file) {
+                        const std::string& scene_text, const char* kind, const std::string& stent_file,
+                        const std::string& builds) {
   h5.attr("/", "n_wires", int64_t(stent.n_wires));
   h5.attr("/", "wire_diameter", stent.wire_diameter);
   h5.attr("/", "braid_angle", stent.braid_angle);
@@ -162,6 +163,7 @@ void write_common_attrs(H5Writer& h5, const StentData& stent, Real mass_scaling,
   h5.attr("/", "stent_file", stent_file);
   h5.attr("/", "version", BRAID_VERSION);
   h5.attr("/", "commit", BRAID_GIT_COMMIT);
+  h5.attr("/", "builds", builds);
 }
 
 /// The stent of a stent file as a rod model (axis z as in the file); `rho_max` = largest
@@ -651,8 +653,7 @@ int run_radial_force(const RadialForceSettings& s, const RunOptions& opt) {
   h5.attr("/", "radial_resistive_pressure", rrf_p);
   h5.attr("/", "max_kinetic_strain_ratio", max_ratio);
   write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text, "radial-force",
-                     s.stent_file);
-  h5.attr("/", "builds", run.builds());
+                     s.stent_file, run.builds());
   report_audit(integ, h5, quiet);
 
   const std::string csv = s.csv_file.empty() ? csv_path_for(opt.output) : s.csv_file;
@@ -907,8 +908,7 @@ int run_flexural(const FlexuralSettings& s, const RunOptions& opt) {
   h5.attr("/", "flexural_rigidity_secant", ei_secant);
   h5.attr("/", "clamp_distance", L0);
   write_common_attrs(h5, stent, s.mass_scaling, integ.steps(), run.wall(), s.scene_text,
-                     "flexural-rigidity", s.stent_file);
-  h5.attr("/", "builds", run.builds());
+                     "flexural-rigidity", s.stent_file, run.builds());
   report_audit(integ, h5, quiet);
   h5.finish();
   run.finish();
