@@ -120,8 +120,7 @@ void CatheterWall::reset(const CatheterPath& path, const CatheterSchedule& sched
 bool CatheterWall::quiet_ball(int node, Real /*reach*/, Vec3& center, Real& radius2) const {
   if (node < 0 || node >= static_cast<int>(release_.size())) return false;
   const ReleaseBound& rb = release_[node];
-  if (!(rb.rho2 > 0)) return false;
-  if (rb.inside ? (final_shape_ || !use_inside_) : (!final_shape_ || !use_release_ || !(tip_ <= rb.tip0))) return false;
+  if (!(rb.inside ? rb.rho2 > 0 && !final_shape_ && use_inside_ : release_holds(rb))) return false;
   center = rb.x0;
   radius2 = rb.rho2;  // a release bound: sample_node's own test, (x - x0)^2 < rho2
   return true;
@@ -220,7 +219,7 @@ bool CatheterWall::sample_node(int node, const Vec3& x, Real /*t*/, Real reach, 
   if (node < 0 || node >= static_cast<int>(hint_.size())) return sample_at(x, current_.project_near(x), reach, out);
   ReleaseBound& rb = release_[node];
   const bool bounds = final_shape_ && use_release_;
-  if (bounds && !rb.inside && rb.rho2 > 0 && tip_ <= rb.tip0 && (x - rb.x0).squaredNorm() < rb.rho2) return false;
+  if (release_holds(rb) && (x - rb.x0).squaredNorm() < rb.rho2) return false;
   const Centerline::Projection p = current_.project_from(x, hint_[node]);
   hint_[node] = p.segment;
   if (bounds && p.s > tip_) {

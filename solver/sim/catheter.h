@@ -137,6 +137,11 @@ class CatheterWall : public Wall {
     Real tip0 = 0;           ///< tip coordinate then: it holds while the tip is <= tip0 [m]
     bool inside = false;     ///< a free node's ball inside the tube (crimp, bend), not a release bound
   };
+  /// Whether rb is a release bound that holds now (the shape final, the bounds on, the
+  /// tip at or proximal of where it was made); the point must still lie inside it.
+  bool release_holds(const ReleaseBound& rb) const {
+    return final_shape_ && use_release_ && !rb.inside && rb.rho2 > 0 && tip_ <= rb.tip0;
+  }
   mutable std::vector<ReleaseBound> release_;  ///< per bound node
   bool final_shape_ = false;  ///< path at bend 1 and the tip withdrawing only (t >= bend_end)
   bool use_release_ = true;
