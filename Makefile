@@ -31,7 +31,7 @@ SNAKE   := $(PY) -m snakemake
 # omp_wait_policy, libgomp's default unless set: docs/workflow.md).
 export OMP_WAIT_POLICY ?= passive
 
-.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study ensemble-default-study ensemble-share-gradient-study reference-slow-study relaxation-study bench-tests stress fuzz clean
+.PHONY: all setup build build-asan quick paper test test-cpp test-asan test-python test-workflow bench design flattening step-sensitivity pusher-study pusher-paper-study wp-free-study ensemble-study ensemble-default-study ensemble-share-gradient-study reference-slow-study ensemble-hold-study relaxation-study bench-tests stress fuzz clean
 
 all: quick
 
@@ -194,6 +194,13 @@ ensemble-share-gradient-study: build
 # beside ensemble-share-gradient-study).
 reference-slow-study: build
 	$(call ensemble_study,reference_slow,ms1slow)
+
+# The delivery wire's grip on the proximal end (procedure.hold_proximal_mm) in the ensembles:
+# the default against the real mass at kappa 0 and 0.094, and at kappa 0 against the real mass
+# twice as slow (docs/performance.md §35; 28 deployments).
+ensemble-hold-study: build
+	$(call ensemble_study,ensemble_hold,ms1)
+	$(PY) analysis/scripts/ensemble.py results/ensemble_hold --reference ms1slow --groups k0
 
 # The relaxation criterion (docs/performance.md §26): the default scenes relaxed on to 1e-7
 # with frames at 1e-5, 3e-6 and 1e-6 (each bitwise the final frame of the run with that

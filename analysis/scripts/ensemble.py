@@ -6,7 +6,7 @@
 Reads results/<sweep>/cases/<group>_<setting>-<member>/summary.json, gathers the runs of
 each (group, setting) into an ensemble (members that differ only by a perturbation, e.g.
 the stability factor), and compares each setting's mean with the reference setting's mean
-in the same group, with the standard errors of both.  Writes
+in the same group (or in the groups of --groups only), with the standard errors of both.  Writes
 <out>/ensemble_<sweep>_vs_<REFERENCE>.{csv,md,pdf,png}.
 """
 import argparse
@@ -24,6 +24,8 @@ def main(argv=None) -> int:
     ap.add_argument("sweep_dir", help="results/<sweep> of an ensemble study")
     ap.add_argument("--reference", required=True, metavar="SETTING",
                     help="the setting every other setting of a group is compared with (e.g. ms1)")
+    ap.add_argument("--groups", default=None, metavar="G1,G2",
+                    help="compare only these groups (e.g. k0, where only it has the reference setting) [all]")
     ap.add_argument("--out", default=None, help="output folder [the sweep folder]")
     a = ap.parse_args(argv)
     sweep = pathlib.Path(a.sweep_dir)
@@ -33,6 +35,12 @@ def main(argv=None) -> int:
         ens = ensembles(runs)
         if not ens:
             raise ValueError(f"{sweep}/cases: no <group>_<setting>-<member> case")
+        if a.groups:
+            wanted = [g for g in a.groups.split(",") if g]
+            missing = [g for g in wanted if not any(gg == g for gg, _ in ens)]
+            if missing:
+                raise ValueError(f"--groups: no {', '.join(missing)}_<setting>-<member> case in {sweep}/cases")
+            ens = {k: e for k, e in ens.items() if k[0] in wanted}
         rows = compare_ensembles(ens, a.reference)
     except (OSError, ValueError, KeyError) as e:
         print(f"ensemble: {e}", file=sys.stderr)

@@ -241,3 +241,17 @@ def test_ensemble_script_writes_tables_and_plot(tmp_path):
     assert "| k0 | ms100 | 2 |" in (sweep / "ensemble_ens_vs_ms1.md").read_text()
     bad = subprocess.run([sys.executable, str(script), str(sweep), "--reference", "ms4"], capture_output=True, text=True)
     assert bad.returncode == 1 and "group 'k0' has no k0_ms4-<member> cases" in bad.stderr
+    # --groups: a reference only one group has (k0's ms1slow) is compared there alone
+    for i in range(2):
+        _write(sweep, f"k1_ms1-sf{i}", _summary(0.02, 2.0, 2.0, 1.0, 1.0, [0, 0, 0, 0, 0], dm=2.5))
+        _write(sweep, f"k0_ms1slow-sf{i}", _summary(0.01, 3.0, 3.0, 1.0, 1.0, [0, 0, 0, 0, 0], dm=3.5))
+    whole = subprocess.run([sys.executable, str(script), str(sweep), "--reference", "ms1slow"], capture_output=True, text=True)
+    assert whole.returncode == 1 and "group 'k1' has no k1_ms1slow-<member> cases" in whole.stderr
+    only = subprocess.run([sys.executable, str(script), str(sweep), "--reference", "ms1slow", "--groups", "k0"],
+                          capture_output=True, text=True)
+    assert only.returncode == 0, only.stderr
+    table = (sweep / "ensemble_ens_vs_ms1slow.md").read_text()
+    assert "| k0 | ms100 | 2 |" in table and "| k1 |" not in table
+    none = subprocess.run([sys.executable, str(script), str(sweep), "--reference", "ms1", "--groups", "k0,k7"],
+                          capture_output=True, text=True)
+    assert none.returncode == 1 and "--groups: no k7_<setting>-<member> case" in none.stderr

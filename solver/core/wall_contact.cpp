@@ -9,18 +9,24 @@
 
 namespace braid {
 
-WallContact::WallContact(const RodModel& model) : n_(model.num_nodes()) {
-  default_k_.assign(n_, 0);
-  std::vector<int> count(n_, 0);
+std::vector<Real> node_axial_stiffness(const RodModel& model) {
+  const int n = model.num_nodes();
+  std::vector<Real> k(n, 0);
+  std::vector<int> count(n, 0);
   for (const Element& e : model.elements) {
-    const Real k = model.sections[e.section].EA / e.rest_length;
+    const Real ke = model.sections[e.section].EA / e.rest_length;
     for (int a : e.nodes) {
-      default_k_[a] += k;
+      k[a] += ke;
       ++count[a];
     }
   }
-  for (int i = 0; i < n_; ++i)
-    if (count[i]) default_k_[i] /= count[i];
+  for (int i = 0; i < n; ++i)
+    if (count[i]) k[i] /= count[i];
+  return k;
+}
+
+WallContact::WallContact(const RodModel& model) : n_(model.num_nodes()) {
+  default_k_ = node_axial_stiffness(model);
   mass_ = model.node_mass;
   radius_ = model.node_radius;
   if (static_cast<int>(mass_.size()) != n_ || static_cast<int>(radius_.size()) != n_)

@@ -35,6 +35,10 @@
 
 namespace braid {
 
+/// Per node, EA / l_e averaged over the node's elements [N/m] (0 for a node without one):
+/// the scale of a wall contact's default normal stiffness (stiffness_fraction x this).
+std::vector<Real> node_axial_stiffness(const RodModel& model);
+
 class WallContact : public ForceTerm {
  public:
   /// The model fixes the node count, masses, radii and default stiffnesses (copied here:

@@ -6,6 +6,8 @@
 
 #include <omp.h>
 
+#include "core/errors.h"
+
 namespace braid {
 
 Real smoothstep(Real u) {
@@ -266,6 +268,78 @@ bool PusherWall::sample(const Vec3& x, Real /*t*/, WallSample& out) const {
   out.normal = a_;
   out.velocity = Vec3::Zero();
   return true;
+}
+
+void ProximalHold::place(std::vector<Node> nodes, const Vec3& axis, Real release_time) {
+  nodes_ = std::move(nodes);
+  a_ = axis.normalized();
+  release_ = release_time;
+  placed_ = true;
+  x_c_.assign(nodes_.size(), Vec3::Zero());
+  f_c_ = x_t_ = f_t_ = x_c_;
+  started_ = trial_started_ = false;
+}
+
+void ProximalHold::accumulate(const RodModel&, const RodState& s, Real, NodalForces& out) {
+  trial_force_ = 0;
+  if (!placed_) return;
+  const bool on = s.time < release_;
+  trial_work_ = work_;
+  for (size_t k = 0; k < nodes_.size(); ++k) {
+    const Node& n = nodes_[k];
+    const int i = n.index;
+    Vec3 f = Vec3::Zero();
+    if (on) {
+      f = -(n.k * (s.x[i] - n.x0).dot(a_) + n.eta * s.v[i].dot(a_)) * a_;
+      out.f[i] += f;
+      trial_force_ += f.dot(a_);
+    }
+    x_t_[k] = s.x[i];
+    f_t_[k] = f;
+    if (started_) trial_work_ += Real(0.5) * (f_c_[k] + f).dot(s.x[i] - x_c_[k]);
+  }
+  trial_started_ = true;
+}
+
+void ProximalHold::commit() {
+  if (!trial_started_) return;
+  x_c_ = x_t_;
+  f_c_ = f_t_;
+  work_ = trial_work_;
+  started_ = true;
+}
+
+// Layout: [placed, release, a(3), work, started, count, per node: index x0(3) k eta x_c(3) f_c(3)]
+void ProximalHold::save_state(std::vector<Real>& out) const {
+  out = {Real(placed_), release_, a_.x(), a_.y(), a_.z(), work_, Real(started_), Real(nodes_.size())};
+  for (size_t k = 0; k < nodes_.size(); ++k) {
+    const Node& n = nodes_[k];
+    out.insert(out.end(), {Real(n.index), n.x0.x(), n.x0.y(), n.x0.z(), n.k, n.eta, x_c_[k].x(), x_c_[k].y(),
+                           x_c_[k].z(), f_c_[k].x(), f_c_[k].y(), f_c_[k].z()});
+  }
+}
+
+void ProximalHold::load_state(const std::vector<Real>& in) {
+  if (in.size() < 8 || in.size() != 8 + 12 * static_cast<size_t>(in[7]))
+    throw InputError("proximal hold: checkpoint size mismatch");
+  std::vector<Node> nodes(static_cast<size_t>(in[7]));
+  size_t p = 8;
+  std::vector<Vec3> xc, fc;
+  for (Node& n : nodes) {
+    n.index = static_cast<int>(in[p]);
+    n.x0 = Vec3(in[p + 1], in[p + 2], in[p + 3]);
+    n.k = in[p + 4];
+    n.eta = in[p + 5];
+    xc.emplace_back(in[p + 6], in[p + 7], in[p + 8]);
+    fc.emplace_back(in[p + 9], in[p + 10], in[p + 11]);
+    p += 12;
+  }
+  place(std::move(nodes), Vec3(in[2], in[3], in[4]), in[1]);
+  placed_ = in[0] != 0;
+  work_ = trial_work_ = in[5];
+  started_ = trial_started_ = in[6] != 0;
+  x_c_ = x_t_ = xc;
+  f_c_ = f_t_ = fc;
 }
 
 }  // namespace braid

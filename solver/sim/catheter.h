@@ -39,9 +39,11 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/catheter_path.h"
+#include "core/force_term.h"
 #include "core/wall.h"
 
 namespace braid {
@@ -178,6 +180,57 @@ class PusherWall : public Wall {
   bool placed_ = false;
   Vec3 c_ = Vec3::Zero(), a_ = Vec3::UnitZ();
   Real radius_ = 0, depth_ = 0;
+};
+
+/// The delivery wire's grip on the stent's proximal end (a choice, not in the paper:
+/// `procedure.hold_proximal_mm`).  A clinical delivery system holds the stent's proximal
+/// end until the sheath has passed it; without the grip the pusher (above) stops only a
+/// proximal motion, and the stent the flared tip pushes out slides distally as far as
+/// friction lets it, by an amount that grows as the inertia falls (docs/performance.md
+/// §34.4).  The nodes within the held length of the proximal end when the deployment
+/// starts are held axially, each by a spring and dashpot along the fixed unit axis a
+/// (the path's tangent at the proximal end, distal), anchored where the node was:
+///
+///     f_i = -(k_i (x_i - x0_i) . a + eta_i v_i . a) a      for t < release_time,
+///
+/// free across the axis (the catheter holds the radius) and in rotation, and released,
+/// all at once, when the tip passes the stent's proximal end (100 % deployed).
+/// k_i and eta_i are the pusher's contact law's normal spring and dashpot (contact.pusher:
+/// k_n, or stiffness_fraction x EA/l_e, and restitution).  The grip is an external agent:
+/// its work on the stent (trapezoidal over accepted steps, as NodalLoads) is external work.
+class ProximalHold : public ForceTerm {
+ public:
+  struct Node {
+    int index = 0;
+    Vec3 x0 = Vec3::Zero();  ///< anchor [m]
+    Real k = 0;              ///< [N/m]
+    Real eta = 0;            ///< [N s/m]
+  };
+  std::string name() const override { return "holder"; }
+  /// Hold `nodes` along the unit `axis` until `release_time` [s].
+  void place(std::vector<Node> nodes, const Vec3& axis, Real release_time);
+  bool placed() const { return placed_; }
+  size_t held_count() const { return nodes_.size(); }
+  Real release_time() const { return release_; }
+  /// True while the grip acts at time t.
+  bool holds(Real t) const { return placed_ && t < release_; }
+  void accumulate(const RodModel& model, const RodState& s, Real dt, NodalForces& out) override;
+  void commit() override;
+  void add_energies(EnergyTally& tally) const override { tally.external_work += work_; }
+  void save_state(std::vector<Real>& out) const override;
+  void load_state(const std::vector<Real>& in) override;
+  /// The axial force on the stent of the last evaluation, sum of f_i . a [N] (distal > 0).
+  Real axial_force() const { return trial_force_; }
+
+ private:
+  bool placed_ = false;
+  std::vector<Node> nodes_;
+  Vec3 a_ = Vec3::UnitZ();
+  Real release_ = 0;
+  // work account: the committed and the trial state of each held node (position, force)
+  std::vector<Vec3> x_c_, f_c_, x_t_, f_t_;
+  Real work_ = 0, trial_work_ = 0, trial_force_ = 0;
+  bool started_ = false, trial_started_ = false;
 };
 
 }  // namespace braid

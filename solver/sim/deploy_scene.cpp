@@ -116,6 +116,7 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
               "(old value / solver.mass_scaling: 1.0e-6 for the old 1.0e-4 at mass scaling 100)");
   s.relax_real_kinetic_ratio = proc.positive_or("relax_real_kinetic_ratio", s.relax_real_kinetic_ratio);
   s.pusher = proc.get_or<bool>("pusher", false);
+  s.hold_proximal = kMm * proc.non_negative_or("hold_proximal_mm", 0.0);
   if (proc.has("relax_damping_mass"))
     s.relax_damping_mass = read_damping_mass(proc, "relax_damping_mass", s.integrator.damping_mass);
 
@@ -136,7 +137,9 @@ DeploySettings read_deploy_settings(const Config& cfg, const std::string& stent_
     if (c.has("catheter")) read_contact_params(c.child("catheter"), s.catheter_contact);
     s.pusher_contact = s.catheter_contact;
     if (c.has("pusher")) {
-      if (!s.pusher) c.child("pusher").fail("", "contact.pusher is set but procedure.pusher is not true");
+      if (!s.pusher && !(s.hold_proximal > 0))
+        c.child("pusher").fail("", "contact.pusher is set but procedure.pusher is not true and procedure.hold_proximal_mm "
+                                   "is not > 0 (the pusher's and the grip's contact law)");
       read_contact_params(c.child("pusher"), s.pusher_contact);
     }
   }
@@ -205,6 +208,9 @@ std::string describe(const DeploySettings& s) {
      << s.deploy_duration << " s, relax <= " << s.relax_max << " s (until real-mass kinetic/strain < "
      << s.relax_real_kinetic_ratio << ", scaled-mass " << s.relax_kinetic_ratio() << ")"
      << (s.pusher ? ", pusher held behind the proximal end during deployment" : "")
+     << (s.hold_proximal > 0 ? ", proximal end held axially over " + std::to_string(s.hold_proximal) +
+                                   " m until the tip passes it"
+                             : std::string())
      << (s.relax_damping_mass ? std::string(", relaxation damping on the ") + damping_mass_name(*s.relax_damping_mass) +
                                    " masses (psi " + std::to_string(s.relax_psi()) + " 1/s on the scaled)"
                              : std::string())
@@ -216,7 +222,7 @@ std::string describe(const DeploySettings& s) {
      << (s.wire_contact.share_gradient ? ", kink shares with their gradient" : "") << "\n  artery contact: mu_stick " << s.artery_contact.mu_stick << ", e " << s.artery_contact.restitution
      << ", normal " << (s.artery_normal == SdfGrid::Normal::kGradient ? "gradient" : "interpolated")
      << "\n  catheter contact: mu_stick " << s.catheter_contact.mu_stick << ", e " << s.catheter_contact.restitution
-     << (s.pusher ? "\n  pusher contact: mu_stick " + std::to_string(s.pusher_contact.mu_stick) + ", e " +
+     << (s.pusher || s.hold_proximal > 0 ? "\n  pusher contact: mu_stick " + std::to_string(s.pusher_contact.mu_stick) + ", e " +
                         std::to_string(s.pusher_contact.restitution)
                   : std::string())
      << "\n  mass scaling " << s.mass_scaling << ", sphere radius "
@@ -301,20 +307,37 @@ class Deployment {
   std::unique_ptr<PhaseTerm> catheter_term_, artery_term_;
   std::unique_ptr<PusherWall> pusher_;      // only with procedure.pusher
   std::unique_ptr<PhaseTerm> pusher_term_;  // acts in the deployment phase only
+  ProximalHold* holder_ = nullptr;          // only with procedure.hold_proximal_mm > 0; inside holder_term_
+  std::unique_ptr<PhaseTerm> holder_term_;  // acts in the deployment phase only
   const WallContact* catheter_contact_ = nullptr;  // inside catheter_term_ / pusher_term_:
   const WallContact* pusher_contact_ = nullptr;    // their forces for the history rows
-  // The catheter's (0) and the pusher's (1) total normal force, averaged over the
-  // interval since the last history row, as the bench's radial force.
+  // The catheter's total normal force (0) and the delivery system's axial force on the
+  // stent (1: the pusher's normal force plus the grip's axial force, distal > 0), averaged
+  // over the interval since the last history row, as the bench's radial force.
   IntervalMeans<2> forces_{0};
   /// After an accepted step of length h: add its impulses (forces of the step's evaluation).
   void tally_forces(Real h) {
     if (phase_ <= 2) forces_.add(0, h, catheter_contact_->total_normal_force(0));
-    if (pusher_contact_ && phase_ == 2) forces_.add(1, h, pusher_contact_->total_normal_force(0));
+    if (phase_ != 2) return;
+    if (pusher_contact_ && holder_)
+      forces_.add(1, h, pusher_contact_->total_normal_force(0) + holder_->axial_force());
+    else if (pusher_contact_)
+      forces_.add(1, h, pusher_contact_->total_normal_force(0));
+    else if (holder_)
+      forces_.add(1, h, holder_->axial_force());
   }
   Real wire_radius_ = 0;                    // [m]
   /// Put the pusher's face one wire radius behind the stent's proximal end on the bent
   /// catheter path (s_proximal_), across the crimped lumen.
   void place_pusher();
+  /// Grip the nodes within s_.hold_proximal of the stent's proximal end (at deployment
+  /// start, on the bent path) until the tip reaches s_proximal_.
+  void place_holder();
+  /// The time at which the withdrawing tip is at arc length `tip` (deployment phase).
+  Real time_of_tip(Real tip) const {
+    const Real speed = (sched_.tip_start - planned_tip_end()) / s_.deploy_duration;  // also once extended
+    return sched_.bend_end + (sched_.tip_start - tip) / speed;
+  }
   std::unique_ptr<SimWriter> writer_;
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<RunControl> control_;  // checkpoint path, interruption, wall time (checkpointed)
@@ -421,6 +444,12 @@ void Deployment::build() {
     pusher_term_ = std::make_unique<PhaseTerm>(std::move(push), nullptr);
     integ_->add_term(pusher_term_.get(), "pusher");
   }
+  if (s_.hold_proximal > 0) {
+    auto hold = std::make_unique<ProximalHold>();
+    holder_ = hold.get();
+    holder_term_ = std::make_unique<PhaseTerm>(std::move(hold), nullptr);
+    integ_->add_term(holder_term_.get(), "holder");
+  }
   set_phase(0);
   integ_->set_energy_audit(s_.energy_audit);
   integ_->initialize();
@@ -440,6 +469,7 @@ void Deployment::set_phase(int phase, bool ended) {
   catheter_term_->enabled = phase <= 2;
   artery_term_->enabled = phase >= 2;
   if (pusher_term_) pusher_term_->enabled = phase == 2;
+  if (holder_term_) holder_term_->enabled = phase == 2;
   // the relaxation's damping (procedure.relax_damping_mass), also on a restart in it
   if (integ_ && phase >= 3 && s_.relax_damping_mass) {
     IntegratorSettings is = integ_->settings();
@@ -467,6 +497,30 @@ void Deployment::place_pusher() {
   const Centerline c = catheter_path().at(1.0);
   const Real s_face = s_proximal_ - wire_radius_;
   pusher_->place(c.point(s_face), c.tangent(s_face), sched_.r_crimped, 1e-3);
+}
+
+void Deployment::place_holder() {
+  if (!holder_) return;
+  const Centerline& c = catheter_->centerline();
+  const Real s_held = s_proximal_ + s_.hold_proximal;
+  const std::vector<Real> ka = node_axial_stiffness(model_);
+  const ContactParams& p = s_.pusher_contact;
+  const Real zeta = damping_ratio_for_restitution(p.restitution);
+  std::vector<ProximalHold::Node> nodes;
+  for (int i = 0; i < model_.num_nodes(); ++i) {
+    if (c.project_near(state_.x[i]).s > s_held) continue;
+    ProximalHold::Node n;
+    n.index = i;
+    n.x0 = state_.x[i];
+    n.k = p.k_n > 0 ? p.k_n : p.stiffness_fraction * ka[i];
+    n.eta = contact_coefficients(p, n.k, model_.node_mass[i], zeta).eta_n;
+    nodes.push_back(n);
+  }
+  const size_t held = nodes.size();
+  holder_->place(std::move(nodes), c.tangent(s_proximal_), time_of_tip(s_proximal_));
+  if (!o_.quiet)
+    std::cerr << "braid-sim: the proximal end is held: " << held << " nodes within " << s_.hold_proximal * 1e3
+              << " mm of it, until t = " << holder_->release_time() << " s\n";
 }
 
 Real Deployment::deployment_percent(Real tip) const {
@@ -749,7 +803,7 @@ int Deployment::run() {
   // a crimp-only run writes its crimp file at the end of the crimp, no simulation file
   if (!o_.crimp_only) {
     writer_ = std::make_unique<SimWriter>(o_.output, model_);
-    writer_->force_columns(true, s_.pusher);
+    writer_->force_columns(true, s_.pusher || holder_);
   }
   if (!o_.quiet) {
     std::cerr << describe(s_) << "  model: " << model_.wires.size() << " wires, " << model_.num_nodes()
@@ -833,6 +887,7 @@ int Deployment::run() {
     catheter_->update(state_.time);
     set_phase(2);
     place_pusher();
+    place_holder();
   }
   if (phase_ == 2) {
     // frames when the tip passes the requested deployment percentages
@@ -840,7 +895,7 @@ int Deployment::run() {
     for (; next_frame_ < s_.frame_percent.size(); ++next_frame_) {
       const Real p = s_.frame_percent[next_frame_];
       const Real tip = s_distal_ - p / 100 * (s_distal_ - s_proximal_);
-      const Real t_frame = sched_.bend_end + (sched_.tip_start - tip) / speed;
+      const Real t_frame = time_of_tip(tip);
       if (!march_to(t_frame)) return kExitRuntime;
       record_history();
       char lab[32];

@@ -58,6 +58,10 @@ struct DeploySettings {
   /// A pusher held behind the stent's proximal end during the pull-back (sim/catheter.h;
   /// not in the paper, whose stent ends are both free)
   bool pusher = false;
+  /// procedure.hold_proximal_mm: the delivery wire's axial grip on the stent's proximal end
+  /// over this length [m] until the tip passes it (sim/catheter.h ProximalHold; not in the
+  /// paper); 0 = no grip
+  Real hold_proximal = 0;
   // contact
   bool wire_wire = true;
   WireContactParams wire_contact;

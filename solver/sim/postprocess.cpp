@@ -166,7 +166,7 @@ PostResult postprocess(const SimReader& sim, const ArteryData& artery, const Pos
   r.wall_time = sim.root_number("wall_time");
   r.crimp_wall_time = sim.root_number("crimp_wall_time");
   // the deployment's audit sources (deploy_scene.cpp's term labels, then the integrator's)
-  static const char* kAuditSources[] = {"wire-wire", "catheter", "artery", "pusher", "elastic", "dynamics"};
+  static const char* kAuditSources[] = {"wire-wire", "catheter", "artery", "pusher", "holder", "elastic", "dynamics"};
   for (const char* src : kAuditSources) {
     if (const auto v = sim.root_number(std::string("energy_audit_") + src + "_residual")) r.energy_audit.emplace_back(src, *v);
     if (const auto v = sim.root_number(std::string("energy_audit_") + src + "_nonconservative_work"); v && *v != 0)

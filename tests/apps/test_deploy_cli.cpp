@@ -489,6 +489,86 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_FALSE(braid_test::fs::exists(at("x.h5")));
 }
 
+// procedure.hold_proximal_mm: the delivery wire's axial grip on the stent's proximal end
+// until the tip passes it (100 % deployed).  With the rough catheter of the pusher's test
+// the held end stays where the deployment found it (either way: the grip is two-sided),
+// the crimp and bend are bitwise the free stent's, the delivery system's force column is
+// the grip's and is zero once it has let go, and a run stopped mid-deployment restarts
+// bitwise (the grip's anchors are in the checkpoint).
+TEST_F(DeployCli, HoldGripsTheProximalEndUntilTheTipPassesIt) {
+  make_inputs();
+  const std::string rough = "contact: {catheter: {mu_stick: 0.3}}\n";
+  auto z_min = [&](const braid::H5Reader& r, const std::string& label) {
+    const auto x = r.doubles("/frames/" + frame_with_label(r, label) + "/position");
+    double z = 1e9;
+    for (size_t i = 2; i < x.size(); i += 3) z = std::min(z, x[i]);
+    return z;
+  };
+  std::string sc = scene(rough);
+  const auto free_run = run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1");
+  ASSERT_EQ(free_run.code, 0) << free_run.err;
+  sc = scene(rough, ", hold_proximal_mm: 0.5");
+  const auto held_run = run(kBin + "/braid-sim " + sc + " -o " + at("held.h5") + " --threads 1");
+  ASSERT_EQ(held_run.code, 0) << held_run.err;
+  EXPECT_NE(held_run.err.find("proximal end held axially over 0.0005"), std::string::npos) << held_run.err;
+  EXPECT_NE(held_run.err.find("the proximal end is held: "), std::string::npos) << held_run.err;
+  braid::H5Reader f(at("free.h5")), h(at("held.h5"));
+  EXPECT_EQ(f.doubles("/frames/" + frame_with_label(f, "crimped") + "/position"),
+            h.doubles("/frames/" + frame_with_label(h, "crimped") + "/position"));
+  const auto phase = h.doubles("/history/phase"), time = h.doubles("/history/time");
+  const auto kf = f.doubles("/history/kinetic"), kh = h.doubles("/history/kinetic");
+  size_t before = 0;
+  while (before < phase.size() && phase[before] < 2) ++before;
+  ASSERT_GT(before, 10u);
+  ASSERT_GT(kf.size(), before);
+  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + before), std::vector<double>(kh.begin(), kh.begin() + before));
+  const double z0 = z_min(h, "deploy_000");
+  ASSERT_NEAR(z0, -7.0e-3, 0.05e-3);
+  EXPECT_LT(z_min(f, "deploy_075"), z0 - 0.1e-3);  // the free stent is dragged
+  for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"})
+    EXPECT_NEAR(z_min(h, l), z0, 10e-6) << l;  // the grip's spring under the drag: 4.4 um measured
+  // the grip's force: in the deployment only, distal on the dragged stent, none once released
+  ASSERT_TRUE(h.has("/history/pusher_force"));
+  const auto fp = h.doubles("/history/pusher_force");
+  ASSERT_EQ(fp.size(), phase.size());
+  const double t_release = h.attr_double("/frames/" + frame_with_label(h, "deploy_100"), "time");
+  double mean = 0;
+  int held_rows = 0, after = 0;
+  for (size_t i = 1; i < phase.size(); ++i) {
+    if (phase[i] != 2) {
+      EXPECT_EQ(fp[i], 0) << "row " << i << ", phase " << phase[i];
+    } else if (time[i - 1] >= t_release) {
+      EXPECT_EQ(fp[i], 0) << "row " << i << " after the release";
+      ++after;
+    } else if (time[i] <= t_release) {
+      mean += fp[i];
+      ++held_rows;
+    }
+  }
+  ASSERT_GT(held_rows, 20);
+  EXPECT_GT(after, 0);
+  EXPECT_GT(mean / held_rows, 1e-3);  // [N]
+
+  const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 5000");
+  ASSERT_EQ(half.code, 1) << half.err;
+  const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  braid::H5Reader s(at("split.h5"));
+  ASSERT_EQ(s.members("/frames"), h.members("/frames"));
+  for (const auto& k : h.members("/frames"))
+    EXPECT_EQ(h.doubles("/frames/" + k + "/position"), s.doubles("/frames/" + k + "/position")) << k;
+  EXPECT_EQ(kh, s.doubles("/history/kinetic"));
+  EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
+  EXPECT_EQ(h.doubles("/history/external_work"), s.doubles("/history/external_work"));
+
+  // a negative length: exit 2, naming the key
+  sc = scene("", ", hold_proximal_mm: -1");
+  const auto bad = run(kBin + "/braid-sim " + sc + " -o " + at("x.h5"));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("hold_proximal_mm"), std::string::npos) << bad.err;
+  EXPECT_FALSE(braid_test::fs::exists(at("x.h5")));
+}
+
 // The relaxation ends when the real masses' kinetic energy (the scaled one / mass_scaling)
 // is below relax_real_kinetic_ratio x strain, checked at every history row, or at
 // relax_max_s.  The result says which, from the final row.  The scene's mass scaling is

@@ -7,6 +7,7 @@
 
 #include <omp.h>
 
+#include "core/errors.h"
 #include "sim/catheter.h"
 
 using namespace braid;
@@ -503,4 +504,100 @@ TEST(Catheter, CountTouchingCountsThePointsInContactBehindTheTip) {
     w.update(3);
     EXPECT_EQ(w.count_touching(touching, rt), 0) << kappa;
   }
+}
+
+// procedure.hold_proximal_mm's grip: a spring and dashpot along the axis only, on the held
+// nodes only, until the release time; its work is the trapezoidal rule over the accepted
+// states (exact for the linear spring: -k d^2 / 2 after a quasi-static pull by d), and a
+// checkpoint's state gives the same forces and work account.
+TEST(ProximalHold, AxialSpringAndDashpotUntilRelease) {
+  RodModel model;  // the grip reads only the state
+  RodState s;
+  s.resize(3);
+  s.x = {Vec3(1e-3, 0, 0), Vec3(0, 1e-3, 0), Vec3(0, 0, 1e-3)};
+  NodalForces out;
+  out.reset(3);
+  ProximalHold h;
+  h.accumulate(model, s, 1e-6, out);  // nowhere before place()
+  EXPECT_EQ(out.f, std::vector<Vec3>(3, Vec3::Zero()));
+  const Vec3 a = Vec3(1, 2, 2) / 3;
+  const Real k = 200, eta = 0.5, t_rel = 1.0;
+  h.place({{0, s.x[0], k, eta}, {1, s.x[1], 2 * k, 0}}, 3 * a, t_rel);  // the axis is normalised
+  ASSERT_EQ(h.held_count(), 2u);
+  const Vec3 side = a.unitOrthogonal();
+  s.time = 0.5;
+  s.x[0] += 3e-6 * a + 40e-6 * side;  // axial 3 um, across 40 um
+  s.v[0] = 0.01 * a + 2.0 * side;
+  s.x[2] += 5e-6 * a;                 // not held
+  out.reset(3);
+  h.accumulate(model, s, 1e-6, out);
+  const Real f0 = -(k * 3e-6 + eta * 0.01);
+  EXPECT_NEAR((out.f[0] - f0 * a).norm(), 0, 1e-15);
+  EXPECT_EQ(out.f[1], Vec3::Zero());
+  EXPECT_EQ(out.f[2], Vec3::Zero());
+  EXPECT_EQ(out.m, std::vector<Vec3>(3, Vec3::Zero()));
+  EXPECT_NEAR(h.axial_force(), f0, 1e-15);
+  // two-sided: a node pushed proximally is pulled back distally
+  s.x[1] -= 2e-6 * a;
+  out.reset(3);
+  h.accumulate(model, s, 1e-6, out);
+  EXPECT_NEAR((out.f[1] - 2 * k * 2e-6 * a).norm(), 0, 1e-15);
+  EXPECT_NEAR(h.axial_force(), f0 + 2 * k * 2e-6, 1e-15);
+  EXPECT_TRUE(h.holds(0.999));
+  s.time = t_rel;  // released: no force at or after the release time
+  out.reset(3);
+  h.accumulate(model, s, 1e-6, out);
+  EXPECT_EQ(out.f[0], Vec3::Zero());
+  EXPECT_EQ(h.axial_force(), 0);
+  EXPECT_FALSE(h.holds(t_rel));
+
+  // a quasi-static pull of node 1 by d in 100 accepted steps: work -k1 d^2 / 2 exactly
+  ProximalHold g;
+  RodState r;
+  r.resize(3);
+  r.x = s.x;
+  const Vec3 x1 = r.x[1];
+  g.place({{1, x1, 2 * k, 0}}, a, t_rel);
+  const Real d = 10e-6;
+  std::vector<Real> saved;
+  Real work_half = 0;
+  for (int n = 0; n <= 100; ++n) {
+    r.x[1] = x1 + (d * n / 100) * a;
+    out.reset(3);
+    g.accumulate(model, r, 1e-6, out);
+    g.commit();
+    if (n == 50) {
+      g.save_state(saved);
+      EnergyTally e;
+      g.add_energies(e);
+      work_half = e.external_work;
+    }
+  }
+  EnergyTally e;
+  g.add_energies(e);
+  EXPECT_NEAR(e.external_work, -0.5 * 2 * k * d * d, 1e-6 * k * d * d);
+  EXPECT_NEAR(work_half, -0.5 * 2 * k * (d / 2) * (d / 2), 1e-6 * k * d * d);
+  // a rejected trial does not count
+  r.x[1] = x1 + 2 * d * a;
+  g.accumulate(model, r, 1e-6, out);
+  EnergyTally e2;
+  g.add_energies(e2);
+  EXPECT_EQ(e2.external_work, e.external_work);
+
+  // from the checkpoint at step 50 the same forces and the same work to the end
+  ProximalHold c;
+  c.load_state(saved);
+  ASSERT_EQ(c.held_count(), 1u);
+  EXPECT_EQ(c.release_time(), t_rel);
+  for (int n = 51; n <= 100; ++n) {
+    r.x[1] = x1 + (d * n / 100) * a;
+    out.reset(3);
+    c.accumulate(model, r, 1e-6, out);
+    c.commit();
+  }
+  EnergyTally e3;
+  c.add_energies(e3);
+  EXPECT_EQ(e3.external_work, e.external_work);
+  saved.pop_back();
+  EXPECT_THROW(c.load_state(saved), InputError);
 }
