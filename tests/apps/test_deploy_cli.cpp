@@ -65,6 +65,29 @@ class DeployCli : public braid_test::ScratchTest {
       if (r.attr_string("/frames/" + f, "label") == label) return f;
     return "";
   }
+  /// The smallest z of a frame's nodes: the proximal end (the straight artery lies along z).
+  static double z_min(const braid::H5Reader& r, const std::string& label) {
+    const auto x = r.doubles("/frames/" + frame_with_label(r, label) + "/position");
+    double z = 1e9;
+    for (size_t i = 2; i < x.size(); i += 3) z = std::min(z, x[i]);
+    return z;
+  }
+  /// Two runs that differ by a term of the deployment phase only: the crimped frame and
+  /// the history rows before the deployment are bitwise the same, and later rows differ.
+  /// Returns the number of those rows.
+  static size_t expect_same_before_deployment(const braid::H5Reader& a, const braid::H5Reader& b) {
+    EXPECT_EQ(a.doubles("/frames/" + frame_with_label(a, "crimped") + "/position"),
+              b.doubles("/frames/" + frame_with_label(b, "crimped") + "/position"));
+    const auto phase = b.doubles("/history/phase"), ka = a.doubles("/history/kinetic"), kb = b.doubles("/history/kinetic");
+    size_t before = 0;
+    while (before < phase.size() && phase[before] < 2) ++before;
+    EXPECT_GT(before, 10u);
+    EXPECT_GT(ka.size(), before);
+    if (ka.size() < before) return before;
+    EXPECT_EQ(std::vector<double>(ka.begin(), ka.begin() + before), std::vector<double>(kb.begin(), kb.begin() + before));
+    EXPECT_NE(ka, kb);
+    return before;
+  }
   static double total(const braid::H5Reader& r, const std::string& frame) {
     double e = 0;
     for (const char* k : {"energy_stretch", "energy_bend", "energy_twist"})
@@ -366,13 +389,6 @@ TEST_F(DeployCli, WithdrawalGoesOnUntilTheCatheterLetsGo) {
 TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   make_inputs();
   const std::string rough = "contact: {catheter: {mu_stick: 0.3}}\n";
-  // the straight artery lies along z: the proximal end is the smallest z
-  auto z_min = [&](const braid::H5Reader& r, const std::string& label) {
-    const auto x = r.doubles("/frames/" + frame_with_label(r, label) + "/position");
-    double z = 1e9;
-    for (size_t i = 2; i < x.size(); i += 3) z = std::min(z, x[i]);
-    return z;
-  };
   std::string sc = scene(rough);
   const auto free_run = run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1");
   ASSERT_EQ(free_run.code, 0) << free_run.err;
@@ -384,15 +400,8 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   const double z0 = z_min(h, "deploy_000");
   ASSERT_NEAR(z0, -7.0e-3, 0.05e-3);  // the crimped 10 mm stent is 14 mm long, centred at 0
   // nothing changes before the deployment: the crimped frame and the crimp and bend rows
-  EXPECT_EQ(f.doubles("/frames/" + frame_with_label(f, "crimped") + "/position"),
-            h.doubles("/frames/" + frame_with_label(h, "crimped") + "/position"));
-  const auto phase = h.doubles("/history/phase"), kf = f.doubles("/history/kinetic"), kh = h.doubles("/history/kinetic");
-  size_t before = 0;
-  while (before < phase.size() && phase[before] < 2) ++before;
-  ASSERT_GT(before, 10u);
-  ASSERT_GT(kf.size(), before);
-  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + before), std::vector<double>(kh.begin(), kh.begin() + before));
-  EXPECT_NE(kf, kh);
+  expect_same_before_deployment(f, h);
+  const auto phase = h.doubles("/history/phase");
   // free: dragged by more than 0.1 mm; held: within 10 um (the contact's penetration)
   EXPECT_LT(z_min(f, "deploy_100"), z0 - 0.1e-3);
   for (const char* l : {"deploy_025", "deploy_050", "deploy_075", "deploy_100"}) EXPECT_GT(z_min(h, l), z0 - 10e-6) << l;
@@ -498,12 +507,6 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
 TEST_F(DeployCli, HoldGripsTheProximalEndUntilTheTipPassesIt) {
   make_inputs();
   const std::string rough = "contact: {catheter: {mu_stick: 0.3}}\n";
-  auto z_min = [&](const braid::H5Reader& r, const std::string& label) {
-    const auto x = r.doubles("/frames/" + frame_with_label(r, label) + "/position");
-    double z = 1e9;
-    for (size_t i = 2; i < x.size(); i += 3) z = std::min(z, x[i]);
-    return z;
-  };
   std::string sc = scene(rough);
   const auto free_run = run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1");
   ASSERT_EQ(free_run.code, 0) << free_run.err;
@@ -513,15 +516,9 @@ TEST_F(DeployCli, HoldGripsTheProximalEndUntilTheTipPassesIt) {
   EXPECT_NE(held_run.err.find("proximal end held axially over 0.0005"), std::string::npos) << held_run.err;
   EXPECT_NE(held_run.err.find("the proximal end is held: "), std::string::npos) << held_run.err;
   braid::H5Reader f(at("free.h5")), h(at("held.h5"));
-  EXPECT_EQ(f.doubles("/frames/" + frame_with_label(f, "crimped") + "/position"),
-            h.doubles("/frames/" + frame_with_label(h, "crimped") + "/position"));
+  expect_same_before_deployment(f, h);
   const auto phase = h.doubles("/history/phase"), time = h.doubles("/history/time");
-  const auto kf = f.doubles("/history/kinetic"), kh = h.doubles("/history/kinetic");
-  size_t before = 0;
-  while (before < phase.size() && phase[before] < 2) ++before;
-  ASSERT_GT(before, 10u);
-  ASSERT_GT(kf.size(), before);
-  EXPECT_EQ(std::vector<double>(kf.begin(), kf.begin() + before), std::vector<double>(kh.begin(), kh.begin() + before));
+  const auto kh = h.doubles("/history/kinetic");
   const double z0 = z_min(h, "deploy_000");
   ASSERT_NEAR(z0, -7.0e-3, 0.05e-3);
   EXPECT_LT(z_min(f, "deploy_075"), z0 - 0.1e-3);  // the free stent is dragged
