@@ -13,6 +13,7 @@
 #   make ensemble-default-study  the current default against the real mass, ten runs each (results/ensemble_default/)
 #   make ensemble-share-gradient-study  the same with the kink shares' gradient, six runs each (results/ensemble_share_gradient/)
 #   make reference-slow-study  the real mass with every phase twice as slow against the default, four runs each (results/reference_slow/)
+#   make ensemble-hold-study  the default against the real mass with the proximal end gripped until the tip passes it (results/ensemble_hold/)
 #   make relaxation-study  the relaxation criterion: each looser one's QoIs on the same trajectory (results/relax_{quick,paper}/)
 #   make bench-tests  the radial-force bench test of the quick stent (results/bench_tests/)
 #   make stress   the stress suite (configs/stress/, results/stress/; docs/robustness.md)
@@ -81,18 +82,19 @@ test-workflow: build
 # step, each against its baseline), then the work-precision studies of the quick and the
 # paper stent with the pusher, the quick stent's ensembles (five per setting, and the current
 # default against the real mass, ten each, with the kink shares' gradient, six each, and against
-# the real mass twice as slow, four each) and the relaxation criterion (≈ 20 h on 2 cores; their
+# the real mass twice as slow, four each, and with the proximal end gripped, six each) and the relaxation criterion (≈ 20 h on 2 cores; their
 # tables and plots are copied to results/bench/).
 bench: build
 	@mkdir -p results/bench
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] && { "$$b" --benchmark_out=results/bench/$$(basename $$b).json \
 	    --benchmark_out_format=json | tee results/bench/$$(basename $$b).txt; }; done; true
 	$(MAKE) pusher-study pusher-paper-study ensemble-study ensemble-default-study ensemble-share-gradient-study \
-	    reference-slow-study relaxation-study
+	    reference-slow-study ensemble-hold-study relaxation-study
 	cp results/pusher_quick/work_precision_pusher_quick*.* results/pusher_paper/work_precision_pusher_paper*.* \
 	    results/ensemble_quick/ensemble_ensemble_quick*.* results/ensemble_default/ensemble_ensemble_default*.* \
 	    results/ensemble_share_gradient/ensemble_ensemble_share_gradient*.* \
 	    results/reference_slow/ensemble_reference_slow*.* \
+	    results/ensemble_hold/ensemble_ensemble_hold*.* \
 	    results/relax_quick/relaxation_relax_quick.* \
 	    results/relax_paper/relaxation_relax_paper.* results/bench/
 
@@ -197,7 +199,7 @@ reference-slow-study: build
 
 # The delivery wire's grip on the proximal end (procedure.hold_proximal_mm) in the ensembles:
 # the default against the real mass at kappa 0 and 0.094, and at kappa 0 against the real mass
-# twice as slow (docs/performance.md §35; 28 deployments).
+# twice as slow, and mass scaling 10 (docs/performance.md §35; 40 deployments, ≈ 70 min on 2 cores).
 ensemble-hold-study: build
 	$(call ensemble_study,ensemble_hold,ms1)
 	$(PY) analysis/scripts/ensemble.py results/ensemble_hold --reference ms1slow --groups k0
