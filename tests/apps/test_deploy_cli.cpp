@@ -88,6 +88,37 @@ class DeployCli : public braid_test::ScratchTest {
     EXPECT_NE(ka, kb);
     return before;
   }
+  /// The pusher's and the grip's tests: the scene with a rough catheter (mu 0.3, a test
+  /// choice that makes the catheter's drag plain), run free (free.h5) and with `procedure`
+  /// (held.h5); scene.yaml is left the held one's.
+  struct FreeAndHeld {
+    braid_test::CmdResult free, held;
+    std::string scene;  ///< the held scene's path
+  };
+  FreeAndHeld run_free_and_held(const std::string& procedure) {
+    FreeAndHeld r;
+    r.free = run(kBin + "/braid-sim " + scene(kRoughCatheter) + " -o " + at("free.h5") + " --threads 1");
+    EXPECT_EQ(r.free.code, 0) << r.free.err;
+    r.scene = scene(kRoughCatheter, procedure);
+    r.held = run(kBin + "/braid-sim " + r.scene + " -o " + at("held.h5") + " --threads 1");
+    EXPECT_EQ(r.held.code, 0) << r.held.err;
+    return r;
+  }
+  static constexpr const char* kRoughCatheter = "contact: {catheter: {mu_stick: 0.3}}\n";
+  /// The scene `sc` stopped after 5000 steps (mid-deployment) and restarted (split.h5)
+  /// gives `whole`'s frames and the history `columns`, bitwise.
+  void expect_restart_bitwise(const std::string& sc, const braid::H5Reader& whole,
+                              const std::vector<std::string>& columns) {
+    const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 5000");
+    ASSERT_EQ(half.code, 1) << half.err;
+    const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
+    ASSERT_EQ(rest.code, 0) << rest.err;
+    braid::H5Reader s(at("split.h5"));
+    ASSERT_EQ(s.members("/frames"), whole.members("/frames"));
+    for (const auto& k : whole.members("/frames"))
+      EXPECT_EQ(whole.doubles("/frames/" + k + "/position"), s.doubles("/frames/" + k + "/position")) << k;
+    for (const auto& c : columns) EXPECT_EQ(whole.doubles("/history/" + c), s.doubles("/history/" + c)) << c;
+  }
   static double total(const braid::H5Reader& r, const std::string& frame) {
     double e = 0;
     for (const char* k : {"energy_stretch", "energy_bend", "energy_twist"})
@@ -388,13 +419,11 @@ TEST_F(DeployCli, WithdrawalGoesOnUntilTheCatheterLetsGo) {
 // restarts bitwise (the pusher is placed again from the checkpoint).
 TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   make_inputs();
-  const std::string rough = "contact: {catheter: {mu_stick: 0.3}}\n";
-  std::string sc = scene(rough);
-  const auto free_run = run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1");
-  ASSERT_EQ(free_run.code, 0) << free_run.err;
-  sc = scene(rough, ", pusher: true");
-  const auto held_run = run(kBin + "/braid-sim " + sc + " -o " + at("held.h5") + " --threads 1");
-  ASSERT_EQ(held_run.code, 0) << held_run.err;
+  const std::string rough = kRoughCatheter;
+  const FreeAndHeld runs = run_free_and_held(", pusher: true");
+  ASSERT_FALSE(HasFailure());
+  const auto &free_run = runs.free, &held_run = runs.held;
+  std::string sc = runs.scene;
   EXPECT_NE(held_run.err.find("pusher held behind the proximal end"), std::string::npos) << held_run.err;
   braid::H5Reader f(at("free.h5")), h(at("held.h5"));
   const double z0 = z_min(h, "deploy_000");
@@ -449,17 +478,7 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
   EXPECT_GT(mean_p, 0.1 * 0.27 * mean_c);
   EXPECT_LT(mean_p, 1.5 * 0.27 * mean_c);
 
-  const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 5000");
-  ASSERT_EQ(half.code, 1) << half.err;
-  const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
-  ASSERT_EQ(rest.code, 0) << rest.err;
-  braid::H5Reader s(at("split.h5"));
-  ASSERT_EQ(s.members("/frames"), h.members("/frames"));
-  for (const auto& k : h.members("/frames"))
-    EXPECT_EQ(h.doubles("/frames/" + k + "/position"), s.doubles("/frames/" + k + "/position")) << k;
-  EXPECT_EQ(h.doubles("/history/kinetic"), s.doubles("/history/kinetic"));
-  EXPECT_EQ(fc, s.doubles("/history/catheter_force"));
-  EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
+  expect_restart_bitwise(sc, h, {"kinetic", "catheter_force", "pusher_force"});
   // At mass scaling 100 the rough catheter carries the free stent's proximal part along:
   // when the withdrawal ends, extended by its full 2 mm, it still touches 21 of the 90
   // nodes (measured; 16 at the planned end): counted and warned about, and the count
@@ -506,19 +525,14 @@ TEST_F(DeployCli, PusherHoldsTheProximalEndDuringPullBack) {
 // bitwise (the grip's anchors are in the checkpoint).
 TEST_F(DeployCli, HoldGripsTheProximalEndUntilTheTipPassesIt) {
   make_inputs();
-  const std::string rough = "contact: {catheter: {mu_stick: 0.3}}\n";
-  std::string sc = scene(rough);
-  const auto free_run = run(kBin + "/braid-sim " + sc + " -o " + at("free.h5") + " --threads 1");
-  ASSERT_EQ(free_run.code, 0) << free_run.err;
-  sc = scene(rough, ", hold_proximal_mm: 0.5");
-  const auto held_run = run(kBin + "/braid-sim " + sc + " -o " + at("held.h5") + " --threads 1");
-  ASSERT_EQ(held_run.code, 0) << held_run.err;
+  const FreeAndHeld runs = run_free_and_held(", hold_proximal_mm: 0.5");
+  ASSERT_FALSE(HasFailure());
+  const auto& held_run = runs.held;
   EXPECT_NE(held_run.err.find("proximal end held axially over 0.0005"), std::string::npos) << held_run.err;
   EXPECT_NE(held_run.err.find("the proximal end is held: "), std::string::npos) << held_run.err;
   braid::H5Reader f(at("free.h5")), h(at("held.h5"));
   expect_same_before_deployment(f, h);
   const auto phase = h.doubles("/history/phase"), time = h.doubles("/history/time");
-  const auto kh = h.doubles("/history/kinetic");
   const double z0 = z_min(h, "deploy_000");
   ASSERT_NEAR(z0, -7.0e-3, 0.05e-3);
   EXPECT_LT(z_min(f, "deploy_075"), z0 - 0.1e-3);  // the free stent is dragged
@@ -546,20 +560,10 @@ TEST_F(DeployCli, HoldGripsTheProximalEndUntilTheTipPassesIt) {
   EXPECT_GT(after, 0);
   EXPECT_GT(mean / held_rows, 1e-3);  // [N]
 
-  const auto half = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --stop-after-steps 5000");
-  ASSERT_EQ(half.code, 1) << half.err;
-  const auto rest = run(kBin + "/braid-sim " + sc + " -o " + at("split.h5") + " --threads 1 --restart");
-  ASSERT_EQ(rest.code, 0) << rest.err;
-  braid::H5Reader s(at("split.h5"));
-  ASSERT_EQ(s.members("/frames"), h.members("/frames"));
-  for (const auto& k : h.members("/frames"))
-    EXPECT_EQ(h.doubles("/frames/" + k + "/position"), s.doubles("/frames/" + k + "/position")) << k;
-  EXPECT_EQ(kh, s.doubles("/history/kinetic"));
-  EXPECT_EQ(fp, s.doubles("/history/pusher_force"));
-  EXPECT_EQ(h.doubles("/history/external_work"), s.doubles("/history/external_work"));
+  expect_restart_bitwise(runs.scene, h, {"kinetic", "pusher_force", "external_work"});
 
   // a negative length: exit 2, naming the key
-  sc = scene("", ", hold_proximal_mm: -1");
+  const std::string sc = scene("", ", hold_proximal_mm: -1");
   const auto bad = run(kBin + "/braid-sim " + sc + " -o " + at("x.h5"));
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_NE(bad.err.find("hold_proximal_mm"), std::string::npos) << bad.err;
