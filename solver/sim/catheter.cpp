@@ -283,7 +283,7 @@ void ProximalHold::place(std::vector<Node> nodes, const Vec3& axis, Real release
 void ProximalHold::accumulate(const RodModel&, const RodState& s, Real, NodalForces& out) {
   trial_force_ = 0;
   if (!placed_) return;
-  const bool on = s.time < release_;
+  const bool on = holds(s.time);
   trial_work_ = work_;
   for (size_t k = 0; k < nodes_.size(); ++k) {
     const Node& n = nodes_[k];

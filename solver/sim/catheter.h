@@ -209,7 +209,6 @@ class ProximalHold : public ForceTerm {
   std::string name() const override { return "holder"; }
   /// Hold `nodes` along the unit `axis` until `release_time` [s].
   void place(std::vector<Node> nodes, const Vec3& axis, Real release_time);
-  bool placed() const { return placed_; }
   size_t held_count() const { return nodes_.size(); }
   Real release_time() const { return release_; }
   /// True while the grip acts at time t.
