@@ -320,12 +320,13 @@ void ProximalHold::save_state(std::vector<Real>& out) const {
 }
 
 void ProximalHold::load_state(const std::vector<Real>& in) {
-  if (in.size() < 8 || in.size() != 8 + 12 * static_cast<size_t>(in[7]))
+  if (in.size() < 8 || !(in[7] >= 0) || in.size() != 8 + 12 * static_cast<size_t>(in[7]))
     throw InputError("proximal hold: checkpoint size mismatch");
   std::vector<Node> nodes(static_cast<size_t>(in[7]));
   size_t p = 8;
   std::vector<Vec3> xc, fc;
   for (Node& n : nodes) {
+    if (!(in[p] >= 0)) throw InputError("proximal hold: checkpoint holds a negative node index");
     n.index = static_cast<int>(in[p]);
     n.x0 = Vec3(in[p + 1], in[p + 2], in[p + 3]);
     n.k = in[p + 4];
@@ -335,6 +336,7 @@ void ProximalHold::load_state(const std::vector<Real>& in) {
     p += 12;
   }
   place(std::move(nodes), Vec3(in[2], in[3], in[4]), in[1]);
+  a_ = Vec3(in[2], in[3], in[4]);  // as saved (normalising it again could change its last bits)
   placed_ = in[0] != 0;
   work_ = trial_work_ = in[5];
   started_ = trial_started_ = in[6] != 0;

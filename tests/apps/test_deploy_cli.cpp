@@ -560,6 +560,15 @@ TEST_F(DeployCli, HoldGripsTheProximalEndUntilTheTipPassesIt) {
   EXPECT_GT(after, 0);
   EXPECT_GT(mean / held_rows, 1e-3);  // [N]
 
+  // the restart's checkpoint (step 5000) lies where the grip holds
+  const auto steps = h.doubles("/history/steps");
+  long first_deploy = -1, last_held = -1;
+  for (size_t i = 0; i < phase.size(); ++i) {
+    if (phase[i] == 2 && first_deploy < 0) first_deploy = static_cast<long>(steps[i]);
+    if (phase[i] == 2 && time[i] < t_release) last_held = static_cast<long>(steps[i]);
+  }
+  ASSERT_LT(first_deploy, 5000);
+  ASSERT_GT(last_held, 5000);
   expect_restart_bitwise(runs.scene, h, {"kinetic", "pusher_force", "external_work"});
 
   // a negative length: exit 2, naming the key
