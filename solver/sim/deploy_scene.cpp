@@ -318,13 +318,10 @@ class Deployment {
   /// After an accepted step of length h: add its impulses (forces of the step's evaluation).
   void tally_forces(Real h) {
     if (phase_ <= 2) forces_.add(0, h, catheter_contact_->total_normal_force(0));
-    if (phase_ != 2) return;
-    if (pusher_contact_ && holder_)
-      forces_.add(1, h, pusher_contact_->total_normal_force(0) + holder_->axial_force());
-    else if (pusher_contact_)
-      forces_.add(1, h, pusher_contact_->total_normal_force(0));
-    else if (holder_)
-      forces_.add(1, h, holder_->axial_force());
+    if (phase_ != 2 || !(pusher_contact_ || holder_)) return;
+    Real f = pusher_contact_ ? pusher_contact_->total_normal_force(0) : 0;
+    if (holder_) f += holder_->axial_force();
+    forces_.add(1, h, f);
   }
   Real wire_radius_ = 0;                    // [m]
   /// Put the pusher's face one wire radius behind the stent's proximal end on the bent
@@ -333,11 +330,10 @@ class Deployment {
   /// Grip the nodes within s_.hold_proximal of the stent's proximal end (at deployment
   /// start, on the bent path) until the tip reaches s_proximal_.
   void place_holder();
+  /// The tip's withdrawal speed [m/s], the planned one (also once the withdrawal is extended).
+  Real tip_speed() const { return (sched_.tip_start - planned_tip_end()) / s_.deploy_duration; }
   /// The time at which the withdrawing tip is at arc length `tip` (deployment phase).
-  Real time_of_tip(Real tip) const {
-    const Real speed = (sched_.tip_start - planned_tip_end()) / s_.deploy_duration;  // also once extended
-    return sched_.bend_end + (sched_.tip_start - tip) / speed;
-  }
+  Real time_of_tip(Real tip) const { return sched_.bend_end + (sched_.tip_start - tip) / tip_speed(); }
   std::unique_ptr<SimWriter> writer_;
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<RunControl> control_;  // checkpoint path, interruption, wall time (checkpointed)
@@ -516,10 +512,9 @@ void Deployment::place_holder() {
     n.eta = contact_coefficients(p, n.k, model_.node_mass[i], zeta).eta_n;
     nodes.push_back(n);
   }
-  const size_t held = nodes.size();
   holder_->place(std::move(nodes), c.tangent(s_proximal_), time_of_tip(s_proximal_));
   if (!o_.quiet)
-    std::cerr << "braid-sim: the proximal end is held: " << held << " nodes within " << s_.hold_proximal * 1e3
+    std::cerr << "braid-sim: the proximal end is held: " << holder_->held_count() << " nodes within " << s_.hold_proximal * 1e3
               << " mm of it, until t = " << holder_->release_time() << " s\n";
 }
 
@@ -891,7 +886,7 @@ int Deployment::run() {
   }
   if (phase_ == 2) {
     // frames when the tip passes the requested deployment percentages
-    const Real speed = (sched_.tip_start - planned_tip_end()) / s_.deploy_duration;  // also once extended
+    const Real speed = tip_speed();
     for (; next_frame_ < s_.frame_percent.size(); ++next_frame_) {
       const Real p = s_.frame_percent[next_frame_];
       const Real tip = s_distal_ - p / 100 * (s_distal_ - s_proximal_);
